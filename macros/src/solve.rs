@@ -1,0 +1,496 @@
+//! Derivation of the inverse: which entries give each angle, the residual
+//! that gives a1, and the two singular (gimbal-lock) cases. Everything is
+//! found by inspecting the symbolic matrix; nothing is tabulated per
+//! sequence.
+
+use crate::sequence::{Form, Sequence};
+use crate::symbolic::pass;
+use crate::symbolic::{Angle, Arg, Env, Factor, Mat3, Poly};
+use std::fmt;
+
+/// `sign * t_{row+1, col+1}`: one matrix entry with a sign.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct EntryRef {
+    /// Zero-based row.
+    pub row: usize,
+    /// Zero-based column.
+    pub col: usize,
+    /// +1 or -1.
+    pub sign: i64,
+}
+
+impl EntryRef {
+    /// The signed entry as a polynomial in t11..t33.
+    pub fn poly(self) -> Poly {
+        Poly::entry(self.row, self.col).scale(self.sign)
+    }
+
+    /// Its value in a numeric matrix.
+    pub fn eval(self, t: &[[f64; 3]; 3]) -> f64 {
+        self.sign as f64 * t[self.row][self.col]
+    }
+}
+
+/// How the middle angle shows alone in the matrix.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum MiddleKind {
+    /// An entry is +-sin(a2) (Cardan): a2 = atan2(entry, hypot(pair)),
+    /// in [-pi/2, pi/2]; singular at cos(a2) = 0.
+    SineLike,
+    /// An entry is +-cos(a2) (Euler): a2 = atan2(hypot(pair), entry),
+    /// in [0, pi]; singular at sin(a2) = 0.
+    CosineLike,
+}
+
+/// A singular value of the middle angle.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum MiddleValue {
+    /// a2 = pi/2.
+    HalfPi,
+    /// a2 = -pi/2.
+    MinusHalfPi,
+    /// a2 = 0.
+    Zero,
+    /// a2 = pi.
+    Pi,
+}
+
+impl MiddleValue {
+    /// (sin, cos) of the value, exactly.
+    pub fn sin_cos(self) -> (i64, i64) {
+        match self {
+            MiddleValue::HalfPi => (1, 0),
+            MiddleValue::MinusHalfPi => (-1, 0),
+            MiddleValue::Zero => (0, 1),
+            MiddleValue::Pi => (0, -1),
+        }
+    }
+
+    /// `pi/2`, `-pi/2`, `0`, `pi`.
+    pub fn text(self) -> &'static str {
+        match self {
+            MiddleValue::HalfPi => "pi/2",
+            MiddleValue::MinusHalfPi => "-pi/2",
+            MiddleValue::Zero => "0",
+            MiddleValue::Pi => "pi",
+        }
+    }
+
+    /// Radians.
+    pub fn radians(self) -> f64 {
+        use std::f64::consts::{FRAC_PI_2, PI};
+        match self {
+            MiddleValue::HalfPi => FRAC_PI_2,
+            MiddleValue::MinusHalfPi => -FRAC_PI_2,
+            MiddleValue::Zero => 0.0,
+            MiddleValue::Pi => PI,
+        }
+    }
+
+    /// `HalfPi` and so on.
+    pub fn camel(self) -> &'static str {
+        match self {
+            MiddleValue::HalfPi => "HalfPi",
+            MiddleValue::MinusHalfPi => "MinusHalfPi",
+            MiddleValue::Zero => "Zero",
+            MiddleValue::Pi => "Pi",
+        }
+    }
+}
+
+/// One singular case.
+#[derive(Clone, Debug, PartialEq, Eq, Hash)]
+pub struct LockCase {
+    /// The middle angle's value.
+    pub middle: MiddleValue,
+    /// The matrix with that value substituted and angle sums folded.
+    pub reduced: Mat3,
+    /// The combination the reduced matrix depends on: a1 + a3 or a1 - a3.
+    pub combination: Arg,
+    /// Entry equal to sin(combination).
+    pub sin: EntryRef,
+    /// Entry equal to cos(combination).
+    pub cos: EntryRef,
+}
+
+impl LockCase {
+    /// +1 when the combination is a1 + a3, -1 for a1 - a3.
+    pub fn combination_sign(&self) -> i32 {
+        self.combination.terms()[1].1
+    }
+}
+
+/// Which side the a3 rotation sits on in the product, and so how it is
+/// undone to form the residual.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Side {
+    /// M = E3 X: residual X = E3^T M.
+    Left,
+    /// M = X E3: residual X = M E3^T.
+    Right,
+}
+
+/// Everything derived for one sequence in one form.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Derivation {
+    /// The sequence.
+    pub sequence: Sequence,
+    /// The form.
+    pub form: Form,
+    /// The closed-form matrix in a1, a2, a3.
+    pub matrix: Mat3,
+    /// How a2 shows alone.
+    pub middle_kind: MiddleKind,
+    /// The entry equal to sin(a2) or cos(a2).
+    pub middle: EntryRef,
+    /// Entries equal to f(a2) sin(a3) and f(a2) cos(a3), f = cos (Cardan) or
+    /// sin (Euler), non-negative over the range of a2.
+    pub a3_pair: [EntryRef; 2],
+    /// The same for a1, from the middle entry's other line (documentation
+    /// and cross-checks; the decomposition takes a1 from the residual).
+    pub a1_pair: [EntryRef; 2],
+    /// Where the a3 rotation is undone.
+    pub residual_side: Side,
+    /// The residual as polynomials in t11..t33, sin(a3) and cos(a3).
+    pub residual: Mat3,
+    /// The residual as a function of a1 and a2 alone.
+    pub residual_angles: Mat3,
+    /// sin(a1) as an expression in the residual entries (t and a3).
+    pub a1_sin: Poly,
+    /// cos(a1) likewise.
+    pub a1_cos: Poly,
+    /// The two singular cases, in the order (pi/2, -pi/2) or (0, pi).
+    pub locks: [LockCase; 2],
+}
+
+/// A structure the engine expected but did not find.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct DeriveError(pub String);
+
+impl fmt::Display for DeriveError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(&self.0)
+    }
+}
+
+impl std::error::Error for DeriveError {}
+
+fn err<T>(msg: impl Into<String>) -> Result<T, DeriveError> {
+    Err(DeriveError(msg.into()))
+}
+
+/// `Some((sign, factor))` when `p` is +-factor.
+fn unit_factor(p: &Poly) -> Option<(i64, &Factor)> {
+    p.as_single_factor().filter(|(c, _)| c.abs() == 1)
+}
+
+/// For `p = +-f2 * trig(x)`, returns (sign, is_sine, x).
+fn scaled_outer(p: &Poly, f2: &Factor) -> Option<(i64, bool, Angle)> {
+    let [t] = p.terms.as_slice() else { return None };
+    if t.coef.abs() != 1 || t.mono.degree() != 2 || t.mono.power(f2) != 1 {
+        return None;
+    }
+    let rest = t.mono.without(f2, 1)?;
+    let (f, _) = rest.powers().next()?;
+    match f {
+        Factor::Sin(a) => Some((t.coef, true, a.single()?)),
+        Factor::Cos(a) => Some((t.coef, false, a.single()?)),
+        Factor::Entry(..) => None,
+    }
+}
+
+/// A pair of cells `f2 sin(x)`, `f2 cos(x)` for one outer angle x.
+fn outer_pair(m: &Mat3, cells: [(usize, usize); 2], f2: &Factor) -> Option<(Angle, [EntryRef; 2])> {
+    let mut sin = None;
+    let mut cos = None;
+    let mut angle = None;
+    for (r, c) in cells {
+        let (sign, is_sine, x) = scaled_outer(&m.rows[r][c], f2)?;
+        if angle.is_some_and(|a| a != x) {
+            return None;
+        }
+        angle = Some(x);
+        let e = EntryRef {
+            row: r,
+            col: c,
+            sign,
+        };
+        if is_sine {
+            sin = Some(e)
+        } else {
+            cos = Some(e)
+        }
+    }
+    Some((angle?, [sin?, cos?]))
+}
+
+/// The first entry (positive ones first, then row-major) equal to +-sin(arg) or +-cos(arg) for an arg
+/// accepted by `want`.
+fn find_unit(m: &Mat3, sine: bool, want: impl Fn(&Arg) -> bool) -> Option<(EntryRef, Arg)> {
+    // A positive entry reads better in a formula: try those first.
+    for positive in [true, false] {
+        if let Some(hit) = find_unit_signed(m, sine, &want, positive) {
+            return Some(hit);
+        }
+    }
+    None
+}
+
+fn find_unit_signed(
+    m: &Mat3,
+    sine: bool,
+    want: &impl Fn(&Arg) -> bool,
+    positive: bool,
+) -> Option<(EntryRef, Arg)> {
+    for r in 0..3 {
+        for c in 0..3 {
+            if let Some((sign, f)) =
+                unit_factor(&m.rows[r][c]).filter(|(s, _)| (*s > 0) == positive)
+            {
+                let hit = match (f, sine) {
+                    (Factor::Sin(a), true) | (Factor::Cos(a), false) => want(a).then(|| a.clone()),
+                    _ => None,
+                };
+                if let Some(a) = hit {
+                    return Some((
+                        EntryRef {
+                            row: r,
+                            col: c,
+                            sign,
+                        },
+                        a,
+                    ));
+                }
+            }
+        }
+    }
+    None
+}
+
+impl Derivation {
+    /// Derives everything for `sequence` in `form`.
+    pub fn new(sequence: Sequence, form: Form) -> Result<Derivation, DeriveError> {
+        let matrix = form.matrix(sequence);
+        let what = format!("{sequence} ({})", form.label());
+
+        // 1. The entry that is +-sin(a2) or +-cos(a2) alone.
+        let mut middle = None;
+        for r in 0..3 {
+            for c in 0..3 {
+                if let Some((sign, f)) = unit_factor(&matrix.rows[r][c]) {
+                    let kind = match f {
+                        Factor::Sin(a) if a.single() == Some(Angle::A2) => MiddleKind::SineLike,
+                        Factor::Cos(a) if a.single() == Some(Angle::A2) => MiddleKind::CosineLike,
+                        _ => continue,
+                    };
+                    if middle.is_some() {
+                        return err(format!("{what}: two entries hold the middle angle alone"));
+                    }
+                    middle = Some((
+                        kind,
+                        EntryRef {
+                            row: r,
+                            col: c,
+                            sign,
+                        },
+                    ));
+                }
+            }
+        }
+        let Some((middle_kind, mid)) = middle else {
+            return err(format!("{what}: no entry holds the middle angle alone"));
+        };
+
+        // 2. Its row and column pair to give the outer angles, scaled by the
+        // cofactor f2 that is non-negative over the range of a2.
+        let f2 = match middle_kind {
+            MiddleKind::SineLike => Factor::cos(Angle::A2),
+            MiddleKind::CosineLike => Factor::sin(Angle::A2),
+        };
+        let others = |i: usize| -> [usize; 2] {
+            let v: Vec<usize> = (0..3).filter(|&k| k != i).collect();
+            [v[0], v[1]]
+        };
+        let [c0, c1] = others(mid.col);
+        let [r0, r1] = others(mid.row);
+        let row_pair = outer_pair(&matrix, [(mid.row, c0), (mid.row, c1)], &f2);
+        let col_pair = outer_pair(&matrix, [(r0, mid.col), (r1, mid.col)], &f2);
+        let (Some(row_pair), Some(col_pair)) = (row_pair, col_pair) else {
+            return err(format!(
+                "{what}: the middle entry's row and column do not pair up"
+            ));
+        };
+        let (a3_pair, a1_pair) = match (row_pair.0, col_pair.0) {
+            (Angle::A3, Angle::A1) => (row_pair.1, col_pair.1),
+            (Angle::A1, Angle::A3) => (col_pair.1, row_pair.1),
+            _ => return err(format!("{what}: the pairs do not hold a1 and a3")),
+        };
+
+        // 3. The residual: undo the a3 rotation, symbolically in t and in
+        // the angles.
+        let factors = form.factors(sequence);
+        let (side, e3) = if factors[0].angle == Angle::A3 {
+            (Side::Left, factors[0].matrix())
+        } else if factors[2].angle == Angle::A3 {
+            (Side::Right, factors[2].matrix())
+        } else {
+            return err(format!("{what}: the a3 rotation is not at either end"));
+        };
+        let undo = |m: &Mat3| match side {
+            Side::Left => e3.transpose().mul(m),
+            Side::Right => m.mul(&e3.transpose()),
+        };
+        let residual = undo(&Mat3::entries());
+        let residual_angles = undo(&matrix);
+        if residual_angles
+            .rows
+            .iter()
+            .flatten()
+            .any(|p| p.mentions(Angle::A3))
+        {
+            return err(format!(
+                "{what}: undoing the a3 rotation left a3 in the residual"
+            ));
+        }
+        let is_a1 = |a: &Arg| a.single() == Some(Angle::A1);
+        let (Some((s1, _)), Some((c1, _))) = (
+            find_unit(&residual_angles, true, is_a1),
+            find_unit(&residual_angles, false, is_a1),
+        ) else {
+            return err(format!("{what}: no residual entry holds a1 alone"));
+        };
+        let a1_sin = residual.rows[s1.row][s1.col].scale(s1.sign);
+        let a1_cos = residual.rows[c1.row][c1.col].scale(c1.sign);
+
+        // 4. The singular cases.
+        let values = match middle_kind {
+            MiddleKind::SineLike => [MiddleValue::HalfPi, MiddleValue::MinusHalfPi],
+            MiddleKind::CosineLike => [MiddleValue::Zero, MiddleValue::Pi],
+        };
+        let locks = [
+            lock_case(&matrix, values[0], &what)?,
+            lock_case(&matrix, values[1], &what)?,
+        ];
+
+        Ok(Derivation {
+            sequence,
+            form,
+            matrix,
+            middle_kind,
+            middle: mid,
+            a3_pair,
+            a1_pair,
+            residual_side: side,
+            residual,
+            residual_angles,
+            a1_sin,
+            a1_cos,
+            locks,
+        })
+    }
+
+    /// Derivations for all 12 sequences in all 4 forms, in listing order.
+    pub fn all() -> Result<Vec<Derivation>, DeriveError> {
+        let mut v = Vec::new();
+        for s in Sequence::all() {
+            for f in Form::ALL {
+                v.push(Derivation::new(s, f)?);
+            }
+        }
+        Ok(v)
+    }
+
+    /// Evaluates the derived formulas on a numeric matrix, with the lock
+    /// policy of CONVENTIONS.md: when the cofactor `h` (distance to the
+    /// singularity) is at most `threshold`, a3 = 0 and a1 takes the
+    /// combination. Returns (angles, h). This is the reference the
+    /// generated code is tested against.
+    pub fn decompose(&self, t: &[[f64; 3]; 3], threshold: f64) -> ([f64; 3], f64) {
+        let [s3, c3] = self.a3_pair.map(|e| e.eval(t));
+        let h = s3.hypot(c3);
+        let m = self.middle.eval(t);
+        let a2 = match self.middle_kind {
+            MiddleKind::SineLike => m.atan2(h),
+            MiddleKind::CosineLike => h.atan2(m),
+        };
+        let (a3, sin3, cos3) = if h <= threshold {
+            (0.0, 0.0, 1.0)
+        } else {
+            (s3.atan2(c3), s3 / h, c3 / h)
+        };
+        // The residual is linear in sin(a3), cos(a3): evaluate it at the
+        // sine and cosine read from the pair, as the generated code does.
+        let env = Env {
+            angles: [0.0, 0.0, a3],
+            entries: *t,
+        };
+        let sc = |p: &Poly| eval_with_a3(p, &env, sin3, cos3);
+        let a1 = sc(&self.a1_sin).atan2(sc(&self.a1_cos));
+        ([a1, a2, a3], h)
+    }
+}
+
+/// Evaluates a polynomial in t and trig(a3) with given sin(a3), cos(a3).
+pub fn eval_with_a3(p: &Poly, env: &Env, sin3: f64, cos3: f64) -> f64 {
+    let s = Factor::sin(Angle::A3);
+    let c = Factor::cos(Angle::A3);
+    p.terms
+        .iter()
+        .map(|t| {
+            let mut v = t.coef as f64;
+            for (f, k) in t.mono.powers() {
+                let x = if *f == s {
+                    sin3
+                } else if *f == c {
+                    cos3
+                } else {
+                    f.eval(env)
+                };
+                v *= x.powi(k as i32);
+            }
+            v
+        })
+        .sum()
+}
+
+fn lock_case(matrix: &Mat3, middle: MiddleValue, what: &str) -> Result<LockCase, DeriveError> {
+    let (s, c) = middle.sin_cos();
+    let reduced = matrix.map(|p| pass::simplify_with_angle_sums(&p.substitute(Angle::A2, s, c)));
+    let is_comb = |a: &Arg| matches!(a.terms(), [(Angle::A1, 1), (Angle::A3, k)] if k.abs() == 1);
+    let (Some((sin, comb)), Some((cos, comb2))) = (
+        find_unit(&reduced, true, is_comb),
+        find_unit(&reduced, false, is_comb),
+    ) else {
+        return err(format!(
+            "{what}: at a2 = {} no entry holds a1 +- a3 alone",
+            middle.text()
+        ));
+    };
+    if comb != comb2 {
+        return err(format!(
+            "{what}: at a2 = {} sine and cosine disagree",
+            middle.text()
+        ));
+    }
+    // Every angle left must be inside the combination: the matrix depends
+    // on it alone.
+    for p in reduced.rows.iter().flatten() {
+        for t in &p.terms {
+            for (f, _) in t.mono.powers() {
+                if f.arg() != Some(&comb) {
+                    return err(format!(
+                        "{what}: at a2 = {} the reduced matrix still holds separate angles",
+                        middle.text()
+                    ));
+                }
+            }
+        }
+    }
+    Ok(LockCase {
+        middle,
+        reduced,
+        combination: comb,
+        sin,
+        cos,
+    })
+}

@@ -1,0 +1,19 @@
+//! Simplification passes, each a small rewrite with its own tests, chained
+//! here. Every pass returns a collected (canonical) polynomial.
+
+pub mod angle_sum;
+pub mod collect;
+pub mod pythagorean;
+
+use super::poly::Poly;
+
+/// Collect like terms, then apply sin^2 + cos^2 = 1 until nothing changes.
+pub fn simplify(p: &Poly) -> Poly {
+    pythagorean::run(&collect::run(p))
+}
+
+/// [`simplify`], then fold angle sums and differences: the form wanted for a
+/// reduced matrix at gimbal lock.
+pub fn simplify_with_angle_sums(p: &Poly) -> Poly {
+    angle_sum::run(&simplify(p))
+}
