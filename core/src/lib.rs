@@ -1,1 +1,101 @@
-//! rotseq
+//! Euler and Cardan angles for all twelve rotation sequences, in all four
+//! matrix forms, with code and documentation generated from one symbolic
+//! derivation.
+//!
+//! A proc macro multiplies the elementary rotations symbolically, derives
+//! each sequence's closed-form matrix, the inverse formulas and the reduced
+//! matrix at gimbal lock, and emits specialised compose and decompose
+//! functions for each form. The formulas are in the documentation of each
+//! sequence type ([`Xyz`] ... [`Zyz`]) and in [`FORMULA_PAGE`].
+//!
+//! # Conventions
+//!
+//! - Frame (passive) elementary rotations R, eqs. 1.6-1.8 of the reference
+//!   notes; vector (active) rotations V = R^T.
+//! - Angles are named by order of application: a1 about the first axis, a2
+//!   about the second, a3 about the third; radians (degree helpers on
+//!   [`Angles`]).
+//! - Four forms ([`form`]): frame intrinsic T = R3 R2 R1 (the default,
+//!   eq. 1.9 for XYZ), frame extrinsic T = R1 R2 R3, vector intrinsic
+//!   A = V1 V2 V3 (SciPy `from_euler("XYZ")`), vector extrinsic
+//!   A = V3 V2 V1 (SciPy `from_euler("xyz")`).
+//! - Decomposed ranges: Cardan a2 in [-pi/2, pi/2], Euler a2 in [0, pi];
+//!   a1, a3 in (-pi, pi].
+//! - Matrices are `[[T; 3]; 3]` row-major (`m[i][j]` = t_{i+1,j+1}),
+//!   `nalgebra::Matrix3` or `nalgebra::Rotation3`.
+//! - Gimbal lock (Cardan cos a2 = 0, Euler sin a2 = 0): a3 = 0 and a1 takes
+//!   the combination a1 + a3 or a1 - a3 the matrix determines, reported in
+//!   [`Decomposition::lock`]; see [`Real::LOCK_THRESHOLD`].
+//!
+//! # Example
+//!
+//! ```
+//! use rotseq::{Angles, FrameIntrinsic, Sequence, Zxy};
+//!
+//! let m = Zxy::compose(FrameIntrinsic, Angles::new(0.3, -0.2, 1.1));
+//! let d = Zxy::decompose(FrameIntrinsic, &m).expect("a rotation");
+//! assert!((d.angles.a1 - 0.3f64).abs() < 1e-15);
+//! assert!(!d.lock.is_locked());
+//! ```
+//!
+//! The sequence can also be chosen at run time:
+//!
+//! ```
+//! use rotseq::{Angles, Form, SequenceKind};
+//!
+//! let seq: SequenceKind = "yxy".parse().unwrap();
+//! let form: Form = "vector-intrinsic".parse().unwrap();
+//! let m = seq.compose(form, Angles::new(0.5, 1.0, -0.25));
+//! let d = seq.decompose(form, &m).unwrap();
+//! assert!((d.angles.a3 + 0.25f64).abs() < 1e-15);
+//! ```
+
+// The macros emit `::rotseq::...` paths; this makes them resolve inside
+// this crate too.
+extern crate self as rotseq;
+
+mod angles;
+pub mod check;
+pub mod form;
+mod formulas;
+pub mod joint;
+pub mod planar;
+mod real;
+mod sequence;
+
+#[doc(hidden)]
+pub mod __private;
+
+pub use angles::{Angles, Combination, Decomposition, Lock, LockAt};
+pub use check::{RotationError, RotationInput, check_rotation, nearest_rotation};
+pub use form::{
+    Form, FormSpec, FrameExtrinsic, FrameIntrinsic, ParseFormError, VectorExtrinsic,
+    VectorIntrinsic,
+};
+pub use formulas::{FormulaFormat, Formulas};
+pub use real::Real;
+pub use sequence::{Axis, ParseSequenceError, Sequence};
+
+/// Defines a named rotation sequence in your crate, with code and
+/// documentation generated from the symbolic derivation.
+///
+/// ```
+/// rotseq::sequence! {
+///     /// Thoracohumeral angles (ISB recommendation, Wu et al. 2005).
+///     pub struct Thoracohumeral = YXY(plane_of_elevation, elevation, axial_rotation);
+/// }
+///
+/// use rotseq::{Angles, FrameIntrinsic, Sequence};
+/// let m = Thoracohumeral::compose(FrameIntrinsic, Angles::new(0.2, 1.2, -0.4));
+/// let d = Thoracohumeral::decompose(FrameIntrinsic, &m).unwrap();
+/// let named = ThoracohumeralAngles::from(d.angles);
+/// assert!((named.elevation - 1.2f64).abs() < 1e-15);
+/// ```
+///
+/// Syntax: outer attributes and doc comments, a visibility, `struct Name =`,
+/// three axis letters (neighbours different), and optionally the three
+/// angle names in order of application. The type implements [`Sequence`];
+/// with names, `NameAngles<T>` holds the angles under those names.
+pub use rotseq_macros::sequence;
+
+rotseq_macros::__builtin_sequences!();

@@ -1,0 +1,174 @@
+//! The four matrix forms of a sequence, chosen at compile time by a marker
+//! type or at run time by the [`Form`] enum; both implement [`FormSpec`].
+//!
+//! | form | matrix |
+//! |---|---|
+//! | frame, intrinsic (default) | T = R3(a3) R2(a2) R1(a1) (eq. 1.9 for XYZ; what motion capture measures, eq. 1.15) |
+//! | frame, extrinsic | T = R1(a1) R2(a2) R3(a3) |
+//! | vector, intrinsic | A = V1(a1) V2(a2) V3(a3) (SciPy `from_euler("XYZ", ...)`) |
+//! | vector, extrinsic | A = V3(a3) V2(a2) V1(a1) (SciPy `from_euler("xyz", ...)`) |
+//!
+//! R are frame (passive) rotations, eqs. 1.6-1.8; V = R^T are vector
+//! (active) rotations.
+
+use crate::{Angles, Decomposition, Real, Sequence};
+use core::fmt;
+use core::str::FromStr;
+
+/// A matrix form, chosen at run time.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum Form {
+    /// T = R3(a3) R2(a2) R1(a1).
+    #[default]
+    FrameIntrinsic,
+    /// T = R1(a1) R2(a2) R3(a3).
+    FrameExtrinsic,
+    /// A = V1(a1) V2(a2) V3(a3).
+    VectorIntrinsic,
+    /// A = V3(a3) V2(a2) V1(a1).
+    VectorExtrinsic,
+}
+
+impl Form {
+    /// All four, in the order of every listing.
+    pub const ALL: [Form; 4] = [
+        Form::FrameIntrinsic,
+        Form::FrameExtrinsic,
+        Form::VectorIntrinsic,
+        Form::VectorExtrinsic,
+    ];
+
+    /// From the two flags of the command line: `--vector`, `--extrinsic`.
+    pub const fn from_flags(vector: bool, extrinsic: bool) -> Form {
+        match (vector, extrinsic) {
+            (false, false) => Form::FrameIntrinsic,
+            (false, true) => Form::FrameExtrinsic,
+            (true, false) => Form::VectorIntrinsic,
+            (true, true) => Form::VectorExtrinsic,
+        }
+    }
+
+    /// Position in [`Form::ALL`].
+    pub const fn index(self) -> usize {
+        self as usize
+    }
+
+    /// `frame-intrinsic` and so on.
+    pub const fn name(self) -> &'static str {
+        match self {
+            Form::FrameIntrinsic => "frame-intrinsic",
+            Form::FrameExtrinsic => "frame-extrinsic",
+            Form::VectorIntrinsic => "vector-intrinsic",
+            Form::VectorExtrinsic => "vector-extrinsic",
+        }
+    }
+}
+
+impl fmt::Display for Form {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+/// A string that names no form.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct ParseFormError(String);
+
+impl fmt::Display for ParseFormError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(
+            f,
+            "unknown form `{}`: expected frame-intrinsic, frame-extrinsic, vector-intrinsic or vector-extrinsic",
+            self.0
+        )
+    }
+}
+
+impl std::error::Error for ParseFormError {}
+
+impl FromStr for Form {
+    type Err = ParseFormError;
+    fn from_str(s: &str) -> Result<Form, ParseFormError> {
+        let norm = s.trim().to_ascii_lowercase().replace('_', "-");
+        Form::ALL
+            .into_iter()
+            .find(|f| f.name() == norm)
+            .ok_or_else(|| ParseFormError(s.to_string()))
+    }
+}
+
+/// Selects a form: the marker types at compile time (no dispatch left after
+/// inlining), [`Form`] at run time (one `match` per call).
+pub trait FormSpec: Copy {
+    /// The form as a value.
+    fn form(self) -> Form;
+    /// Composes with `S`'s generated function for this form.
+    fn compose<S: Sequence, T: Real>(self, angles: Angles<T>) -> [[T; 3]; 3];
+    /// Decomposes with `S`'s generated function for this form (unchecked).
+    fn decompose<S: Sequence, T: Real>(self, m: &[[T; 3]; 3]) -> Decomposition<T>;
+}
+
+macro_rules! marker {
+    ($(#[$doc:meta])* $name:ident, $compose:ident, $decompose:ident) => {
+        $(#[$doc])*
+        #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+        pub struct $name;
+
+        impl FormSpec for $name {
+            #[inline(always)]
+            fn form(self) -> Form {
+                Form::$name
+            }
+            #[inline(always)]
+            fn compose<S: Sequence, T: Real>(self, angles: Angles<T>) -> [[T; 3]; 3] {
+                S::$compose(angles)
+            }
+            #[inline(always)]
+            fn decompose<S: Sequence, T: Real>(self, m: &[[T; 3]; 3]) -> Decomposition<T> {
+                S::$decompose(m)
+            }
+        }
+    };
+}
+
+marker!(
+    /// Frame, intrinsic: T = R3(a3) R2(a2) R1(a1), the default.
+    FrameIntrinsic, compose_frame_intrinsic, decompose_frame_intrinsic
+);
+marker!(
+    /// Frame, extrinsic: T = R1(a1) R2(a2) R3(a3).
+    FrameExtrinsic, compose_frame_extrinsic, decompose_frame_extrinsic
+);
+marker!(
+    /// Vector, intrinsic: A = V1(a1) V2(a2) V3(a3).
+    VectorIntrinsic, compose_vector_intrinsic, decompose_vector_intrinsic
+);
+marker!(
+    /// Vector, extrinsic: A = V3(a3) V2(a2) V1(a1).
+    VectorExtrinsic, compose_vector_extrinsic, decompose_vector_extrinsic
+);
+
+impl FormSpec for Form {
+    #[inline]
+    fn form(self) -> Form {
+        self
+    }
+    #[inline]
+    fn compose<S: Sequence, T: Real>(self, angles: Angles<T>) -> [[T; 3]; 3] {
+        match self {
+            Form::FrameIntrinsic => S::compose_frame_intrinsic(angles),
+            Form::FrameExtrinsic => S::compose_frame_extrinsic(angles),
+            Form::VectorIntrinsic => S::compose_vector_intrinsic(angles),
+            Form::VectorExtrinsic => S::compose_vector_extrinsic(angles),
+        }
+    }
+    #[inline]
+    fn decompose<S: Sequence, T: Real>(self, m: &[[T; 3]; 3]) -> Decomposition<T> {
+        match self {
+            Form::FrameIntrinsic => S::decompose_frame_intrinsic(m),
+            Form::FrameExtrinsic => S::decompose_frame_extrinsic(m),
+            Form::VectorIntrinsic => S::decompose_vector_intrinsic(m),
+            Form::VectorExtrinsic => S::decompose_vector_extrinsic(m),
+        }
+    }
+}

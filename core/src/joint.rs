@@ -1,0 +1,44 @@
+//! Joint angles from segment axes (eqs. 1.10-1.15 of the reference notes).
+//!
+//! `R_prox` and `R_dist` hold a segment's unit axes i, j, k as columns, in
+//! lab (global) coordinates (eqs. 1.10, 1.11). The joint's frame rotation is
+//! T_c = R_dist^T R_prox (eq. 1.15); its frame/intrinsic decomposition in
+//! the chosen sequence gives the joint angles.
+//!
+//! The same numbers come from SciPy as
+//! `Rotation.from_matrix(R_prox.T @ R_dist).as_euler("XYZ")` (upper-case
+//! sequence: vector, intrinsic), since the vector/intrinsic matrix of a
+//! sequence is the transpose of its frame/intrinsic one.
+
+use crate::check::RotationInput;
+use crate::{Decomposition, FrameIntrinsic, Real, RotationError, Sequence};
+use nalgebra::Matrix3;
+
+/// T_c = R_dist^T R_prox (eq. 1.15): the frame rotation from the proximal
+/// to the distal segment axes.
+pub fn joint_rotation<T: Real>(r_prox: &Matrix3<T>, r_dist: &Matrix3<T>) -> Matrix3<T> {
+    let p = r_prox.to_rows();
+    let d = r_dist.to_rows();
+    // (R_dist^T R_prox)_ij = sum_k d_ki p_kj.
+    Matrix3::from_fn(|i, j| d[0][i] * p[0][j] + d[1][i] * p[1][j] + d[2][i] * p[2][j])
+}
+
+/// T_v = R_dist R_prox^T: the vector rotation that carries the proximal
+/// axes onto the distal ones.
+pub fn vector_joint_rotation<T: Real>(r_prox: &Matrix3<T>, r_dist: &Matrix3<T>) -> Matrix3<T> {
+    let p = r_prox.to_rows();
+    let d = r_dist.to_rows();
+    Matrix3::from_fn(|i, j| d[i][0] * p[j][0] + d[i][1] * p[j][1] + d[i][2] * p[j][2])
+}
+
+/// Joint angles in sequence `S`: T_c = R_dist^T R_prox decomposed in the
+/// frame/intrinsic form, after checking both segment matrices and T_c are
+/// rotations (default tolerance).
+pub fn joint_angles<S: Sequence, T: Real>(
+    r_prox: &Matrix3<T>,
+    r_dist: &Matrix3<T>,
+) -> Result<Decomposition<T>, RotationError> {
+    crate::check_rotation(&r_prox.to_rows(), T::DEFAULT_TOLERANCE)?;
+    crate::check_rotation(&r_dist.to_rows(), T::DEFAULT_TOLERANCE)?;
+    S::decompose(FrameIntrinsic, &joint_rotation(r_prox, r_dist))
+}

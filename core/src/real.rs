@@ -1,0 +1,111 @@
+//! The float types rotseq computes in: `f32` and `f64`, behind a small
+//! sealed trait so generated code is generic yet monomorphises to plain
+//! float arithmetic.
+
+use core::fmt::{Debug, Display};
+use core::ops::{Add, Div, Mul, Neg, Sub};
+
+mod sealed {
+    pub trait Sealed {}
+    impl Sealed for f32 {}
+    impl Sealed for f64 {}
+}
+
+/// `f32` or `f64`.
+pub trait Real:
+    Copy
+    + PartialOrd
+    + Debug
+    + Display
+    + Default
+    + Add<Output = Self>
+    + Sub<Output = Self>
+    + Mul<Output = Self>
+    + Div<Output = Self>
+    + Neg<Output = Self>
+    + nalgebra::Scalar
+    + sealed::Sealed
+    + 'static
+{
+    /// 0.
+    const ZERO: Self;
+    /// 1.
+    const ONE: Self;
+    /// pi.
+    const PI: Self;
+    /// Machine epsilon.
+    const EPSILON: Self;
+    /// The distance to the singularity (cos a2 for Cardan, sin a2 for
+    /// Euler, read from the matrix) at or below which a decomposition is
+    /// reported locked and a3 is set to 0: two machine epsilons.
+    ///
+    /// Setting a3 = 0 moves the rebuilt matrix by at most twice this
+    /// distance, so the recomposition stays within 4 eps (measured in
+    /// `ACCURACY.md`); above it the individual angles are still determined
+    /// by the data and returned as they are.
+    const LOCK_THRESHOLD: Self;
+    /// Default tolerance of the checked entry points: the largest entry of
+    /// `M M^T - I` accepted, and the largest `|det M - 1|`. 1e-6 for f64
+    /// (matrices built from single-precision measurements pass), 1e-4 for
+    /// f32.
+    const DEFAULT_TOLERANCE: Self;
+
+    /// (sin, cos).
+    fn sin_cos(self) -> (Self, Self);
+    /// Four-quadrant arctangent of `self / x`.
+    fn atan2(self, x: Self) -> Self;
+    /// Square root.
+    fn sqrt(self) -> Self;
+    /// Absolute value.
+    fn abs(self) -> Self;
+    /// Neither NaN nor infinite.
+    fn is_finite(self) -> bool;
+    /// Conversion from f64 (rounding for f32).
+    fn from_f64(x: f64) -> Self;
+    /// Conversion to f64.
+    fn to_f64(self) -> f64;
+}
+
+macro_rules! impl_real {
+    ($t:ident, $tol:expr) => {
+        impl Real for $t {
+            const ZERO: Self = 0.0;
+            const ONE: Self = 1.0;
+            const PI: Self = core::$t::consts::PI;
+            const EPSILON: Self = $t::EPSILON;
+            const LOCK_THRESHOLD: Self = 2.0 * $t::EPSILON;
+            const DEFAULT_TOLERANCE: Self = $tol;
+            #[inline(always)]
+            fn sin_cos(self) -> (Self, Self) {
+                $t::sin_cos(self)
+            }
+            #[inline(always)]
+            fn atan2(self, x: Self) -> Self {
+                $t::atan2(self, x)
+            }
+            #[inline(always)]
+            fn sqrt(self) -> Self {
+                $t::sqrt(self)
+            }
+            #[inline(always)]
+            fn abs(self) -> Self {
+                $t::abs(self)
+            }
+            #[inline(always)]
+            fn is_finite(self) -> bool {
+                $t::is_finite(self)
+            }
+            #[inline(always)]
+            fn from_f64(x: f64) -> Self {
+                x as $t
+            }
+            #[inline(always)]
+            fn to_f64(self) -> f64 {
+                f64::from(self)
+            }
+        }
+    };
+}
+
+impl_real!(f32, 1e-4);
+impl_real!(f64, 1e-6);

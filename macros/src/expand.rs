@@ -1,0 +1,390 @@
+//! Emission: the only module that builds tokens. Turns derivations into
+//! the specialised compose and decompose functions, the formula strings
+//! and the rustdoc of each sequence type.
+
+use crate::input::SequenceDef;
+use crate::render::latex::{self, Style};
+use crate::render::{Names, markdown, text};
+use crate::sequence::{Axis, Form, Kind, Sequence};
+use crate::solve::{Derivation, DeriveError, LockCase, MiddleKind};
+use crate::symbolic::{Angle, Factor, Poly};
+use proc_macro2::{Literal, TokenStream};
+use quote::{format_ident, quote};
+
+/// Tokens for a polynomial, each factor mapped by `factor`.
+fn poly_tokens(
+    p: &Poly,
+    factor: &dyn Fn(&Factor) -> Option<TokenStream>,
+) -> Result<TokenStream, DeriveError> {
+    if p.terms.is_empty() {
+        return Ok(quote!(T::ZERO));
+    }
+    let mut out = TokenStream::new();
+    for (i, t) in p.terms.iter().enumerate() {
+        let mut fs = Vec::new();
+        for (f, k) in t.mono.powers() {
+            let Some(tok) = factor(f) else {
+                return Err(DeriveError(format!("no code for factor {f:?}")));
+            };
+            for _ in 0..k {
+                fs.push(tok.clone());
+            }
+        }
+        let mag = t.coef.unsigned_abs();
+        let mut body = if mag == 1 && !fs.is_empty() {
+            None
+        } else if mag == 1 {
+            Some(quote!(T::ONE))
+        } else {
+            let l = Literal::f64_unsuffixed(mag as f64);
+            Some(quote!(T::from_f64(#l)))
+        };
+        for f in fs {
+            body = Some(match body {
+                None => f,
+                Some(b) => quote!(#b * #f),
+            });
+        }
+        let body = body.expect("a term has a coefficient or a factor");
+        out = match (i, t.coef < 0) {
+            (0, true) => quote!(-(#body)),
+            (0, false) => body,
+            (_, true) => quote!(#out - #body),
+            (_, false) => quote!(#out + #body),
+        };
+    }
+    Ok(out)
+}
+
+fn trig_names(a: Angle) -> (proc_macro2::Ident, proc_macro2::Ident) {
+    let i = a.index() + 1;
+    (format_ident!("s{}", i), format_ident!("c{}", i))
+}
+
+fn compose_fn(d: &Derivation) -> Result<TokenStream, DeriveError> {
+    let factor = |f: &Factor| -> Option<TokenStream> {
+        let (a, sine) = match f {
+            Factor::Sin(a) => (a.single()?, true),
+            Factor::Cos(a) => (a.single()?, false),
+            Factor::Entry(..) => return None,
+        };
+        let (sn, cn) = trig_names(a);
+        Some(if sine { quote!(#sn) } else { quote!(#cn) })
+    };
+    let mut rows = Vec::new();
+    for r in &d.matrix.rows {
+        let mut cells = Vec::new();
+        for p in r {
+            cells.push(poly_tokens(p, &factor)?);
+        }
+        rows.push(quote!([#(#cells),*]));
+    }
+    let name = format_ident!("compose_{}", d.form.snake());
+    let doc = format!(
+        "Composes the {} matrix from (a1, a2, a3) in radians; generated from the symbolic derivation (see the type's documentation).",
+        d.form.label()
+    );
+    Ok(quote! {
+        #[doc = #doc]
+        #[inline]
+        fn #name<T: ::rotseq::Real>(angles: ::rotseq::Angles<T>) -> [[T; 3]; 3] {
+            let (s1, c1) = angles.a1.sin_cos();
+            let (s2, c2) = angles.a2.sin_cos();
+            let (s3, c3) = angles.a3.sin_cos();
+            let _ = (s1, c1, s2, c2, s3, c3);
+            [#(#rows),*]
+        }
+    })
+}
+
+fn entry_tokens(r: usize, c: usize, sign: i64) -> TokenStream {
+    let (r, c) = (Literal::usize_unsuffixed(r), Literal::usize_unsuffixed(c));
+    if sign < 0 {
+        quote!(-m[#r][#c])
+    } else {
+        quote!(m[#r][#c])
+    }
+}
+
+fn lock_tokens(l: &LockCase) -> TokenStream {
+    if l.combination_sign() > 0 {
+        quote!(::rotseq::Combination::Sum)
+    } else {
+        quote!(::rotseq::Combination::Difference)
+    }
+}
+
+fn decompose_fn(d: &Derivation) -> Result<TokenStream, DeriveError> {
+    let [s3, c3] = d.a3_pair;
+    let es = entry_tokens(s3.row, s3.col, s3.sign);
+    let ec = entry_tokens(c3.row, c3.col, c3.sign);
+    let mid = entry_tokens(d.middle.row, d.middle.col, d.middle.sign);
+    let factor = |f: &Factor| -> Option<TokenStream> {
+        match f {
+            Factor::Entry(r, c) => Some(entry_tokens(usize::from(*r), usize::from(*c), 1)),
+            Factor::Sin(a) if a.single() == Some(Angle::A3) => Some(quote!(sn3)),
+            Factor::Cos(a) if a.single() == Some(Angle::A3) => Some(quote!(cn3)),
+            _ => None,
+        }
+    };
+    let y = poly_tokens(&d.a1_sin, &factor)?;
+    let x = poly_tokens(&d.a1_cos, &factor)?;
+    let sine_like = d.middle_kind == MiddleKind::SineLike;
+    let [l0, l1] = [lock_tokens(&d.locks[0]), lock_tokens(&d.locks[1])];
+    let name = format_ident!("decompose_{}", d.form.snake());
+    let doc = format!(
+        "Decomposes a {} matrix (row-major, not checked) into (a1, a2, a3) with the derived formulas; generated from the symbolic derivation (see the type's documentation).",
+        d.form.label()
+    );
+    Ok(quote! {
+        #[doc = #doc]
+        #[inline]
+        fn #name<T: ::rotseq::Real>(m: &[[T; 3]; 3]) -> ::rotseq::Decomposition<T> {
+            let middle = ::rotseq::__private::middle::<T, #sine_like>(#mid, #es, #ec);
+            let (sn3, cn3) = (middle.sin3, middle.cos3);
+            let a1 = ::rotseq::__private::atan2(#y, #x);
+            middle.finish(a1, [#l0, #l1])
+        }
+    })
+}
+
+fn kind_variant(seq: Sequence) -> proc_macro2::Ident {
+    format_ident!("{}", seq.type_name())
+}
+
+fn axis_tokens(a: Axis) -> TokenStream {
+    match a {
+        Axis::X => quote!(::rotseq::Axis::X),
+        Axis::Y => quote!(::rotseq::Axis::Y),
+        Axis::Z => quote!(::rotseq::Axis::Z),
+    }
+}
+
+/// The derivations of one sequence in the four forms.
+fn derive_all(seq: Sequence) -> Result<Vec<Derivation>, DeriveError> {
+    Form::ALL.iter().map(|&f| Derivation::new(seq, f)).collect()
+}
+
+fn intro(seq: Sequence, names: &Names) -> String {
+    let [a, b, c] = seq.axes().map(|x| x.letter());
+    let kind = match seq.kind() {
+        Kind::Cardan => "Cardan (Tait-Bryan)",
+        Kind::Euler => "proper Euler",
+    };
+    let [n1, n2, n3] = &names.text;
+    let range2 = match seq.kind() {
+        Kind::Cardan => "[-pi/2, pi/2]",
+        Kind::Euler => "[0, pi]",
+    };
+    format!(
+        "The {a}-{b}-{c} {kind} sequence: `{n1}` (a1) about {a}, then `{n2}` (a2) about {b}, then `{n3}` (a3) about {c}.\n\n\
+         Decomposition returns `{n2}` in {range2} and `{n1}`, `{n3}` in (-pi, pi], in radians. \
+         Frame rotations are the passive matrices of eqs. 1.6-1.8 (R), vector rotations their \
+         transposes (V); the four forms are listed below, each with its closed-form matrix, the \
+         inverse formulas in the order they are evaluated (`tIJ` is the entry in row I, column J \
+         of the input) and the two gimbal-lock cases, where the decomposition sets `{n3}` = 0 \
+         and gives `{n1}` the combined angle.\n\n\
+         Everything below was derived by the symbolic engine of `rotseq-macros` and the code \
+         of this type was generated from the same derivation.\n\n"
+    )
+}
+
+fn formulas_tokens(ds: &[Derivation], names: &Names) -> TokenStream {
+    let text: Vec<String> = ds.iter().map(|d| text::derivation(d, names)).collect();
+    let lat = |style| -> Vec<String> {
+        ds.iter()
+            .map(|d| latex::derivation(d, style, names))
+            .collect()
+    };
+    let short = lat(Style::Shorthand);
+    let trig = lat(Style::Trig);
+    let md: Vec<String> = ds
+        .iter()
+        .map(|d| markdown::section(d, names, "###"))
+        .collect();
+    quote! {
+        ::rotseq::Formulas {
+            text: [#(#text),*],
+            latex_shorthand: [#(#short),*],
+            latex_trig: [#(#trig),*],
+            markdown: [#(#md),*],
+        }
+    }
+}
+
+/// Everything generated for one sequence type.
+fn sequence_type(
+    attrs: &[syn::Attribute],
+    vis: &syn::Visibility,
+    ident: &proc_macro2::Ident,
+    seq: Sequence,
+    names: &Names,
+    user_doc: bool,
+) -> Result<TokenStream, DeriveError> {
+    let ds = derive_all(seq)?;
+    let mut doc = String::new();
+    if !user_doc {
+        doc.push_str(&intro(seq, names));
+    } else {
+        doc.push_str(&format!("\n\n# Formulas\n\n{}", intro(seq, names)));
+    }
+    doc.push_str(&markdown::rustdoc(&ds, names));
+    let mut fns = Vec::new();
+    for d in &ds {
+        fns.push(compose_fn(d)?);
+        fns.push(decompose_fn(d)?);
+    }
+    let variant = kind_variant(seq);
+    let axes = seq.axes().map(axis_tokens);
+    let name_strs = names.text.clone();
+    let formulas = formulas_tokens(&ds, names);
+    let seq_name = seq.name();
+    Ok(quote! {
+        #(#attrs)*
+        #[doc = #doc]
+        #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+        #vis struct #ident;
+
+        impl ::rotseq::Sequence for #ident {
+            const NAME: &'static str = #seq_name;
+            const AXES: [::rotseq::Axis; 3] = [#(#axes),*];
+            const KIND: ::rotseq::SequenceKind = ::rotseq::SequenceKind::#variant;
+            const ANGLE_NAMES: [&'static str; 3] = [#(#name_strs),*];
+            const FORMULAS: ::rotseq::Formulas = #formulas;
+            #(#fns)*
+        }
+    })
+}
+
+/// `sequence!`: a downstream named sequence.
+pub fn sequence(def: &SequenceDef) -> Result<TokenStream, DeriveError> {
+    let names = match &def.names {
+        Some(ns) => Names::custom(ns.clone().map(|n| n.to_string())),
+        None => Names::standard(),
+    };
+    let user_doc = def.attrs.iter().any(|a| a.path().is_ident("doc"));
+    let ty = sequence_type(
+        &def.attrs,
+        &def.vis,
+        &def.ident,
+        def.sequence,
+        &names,
+        user_doc,
+    )?;
+    let Some(ns) = &def.names else { return Ok(ty) };
+    let ident = &def.ident;
+    let vis = &def.vis;
+    let named = format_ident!("{}Angles", ident);
+    let [n1, n2, n3] = ns;
+    let axes = def.sequence.axes().map(|a| a.letter());
+    let d1 = format!("a1, the first rotation, about {} (radians).", axes[0]);
+    let d2 = format!("a2, the middle rotation, about {} (radians).", axes[1]);
+    let d3 = format!("a3, the last rotation, about {} (radians).", axes[2]);
+    let sdoc = format!(
+        "The angles of [`{ident}`] by name; converts to and from [`rotseq::Angles`](::rotseq::Angles)."
+    );
+    Ok(quote! {
+        #ty
+
+        #[doc = #sdoc]
+        #[derive(Clone, Copy, Debug, Default, PartialEq)]
+        #vis struct #named<T> {
+            #[doc = #d1]
+            pub #n1: T,
+            #[doc = #d2]
+            pub #n2: T,
+            #[doc = #d3]
+            pub #n3: T,
+        }
+
+        impl<T> ::core::convert::From<::rotseq::Angles<T>> for #named<T> {
+            fn from(a: ::rotseq::Angles<T>) -> Self {
+                #named { #n1: a.a1, #n2: a.a2, #n3: a.a3 }
+            }
+        }
+
+        impl<T> ::core::convert::From<#named<T>> for ::rotseq::Angles<T> {
+            fn from(a: #named<T>) -> Self {
+                ::rotseq::Angles { a1: a.#n1, a2: a.#n2, a3: a.#n3 }
+            }
+        }
+    })
+}
+
+/// The twelve built-in sequence types, the run-time enum's dispatch, and the
+/// formula reference page: what `rotseq` compiles in.
+pub fn builtin() -> Result<TokenStream, DeriveError> {
+    let names = Names::standard();
+    let mut items = Vec::new();
+    let mut variants = Vec::new();
+    let mut all = Vec::new();
+    for seq in Sequence::all() {
+        let ident = kind_variant(seq);
+        let vis: syn::Visibility = syn::parse_quote!(pub);
+        items.push(sequence_type(&[], &vis, &ident, seq, &names, false)?);
+        variants.push(ident);
+        all.extend(derive_all(seq)?);
+    }
+    let page = markdown::page(&all, &names);
+    let kind_docs: Vec<String> = Sequence::all()
+        .iter()
+        .map(|s| {
+            let [a, b, c] = s.axes().map(|x| x.letter());
+            format!("{a}-{b}-{c}, see [`{}`].", s.type_name())
+        })
+        .collect();
+    let names_str: Vec<String> = Sequence::all().iter().map(|s| s.name()).collect();
+    Ok(quote! {
+        #(#items)*
+
+        /// One of the twelve sequences, chosen at run time. Parses from and
+        /// prints as three upper-case axis letters (`"ZXY"`; parsing ignores
+        /// case) and dispatches to the same generated functions as the
+        /// types, once per call.
+        #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+        pub enum SequenceKind {
+            #(#[doc = #kind_docs] #variants,)*
+        }
+
+        impl SequenceKind {
+            /// All twelve: the six Cardan sequences, then the six Euler ones.
+            pub const ALL: [SequenceKind; 12] = [#(SequenceKind::#variants),*];
+
+            /// `"XYZ"` and so on.
+            pub const fn name(self) -> &'static str {
+                match self { #(SequenceKind::#variants => #names_str,)* }
+            }
+
+            /// The axes in order of application.
+            pub const fn axes(self) -> [Axis; 3] {
+                match self { #(SequenceKind::#variants => <#variants as Sequence>::AXES,)* }
+            }
+
+            /// The derived formulas of this sequence.
+            pub const fn formulas(self) -> &'static Formulas {
+                match self { #(SequenceKind::#variants => &<#variants as Sequence>::FORMULAS,)* }
+            }
+
+            /// [`Sequence::compose_rows`] for the sequence chosen at run time.
+            pub fn compose_rows<F: FormSpec, T: Real>(self, form: F, angles: Angles<T>) -> [[T; 3]; 3] {
+                match self { #(SequenceKind::#variants => form.compose::<#variants, T>(angles),)* }
+            }
+
+            /// [`Sequence::decompose_rows_unchecked`] for the sequence chosen at run time.
+            pub fn decompose_rows_unchecked<F: FormSpec, T: Real>(self, form: F, m: &[[T; 3]; 3]) -> Decomposition<T> {
+                match self { #(SequenceKind::#variants => form.decompose::<#variants, T>(m),)* }
+            }
+        }
+
+        /// The formula reference for all twelve sequences in all four forms,
+        /// as Markdown: what `rotseq formula --all --format markdown` prints
+        /// and `docs/FORMULAS.md` holds.
+        pub const FORMULA_PAGE: &str = #page;
+    })
+}
+
+#[cfg(test)]
+pub(crate) fn pretty_tokens(ts: TokenStream) -> String {
+    let file: syn::File = syn::parse2(ts).expect("generated code parses");
+    prettyplease::unparse(&file)
+}

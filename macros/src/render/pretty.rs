@@ -1,0 +1,158 @@
+//! The aligned, readable layout: the matrix with short names (`cθ·cψ`),
+//! then the inverse and singular formulas. Snapshots and the Markdown pages
+//! use it; it reads without any script.
+
+use super::{Names, arg_text, text};
+use crate::sequence::Rotating;
+use crate::solve::{Derivation, MiddleKind};
+use crate::symbolic::{Arg, Factor, Mat3, Poly};
+
+fn short_refs(names: &Names) -> [&str; 3] {
+    [&names.short[0], &names.short[1], &names.short[2]]
+}
+
+fn trig(f: &str, a: &Arg, names: &Names) -> String {
+    let refs = short_refs(names);
+    match a.single() {
+        Some(x) if refs[x.index()].chars().count() == 1 => format!("{f}{}", refs[x.index()]),
+        _ => format!("{f}({})", arg_text(a, &refs).replace(' ', "")),
+    }
+}
+
+/// A polynomial with short names: `-sφ·sθ·sψ + cφ·cψ`.
+pub fn poly(p: &Poly, names: &Names) -> String {
+    if p.terms.is_empty() {
+        return "0".into();
+    }
+    let mut out = String::new();
+    for (i, t) in p.terms.iter().enumerate() {
+        let factors: Vec<String> = t
+            .mono
+            .powers()
+            .map(|(f, k)| {
+                let base = match f {
+                    Factor::Sin(a) => trig("s", a, names),
+                    Factor::Cos(a) => trig("c", a, names),
+                    Factor::Entry(r, c) => format!("t{}{}", r + 1, c + 1),
+                };
+                if k == 1 { base } else { format!("{base}^{k}") }
+            })
+            .collect();
+        let mag = t.coef.unsigned_abs();
+        let body = match (mag, factors.is_empty()) {
+            (_, true) => mag.to_string(),
+            (1, false) => factors.join("·"),
+            (_, false) => format!("{mag}·{}", factors.join("·")),
+        };
+        match (i, t.coef < 0) {
+            (0, true) => out.push('-'),
+            (0, false) => {}
+            (_, true) => out.push_str(" - "),
+            (_, false) => out.push_str(" + "),
+        }
+        out.push_str(&body);
+    }
+    out
+}
+
+/// The matrix, one row a line between bars, columns aligned.
+pub fn matrix(m: &Mat3, names: &Names) -> String {
+    let cells: Vec<Vec<String>> = m
+        .rows
+        .iter()
+        .map(|r| r.iter().map(|p| poly(p, names)).collect())
+        .collect();
+    let width = |j: usize| {
+        cells
+            .iter()
+            .map(|r| r[j].chars().count())
+            .max()
+            .unwrap_or(0)
+    };
+    let widths = [width(0), width(1), width(2)];
+    let mut out = String::new();
+    for r in &cells {
+        out.push('|');
+        for (j, c) in r.iter().enumerate() {
+            let pad = widths[j] - c.chars().count();
+            out.push_str("  ");
+            out.push_str(c);
+            out.push_str(&" ".repeat(pad));
+        }
+        out.push_str("  |\n");
+    }
+    out
+}
+
+/// `T = Rz(ψ) Ry(θ) Rx(φ)`: the product the matrix is.
+pub fn product(d: &Derivation, names: &Names) -> String {
+    let (lhs, r) = match d.form.rotating() {
+        Rotating::Frame => ("T", "R"),
+        Rotating::Vector => ("A", "V"),
+    };
+    let fs: Vec<String> = d
+        .form
+        .factors(d.sequence)
+        .iter()
+        .map(|e| {
+            format!(
+                "{r}{}({})",
+                e.axis.letter().to_ascii_lowercase(),
+                names.short[e.angle.index()]
+            )
+        })
+        .collect();
+    format!("{lhs} = {}", fs.join(" "))
+}
+
+/// The range line: `θ in [-π/2, π/2]; φ, ψ in (-π, π]`.
+pub fn ranges(d: &Derivation, names: &Names) -> String {
+    let [n1, n2, n3] = short_refs(names);
+    let r2 = match d.middle_kind {
+        MiddleKind::SineLike => "[-π/2, π/2]",
+        MiddleKind::CosineLike => "[0, π]",
+    };
+    format!("{n2} in {r2}; {n1}, {n3} in (-π, π]")
+}
+
+/// The whole derivation in the aligned layout.
+pub fn derivation(d: &Derivation, names: &Names) -> String {
+    let refs = short_refs(names);
+    let mut out = format!(
+        "{} ({})\n{}\n\n",
+        d.sequence,
+        d.form.label(),
+        product(d, names)
+    );
+    out.push_str(&matrix(&d.matrix, names));
+    out.push_str(&format!(
+        "\ninverse, in evaluation order ({}):\n",
+        ranges(d, names)
+    ));
+    for l in text::inverse_lines(d, names) {
+        out.push_str(&l);
+        out.push('\n');
+    }
+    let singular = match d.middle_kind {
+        MiddleKind::SineLike => "cos",
+        MiddleKind::CosineLike => "sin",
+    };
+    for (l, line) in d.locks.iter().zip(text::lock_lines(d, names)) {
+        out.push_str(&format!(
+            "\ngimbal lock at {} = {} ({singular} {} = 0): the matrix depends on {} alone\n",
+            refs[1],
+            l.middle.text().replace("pi", "π"),
+            refs[1],
+            arg_text(&l.combination, &refs)
+        ));
+        out.push_str(&matrix(&l.reduced, names));
+        out.push_str(&line);
+        out.push_str(&format!(
+            "\ndecomposition there: {} = 0, {} = {}\n",
+            names.text[2],
+            names.text[0],
+            arg_text(&l.combination, &names.text_refs())
+        ));
+    }
+    out
+}

@@ -1,0 +1,157 @@
+//! The plain-text format, a contract other tools parse (SymPy syntax):
+//!
+//! 1. nine lines `tIJ = EXPR`, row-major;
+//! 2. three lines for the angles, in the order they are evaluated;
+//! 3. two lines `lock theta = VALUE: phi +- psi = EXPR`.
+//!
+//! Nothing else may come before these fourteen lines.
+
+use super::{Names, arg_text};
+use crate::solve::{Derivation, EntryRef, MiddleKind};
+use crate::symbolic::{Factor, Poly};
+
+/// An expression in SymPy/Python syntax: `-sin(phi)*cos(theta)**2 + t12`.
+pub fn poly(p: &Poly, names: &Names) -> String {
+    let refs = names.text_refs();
+    if p.terms.is_empty() {
+        return "0".into();
+    }
+    let mut out = String::new();
+    for (i, t) in p.terms.iter().enumerate() {
+        let factors: Vec<String> = t
+            .mono
+            .powers()
+            .map(|(f, k)| {
+                let base = match f {
+                    Factor::Sin(a) => format!("sin({})", arg_text(a, &refs)),
+                    Factor::Cos(a) => format!("cos({})", arg_text(a, &refs)),
+                    Factor::Entry(r, c) => format!("t{}{}", r + 1, c + 1),
+                };
+                if k == 1 { base } else { format!("{base}**{k}") }
+            })
+            .collect();
+        let mag = t.coef.unsigned_abs();
+        let body = match (mag, factors.is_empty()) {
+            (_, true) => mag.to_string(),
+            (1, false) => factors.join("*"),
+            (_, false) => format!("{mag}*{}", factors.join("*")),
+        };
+        match (i, t.coef < 0) {
+            (0, true) => out.push('-'),
+            (0, false) => {}
+            (_, true) => out.push_str(" - "),
+            (_, false) => out.push_str(" + "),
+        }
+        out.push_str(&body);
+    }
+    out
+}
+
+/// A signed entry: `-t21`.
+pub fn entry(e: EntryRef) -> String {
+    format!(
+        "{}t{}{}",
+        if e.sign < 0 { "-" } else { "" },
+        e.row + 1,
+        e.col + 1
+    )
+}
+
+fn bare(e: EntryRef) -> String {
+    format!("t{}{}", e.row + 1, e.col + 1)
+}
+
+/// The three angle lines, in evaluation order (a2, a3, a1).
+pub fn inverse_lines(d: &Derivation, names: &Names) -> [String; 3] {
+    let [n1, n2, n3] = names.text_refs();
+    let hyp = format!("hypot({}, {})", bare(d.a3_pair[0]), bare(d.a3_pair[1]));
+    let mid = entry(d.middle);
+    let a2 = match d.middle_kind {
+        MiddleKind::SineLike => format!("{n2} = atan2({mid}, {hyp})"),
+        MiddleKind::CosineLike => format!("{n2} = atan2({hyp}, {mid})"),
+    };
+    let a3 = format!(
+        "{n3} = atan2({}, {})",
+        entry(d.a3_pair[0]),
+        entry(d.a3_pair[1])
+    );
+    let a1 = format!(
+        "{n1} = atan2({}, {})",
+        poly(&d.a1_sin, names),
+        poly(&d.a1_cos, names)
+    );
+    [a2, a3, a1]
+}
+
+/// The two lock lines.
+pub fn lock_lines(d: &Derivation, names: &Names) -> [String; 2] {
+    let refs = names.text_refs();
+    d.locks.clone().map(|l| {
+        format!(
+            "lock {} = {}: {} = atan2({}, {})",
+            refs[1],
+            l.middle.text(),
+            arg_text(&l.combination, &refs),
+            entry(l.sin),
+            entry(l.cos)
+        )
+    })
+}
+
+/// The whole text format: 14 lines, each ending in a newline.
+pub fn derivation(d: &Derivation, names: &Names) -> String {
+    let mut out = String::new();
+    for i in 0..3 {
+        for j in 0..3 {
+            out.push_str(&format!(
+                "t{}{} = {}\n",
+                i + 1,
+                j + 1,
+                poly(&d.matrix.rows[i][j], names)
+            ));
+        }
+    }
+    for l in inverse_lines(d, names) {
+        out.push_str(&l);
+        out.push('\n');
+    }
+    for l in lock_lines(d, names) {
+        out.push_str(&l);
+        out.push('\n');
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::sequence::{Form, Sequence};
+    use crate::symbolic::Angle;
+
+    #[test]
+    fn poly_syntax() {
+        let n = Names::standard();
+        let p = Poly::sin(Angle::A1)
+            .mul(&Poly::cos(Angle::A2))
+            .mul(&Poly::cos(Angle::A2))
+            .scale(-2)
+            .add(&Poly::entry(0, 1))
+            .simplified();
+        assert_eq!(poly(&p, &n), "-2*sin(phi)*cos(theta)**2 + t12");
+        assert_eq!(poly(&Poly::zero(), &n), "0");
+        assert_eq!(poly(&Poly::constant(-1), &n), "-1");
+    }
+
+    #[test]
+    fn xyz_frame_intrinsic_shape() {
+        let d = Derivation::new(Sequence::parse("XYZ").unwrap(), Form::FrameIntrinsic).unwrap();
+        let s = derivation(&d, &Names::standard());
+        let lines: Vec<&str> = s.lines().collect();
+        assert_eq!(lines.len(), 14);
+        assert_eq!(lines[0], "t11 = cos(theta)*cos(psi)");
+        assert_eq!(lines[6], "t31 = sin(theta)");
+        assert_eq!(lines[9], "theta = atan2(t31, hypot(t21, t11))");
+        assert_eq!(lines[10], "psi = atan2(-t21, t11)");
+        assert_eq!(lines[12], "lock theta = pi/2: phi + psi = atan2(t12, t22)");
+    }
+}
