@@ -8,9 +8,16 @@
 
 mod expand;
 mod input;
+// The engine's numeric side (`eval`, the reference `Derivation::decompose`)
+// exists for its tests, which compare symbolic and numeric results; the
+// macros themselves only derive and render.
+#[cfg_attr(not(test), allow(dead_code))]
 mod render;
+#[cfg_attr(not(test), allow(dead_code))]
 mod sequence;
+#[cfg_attr(not(test), allow(dead_code))]
 mod solve;
+#[cfg_attr(not(test), allow(dead_code))]
 mod symbolic;
 
 use proc_macro::TokenStream;

@@ -231,11 +231,6 @@ impl Form {
         }
     }
 
-    /// Whether the rotations are about the moving axes.
-    pub fn intrinsic(self) -> bool {
-        matches!(self, Form::FrameIntrinsic | Form::VectorIntrinsic)
-    }
-
     /// `frame, intrinsic` and so on.
     pub fn label(self) -> &'static str {
         match self {
@@ -253,16 +248,6 @@ impl Form {
             Form::FrameExtrinsic => "frame_extrinsic",
             Form::VectorIntrinsic => "vector_intrinsic",
             Form::VectorExtrinsic => "vector_extrinsic",
-        }
-    }
-
-    /// `FrameIntrinsic` and so on.
-    pub fn camel(self) -> &'static str {
-        match self {
-            Form::FrameIntrinsic => "FrameIntrinsic",
-            Form::FrameExtrinsic => "FrameExtrinsic",
-            Form::VectorIntrinsic => "VectorIntrinsic",
-            Form::VectorExtrinsic => "VectorExtrinsic",
         }
     }
 

@@ -20,11 +20,6 @@ pub struct EntryRef {
 }
 
 impl EntryRef {
-    /// The signed entry as a polynomial in t11..t33.
-    pub fn poly(self) -> Poly {
-        Poly::entry(self.row, self.col).scale(self.sign)
-    }
-
     /// Its value in a numeric matrix.
     pub fn eval(self, t: &[[f64; 3]; 3]) -> f64 {
         self.sign as f64 * t[self.row][self.col]
@@ -84,16 +79,6 @@ impl MiddleValue {
             MiddleValue::MinusHalfPi => -FRAC_PI_2,
             MiddleValue::Zero => 0.0,
             MiddleValue::Pi => PI,
-        }
-    }
-
-    /// `HalfPi` and so on.
-    pub fn camel(self) -> &'static str {
-        match self {
-            MiddleValue::HalfPi => "HalfPi",
-            MiddleValue::MinusHalfPi => "MinusHalfPi",
-            MiddleValue::Zero => "Zero",
-            MiddleValue::Pi => "Pi",
         }
     }
 }

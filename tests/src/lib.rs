@@ -1,1 +1,92 @@
-//! tests
+//! A downstream crate of rotseq: it defines its own named sequences with
+//! `rotseq::sequence!`, exactly as a user's crate would, and holds helpers
+//! shared by the integration tests (an independent, plain implementation of
+//! the elementary rotations and their products).
+
+rotseq::sequence! {
+    /// Thoracohumeral (and glenohumeral) angles as the ISB recommends
+    /// (Wu et al., J Biomech 2005, section 2.4.7): a rotation about Y (plane
+    /// of elevation), then about the rotated X (elevation), then about the
+    /// twice-rotated Y (axial rotation).
+    ///
+    /// Gimbal lock sits at elevation = 0, the arm hanging at rest.
+    pub struct Thoracohumeral = YXY(plane_of_elevation, elevation, axial_rotation);
+}
+
+rotseq::sequence! {
+    /// Hip angles in the ISB Z-X-Y sequence, with default angle names.
+    pub struct Hip = ZXY;
+}
+
+pub mod plain {
+    //! Rotation matrices the plain way: the elementary matrices typed in
+    //! from CONVENTIONS.md and multiplied numerically. Independent of the
+    //! symbolic engine; the tests compare the generated code with this.
+
+    /// Row-major 3x3.
+    pub type M3 = [[f64; 3]; 3];
+
+    /// The frame rotation about axis `axis` (0 = x, 1 = y, 2 = z), typed in
+    /// from CONVENTIONS.md (eqs. 1.6-1.8).
+    pub fn frame(axis: usize, a: f64) -> M3 {
+        let (s, c) = a.sin_cos();
+        match axis {
+            0 => [[1.0, 0.0, 0.0], [0.0, c, s], [0.0, -s, c]],
+            1 => [[c, 0.0, -s], [0.0, 1.0, 0.0], [s, 0.0, c]],
+            2 => [[c, s, 0.0], [-s, c, 0.0], [0.0, 0.0, 1.0]],
+            _ => panic!("axis index {axis}"),
+        }
+    }
+
+    /// The vector rotation V = R^T.
+    pub fn vector(axis: usize, a: f64) -> M3 {
+        transpose(&frame(axis, a))
+    }
+
+    /// Transpose.
+    pub fn transpose(m: &M3) -> M3 {
+        std::array::from_fn(|i| std::array::from_fn(|j| m[j][i]))
+    }
+
+    /// Product.
+    pub fn mul(a: &M3, b: &M3) -> M3 {
+        std::array::from_fn(|i| std::array::from_fn(|j| (0..3).map(|k| a[i][k] * b[k][j]).sum()))
+    }
+
+    /// The matrix of a sequence (axis indices in order of application) in
+    /// a form, following the table of CONVENTIONS.md.
+    pub fn compose(axes: [usize; 3], form: rotseq::Form, a: [f64; 3]) -> M3 {
+        use rotseq::Form::*;
+        let r = |i: usize| frame(axes[i], a[i]);
+        let v = |i: usize| vector(axes[i], a[i]);
+        match form {
+            FrameIntrinsic => mul(&mul(&r(2), &r(1)), &r(0)),
+            FrameExtrinsic => mul(&mul(&r(0), &r(1)), &r(2)),
+            VectorIntrinsic => mul(&mul(&v(0), &v(1)), &v(2)),
+            VectorExtrinsic => mul(&mul(&v(2), &v(1)), &v(0)),
+        }
+    }
+
+    /// Largest absolute entry difference.
+    pub fn max_diff(a: &M3, b: &M3) -> f64 {
+        let mut m = 0.0f64;
+        for i in 0..3 {
+            for j in 0..3 {
+                m = m.max((a[i][j] - b[i][j]).abs());
+            }
+        }
+        m
+    }
+
+    /// The difference of two angles wrapped into (-pi, pi].
+    pub fn angle_diff(a: f64, b: f64) -> f64 {
+        use std::f64::consts::PI;
+        let d = (a - b).rem_euclid(2.0 * PI);
+        if d > PI { d - 2.0 * PI } else { d }
+    }
+}
+
+/// Axis indices of a built-in sequence.
+pub fn axis_indices(k: rotseq::SequenceKind) -> [usize; 3] {
+    k.axes().map(|a| a as usize)
+}

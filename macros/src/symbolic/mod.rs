@@ -13,4 +13,4 @@ pub mod term;
 pub use angle::{Angle, Arg};
 pub use matrix::Mat3;
 pub use poly::{Env, Poly};
-pub use term::{Factor, Monomial, Term};
+pub use term::Factor;
