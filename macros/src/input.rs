@@ -8,7 +8,7 @@
 //! }
 //! ```
 
-use crate::sequence::{ACCEPTED, Sequence, SequenceError};
+use crate::sequence::{Sequence, SequenceError};
 use syn::parse::{Parse, ParseStream};
 use syn::punctuated::Punctuated;
 use syn::{Attribute, Ident, Token, Visibility, parenthesized};
@@ -34,9 +34,12 @@ impl Parse for SequenceDef {
         input.parse::<Token![struct]>()?;
         let ident: Ident = input.parse()?;
         input.parse::<Token![=]>()?;
-        let axes: Ident = input
-            .parse()
-            .map_err(|e| syn::Error::new(e.span(), format!("{ACCEPTED}, after `=`")))?;
+        let axes: Ident = input.parse().map_err(|e| {
+            syn::Error::new(
+                e.span(),
+                "expected three axes after `=`, like `ZXY` or `YXY`; neighbouring axes must differ",
+            )
+        })?;
         let mut errors: Option<syn::Error> = None;
         let mut push = |e: syn::Error| match &mut errors {
             Some(all) => all.combine(e),

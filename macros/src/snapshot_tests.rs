@@ -26,3 +26,48 @@ fn every_derivation() {
         }
     });
 }
+
+/// The expansion of `sequence!` with the doc attributes taken out (the
+/// formula documentation is checked through `docs/FORMULAS.md`), so the
+/// snapshot shows the generated code itself.
+fn expansion(input: &str) -> String {
+    let def: crate::input::SequenceDef = syn::parse_str(input).expect("valid input");
+    let ts = crate::expand::sequence(&def).expect("derives");
+    let mut file: syn::File = syn::parse2(ts).expect("generated code parses");
+    let strip = |attrs: &mut Vec<syn::Attribute>| attrs.retain(|a| !a.path().is_ident("doc"));
+    for item in &mut file.items {
+        match item {
+            syn::Item::Struct(s) => {
+                strip(&mut s.attrs);
+                for f in &mut s.fields {
+                    strip(&mut f.attrs);
+                }
+            }
+            syn::Item::Impl(i) => {
+                for it in &mut i.items {
+                    if let syn::ImplItem::Fn(f) = it {
+                        strip(&mut f.attrs);
+                    }
+                    if let syn::ImplItem::Const(c) = it {
+                        if c.ident == "FORMULAS" {
+                            c.expr = syn::parse_quote!(FORMULAS_ELIDED_IN_THIS_SNAPSHOT);
+                        }
+                    }
+                }
+            }
+            _ => {}
+        }
+    }
+    prettyplease::unparse(&file)
+}
+
+#[test]
+fn expansion_of_a_cardan_and_an_euler_sequence() {
+    in_snapshots("expand", || {
+        insta::assert_snapshot!(
+            "hip_zxy",
+            expansion("pub struct Hip = ZXY(flexion, adduction, internal_rotation);")
+        );
+        insta::assert_snapshot!("shoulder_yxy", expansion("pub struct Shoulder = yxy;"));
+    });
+}

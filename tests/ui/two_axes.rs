@@ -1,0 +1,6 @@
+rotseq::sequence! {
+    /// A sequence with a mistake.
+    pub struct Joint = XY;
+}
+
+fn main() {}
