@@ -16,6 +16,22 @@ pub(crate) fn in_snapshots(area: &str, f: impl FnOnce()) {
     settings.bind(f);
 }
 
+/// Snapshot files no test writes any more fail here, so the tree holds
+/// only reviewed, referenced snapshots (what `cargo insta test
+/// --unreferenced=reject` would check, without the extra tool).
+fn assert_no_orphans(area: &str, expected: &[String]) {
+    let dir = format!("{}/../snapshots/{area}", env!("CARGO_MANIFEST_DIR"));
+    let mut found: Vec<String> = std::fs::read_dir(&dir)
+        .expect("snapshot folder")
+        .map(|e| e.expect("entry").file_name().to_string_lossy().into_owned())
+        .filter(|n| n.ends_with(".snap"))
+        .collect();
+    found.sort();
+    let mut want: Vec<String> = expected.iter().map(|n| format!("{n}.snap")).collect();
+    want.sort();
+    assert_eq!(found, want, "snapshots/{area} holds files no test writes");
+}
+
 #[test]
 fn every_derivation() {
     let names = Names::standard();
@@ -25,6 +41,12 @@ fn every_derivation() {
             insta::assert_snapshot!(name, pretty::derivation(&d, &names));
         }
     });
+    let names: Vec<String> = Derivation::all()
+        .expect("all 48 derive")
+        .iter()
+        .map(|d| format!("{}_{}", d.sequence, d.form.snake()))
+        .collect();
+    assert_no_orphans("derivation", &names);
 }
 
 /// The expansion of `sequence!` with the doc attributes taken out (the
@@ -70,4 +92,5 @@ fn expansion_of_a_cardan_and_an_euler_sequence() {
         );
         insta::assert_snapshot!("shoulder_yxy", expansion("pub struct Shoulder = yxy;"));
     });
+    assert_no_orphans("expand", &["hip_zxy".into(), "shoulder_yxy".into()]);
 }
