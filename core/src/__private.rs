@@ -46,6 +46,7 @@ pub fn middle<T: Real, const SINE_LIKE: bool>(mid: T, es: T, ec: T) -> Middle<T>
     };
     // `!(h > t)` also takes the NaN of a non-finite input down the locked
     // path, which needs no division.
+    #[allow(clippy::neg_cmp_op_on_partial_ord)]
     let locked = !(h > T::LOCK_THRESHOLD);
     let (a3, sin3, cos3) = if locked {
         (T::ZERO, T::ZERO, T::ONE)

@@ -123,7 +123,9 @@ pub fn check_rotation<T: Real>(m: &[[T; 3]; 3], tolerance: T) -> Result<(), Rota
     }
     let dev = orthonormality_deviation(m);
     // `!(dev <= tol)` also refuses a NaN deviation from overflowing squares.
-    if !(dev <= tolerance) {
+    #[allow(clippy::neg_cmp_op_on_partial_ord)]
+    let refused = !(dev <= tolerance);
+    if refused {
         return Err(RotationError::NotOrthonormal {
             deviation: dev.to_f64(),
             tolerance: tolerance.to_f64(),

@@ -71,11 +71,18 @@ fn compose_fn(d: &Derivation) -> Result<TokenStream, DeriveError> {
         let (sn, cn) = trig_names(a);
         Some(if sine { quote!(#sn) } else { quote!(#cn) })
     };
+    // Each entry gets its own binding: the array then holds plain names,
+    // which reads better in expansions and keeps lints that inspect array
+    // elements (`possible_missing_comma`) away from generated signs.
+    let mut lets = Vec::new();
     let mut rows = Vec::new();
-    for r in &d.matrix.rows {
+    for (i, r) in d.matrix.rows.iter().enumerate() {
         let mut cells = Vec::new();
-        for p in r {
-            cells.push(poly_tokens(p, &factor)?);
+        for (j, p) in r.iter().enumerate() {
+            let var = format_ident!("t{}{}", i + 1, j + 1);
+            let value = poly_tokens(p, &factor)?;
+            lets.push(quote!(let #var = #value;));
+            cells.push(var);
         }
         rows.push(quote!([#(#cells),*]));
     }
@@ -92,6 +99,7 @@ fn compose_fn(d: &Derivation) -> Result<TokenStream, DeriveError> {
             let (s2, c2) = angles.a2.sin_cos();
             let (s3, c3) = angles.a3.sin_cos();
             let _ = (s1, c1, s2, c2, s3, c3);
+            #(#lets)*
             [#(#rows),*]
         }
     })
@@ -140,9 +148,14 @@ fn decompose_fn(d: &Derivation) -> Result<TokenStream, DeriveError> {
         #[doc = #doc]
         #[inline]
         fn #name<T: ::rotseq::Real>(m: &[[T; 3]; 3]) -> ::rotseq::Decomposition<T> {
-            let middle = ::rotseq::__private::middle::<T, #sine_like>(#mid, #es, #ec);
+            let mid = #mid;
+            let es = #es;
+            let ec = #ec;
+            let middle = ::rotseq::__private::middle::<T, #sine_like>(mid, es, ec);
             let (sn3, cn3) = (middle.sin3, middle.cos3);
-            let a1 = ::rotseq::__private::atan2(#y, #x);
+            let y = #y;
+            let x = #x;
+            let a1 = ::rotseq::__private::atan2(y, x);
             middle.finish(a1, [#l0, #l1])
         }
     })
@@ -381,10 +394,4 @@ pub fn builtin() -> Result<TokenStream, DeriveError> {
         /// and `docs/FORMULAS.md` holds.
         pub const FORMULA_PAGE: &str = #page;
     })
-}
-
-#[cfg(test)]
-pub(crate) fn pretty_tokens(ts: TokenStream) -> String {
-    let file: syn::File = syn::parse2(ts).expect("generated code parses");
-    prettyplease::unparse(&file)
 }
