@@ -4,6 +4,7 @@
 /// Three angles in radians, named by order of application: `a1` about the
 /// sequence's first axis, `a2` about the second, `a3` about the third.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct Angles<T> {
     /// First applied angle (phi), radians.
     pub a1: T,
@@ -45,6 +46,7 @@ impl<T> From<[T; 3]> for Angles<T> {
 
 /// Which singular middle angle a locked decomposition sits at.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub enum LockAt {
     /// a2 = pi/2 (Cardan).
     HalfPi,
@@ -70,6 +72,7 @@ impl LockAt {
 
 /// The one combination of the outer angles a singular matrix determines.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub enum Combination {
     /// a1 + a3.
     Sum,
@@ -79,6 +82,7 @@ pub enum Combination {
 
 /// Gimbal-lock state of a decomposition.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub enum Lock<T> {
     /// Not locked: all three angles are determined by the matrix.
     Free,
@@ -121,6 +125,7 @@ impl<T> Lock<T> {
 
 /// The result of a decomposition.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct Decomposition<T> {
     /// The angles: a2 in [-pi/2, pi/2] (Cardan) or [0, pi] (Euler), a1 and
     /// a3 in (-pi, pi].

@@ -62,6 +62,8 @@ pub mod joint;
 pub mod planar;
 mod real;
 mod sequence;
+#[cfg(feature = "serde")]
+mod serde_impls;
 
 #[doc(hidden)]
 pub mod __private;
