@@ -141,6 +141,18 @@ pub fn check_rotation<T: Real>(m: &[[T; 3]; 3], tolerance: T) -> Result<(), Rota
 ///
 /// Errors for non-finite entries, and for a matrix of rank below 2 (the
 /// nearest rotation is then not unique), reported as `NotOrthonormal`.
+///
+/// ```
+/// use nalgebra::Matrix3;
+/// use rotseq::{FrameIntrinsic, Sequence, Zxy, nearest_rotation};
+///
+/// // A measured rotation, orthonormal only to about 1e-3.
+/// let measured = Matrix3::new(0.999, 0.001, 0.0, -0.002, 1.0, 0.001, 0.0, 0.0, 1.001);
+/// assert!(Zxy::decompose(FrameIntrinsic, &measured).is_err());
+/// let r = nearest_rotation(&measured).unwrap();
+/// let d = Zxy::decompose(FrameIntrinsic, &r).unwrap();
+/// assert!(d.angles.a1.abs() < 1e-2);
+/// ```
 pub fn nearest_rotation(m: &Matrix3<f64>) -> Result<Rotation3<f64>, RotationError> {
     for i in 0..3 {
         for j in 0..3 {

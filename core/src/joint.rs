@@ -34,6 +34,19 @@ pub fn vector_joint_rotation<T: Real>(r_prox: &Matrix3<T>, r_dist: &Matrix3<T>) 
 /// Joint angles in sequence `S`: T_c = R_dist^T R_prox decomposed in the
 /// frame/intrinsic form, after checking both segment matrices and T_c are
 /// rotations (default tolerance).
+///
+/// ```
+/// use nalgebra::Matrix3;
+/// use rotseq::joint::joint_angles;
+/// use rotseq::Zxy;
+///
+/// // Pelvis axes equal to the lab's; thigh flexed 30 degrees about z.
+/// let r_prox = Matrix3::identity();
+/// let (s, c) = 30f64.to_radians().sin_cos();
+/// let r_dist = Matrix3::new(c, -s, 0.0, s, c, 0.0, 0.0, 0.0, 1.0);
+/// let hip = joint_angles::<Zxy, f64>(&r_prox, &r_dist).unwrap();
+/// assert!((hip.angles.to_degrees()[0] - 30.0).abs() < 1e-12);
+/// ```
 pub fn joint_angles<S: Sequence, T: Real>(
     r_prox: &Matrix3<T>,
     r_dist: &Matrix3<T>,

@@ -11,6 +11,12 @@ use crate::Real;
 use nalgebra::{Matrix2, Vector2};
 
 /// R_v(theta) (eq. 1.1): rotates vectors by +theta (counter-clockwise).
+///
+/// ```
+/// use nalgebra::Vector2;
+/// let v = rotseq::planar::vector_rotation(std::f64::consts::FRAC_PI_2) * Vector2::new(1.0, 0.0);
+/// assert!((v - Vector2::new(0.0, 1.0)).norm() < 1e-15);
+/// ```
 pub fn vector_rotation<T: Real>(theta: T) -> Matrix2<T> {
     let (s, c) = theta.sin_cos();
     Matrix2::new(c, -s, s, c)

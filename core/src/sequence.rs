@@ -72,6 +72,24 @@ pub trait Sequence: Copy + Default + 'static {
     /// Decomposes `m` in `form` after checking that it is a rotation to
     /// within [`Real::DEFAULT_TOLERANCE`]: finite entries, `M M^T = I` and
     /// `det M = 1`. See [`check::check_rotation`] for what each error means.
+    ///
+    /// ```
+    /// use rotseq::{Angles, Lock, Sequence, VectorIntrinsic, Xyz, RotationError};
+    /// use std::f64::consts::FRAC_PI_2;
+    ///
+    /// // At gimbal lock only a1 + a3 is determined: a3 is set to 0.
+    /// let m = Xyz::compose(VectorIntrinsic, Angles::new(0.5, FRAC_PI_2, 0.25));
+    /// let d = Xyz::decompose(VectorIntrinsic, &m)?;
+    /// assert!(matches!(d.lock, Lock::Locked { .. }));
+    /// assert_eq!(d.angles.a3, 0.0);
+    /// let back = Xyz::compose(VectorIntrinsic, d.angles);
+    /// assert!((back - m).abs().max() < 1e-15);
+    ///
+    /// // A reflection is refused.
+    /// let e = Xyz::decompose(VectorIntrinsic, &(-m)).unwrap_err();
+    /// assert!(matches!(e, RotationError::Reflection { .. }));
+    /// # Ok::<(), RotationError>(())
+    /// ```
     fn decompose<F: FormSpec, T: Real, M: RotationInput<T>>(
         form: F,
         m: &M,
@@ -97,6 +115,13 @@ pub trait Sequence: Copy + Default + 'static {
     /// [`Sequence::FORMULAS`] give, which rebuild some rotation, not `m`.
     /// NaN or infinite entries give NaN angles: use [`Sequence::decompose`]
     /// for input you do not control.
+    ///
+    /// ```
+    /// use rotseq::{FrameIntrinsic, Sequence, Zyz};
+    /// let garbage = [[3.0, -1.0, 0.5], [0.0, 0.0, 0.0], [1e300, 2.0, -7.0]];
+    /// let d = Zyz::decompose_unchecked(FrameIntrinsic, &garbage);
+    /// assert!(d.angles.to_array().iter().all(|a: &f64| a.is_finite()));
+    /// ```
     #[inline]
     fn decompose_unchecked<F: FormSpec, T: Real, M: RotationInput<T>>(
         form: F,
