@@ -66,7 +66,7 @@ def check(rotseq, seq, vector, extrinsic, rng):
     assert sorted(n for n, _ in inverse) == ["phi", "psi", "theta"], inverse
     locks = lines[12:14]
     euler = seq[0] == seq[2]
-    f = sp.lambdify(ANGLES, want, "math")
+    f = sp.lambdify(ANGLES, want.tolist(), "math")
     fns = {"atan2": math.atan2, "hypot": math.hypot, "sqrt": math.sqrt,
            "sin": math.sin, "cos": math.cos}
     for _ in range(200):

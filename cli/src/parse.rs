@@ -1,0 +1,324 @@
+//! The line format of `rotseq compose` and `rotseq decompose`: numbers
+//! separated by commas and/or whitespace, blank and `#` comment lines
+//! skipped.
+//!
+//! Rules, in full:
+//!
+//! - A separator is a comma, a run of ASCII whitespace, or a comma with
+//!   whitespace on either side; `1,0,0 0 1 0, 0,0,1` is nine fields.
+//! - One trailing comma (optionally followed by whitespace) is tolerated,
+//!   as spreadsheets write it; a leading comma or two commas with only
+//!   whitespace between them make an empty field, which is an error.
+//! - Fields are parsed with Rust's `f64` parser (`1`, `-0.5`, `.5`, `1e-3`,
+//!   `+2`); `nan`, `inf`, `infinity` and values that overflow to infinity
+//!   are refused as non-finite.
+//! - A trailing `\r` (Windows line ending) is whitespace like any other.
+//! - A line that is blank after trimming, or whose first non-whitespace
+//!   character is `#`, is skipped. Comments after the numbers are not
+//!   supported (`#` there is a non-numeric field).
+
+use std::fmt;
+
+/// How many characters of an offending field an error message quotes.
+pub const QUOTE_CHARS: usize = 40;
+
+/// Why one input line could not be read as numbers.
+#[derive(Clone, Debug, PartialEq)]
+pub enum LineError {
+    /// The line is not valid UTF-8.
+    InvalidUtf8 {
+        /// 1-based byte offset of the first invalid byte.
+        byte: usize,
+    },
+    /// The line is longer than the reader accepts.
+    TooLong {
+        /// The limit, in bytes (without the line ending).
+        limit: usize,
+    },
+    /// A field is empty: a leading comma, or two commas in a row.
+    EmptyField {
+        /// 1-based number of the empty field.
+        field: usize,
+    },
+    /// A field is not a number.
+    NotANumber {
+        /// 1-based field number.
+        field: usize,
+        /// The field, truncated to [`QUOTE_CHARS`] characters.
+        text: String,
+    },
+    /// A field is NaN or infinite (or overflows to infinity).
+    NonFinite {
+        /// 1-based field number.
+        field: usize,
+        /// The field, truncated to [`QUOTE_CHARS`] characters.
+        text: String,
+        /// What it parses to: `NaN`, `inf` or `-inf`.
+        value: f64,
+    },
+    /// The line has the wrong number of fields.
+    WrongCount {
+        /// Fields found.
+        found: usize,
+        /// Fields expected.
+        expected: usize,
+    },
+}
+
+impl fmt::Display for LineError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            LineError::InvalidUtf8 { byte } => {
+                write!(
+                    f,
+                    "line is not valid UTF-8 (first invalid byte is byte {byte})"
+                )
+            }
+            LineError::TooLong { limit } => write!(f, "line is longer than {limit} bytes"),
+            LineError::EmptyField { field } => write!(
+                f,
+                "field {field} is empty (a leading comma or two commas in a row)"
+            ),
+            LineError::NotANumber { field, text } => {
+                write!(f, "field {field} is not a number: `{text}`")
+            }
+            LineError::NonFinite { field, text, value } => write!(
+                f,
+                "field {field} is not finite: `{text}` parses as {value}; NaN and infinite values are not accepted"
+            ),
+            LineError::WrongCount { found, expected } => write!(
+                f,
+                "found {found} field{}, expected {expected}",
+                if *found == 1 { "" } else { "s" }
+            ),
+        }
+    }
+}
+
+impl std::error::Error for LineError {}
+
+/// Whether a line carries no data: blank after trimming (including a
+/// `\r`), or a comment whose first non-whitespace character is `#`.
+pub fn is_skippable(line: &[u8]) -> bool {
+    match line.iter().position(|b| !b.is_ascii_whitespace()) {
+        None => true,
+        Some(i) => line[i] == b'#',
+    }
+}
+
+/// `s` in at most [`QUOTE_CHARS`] characters, with `...` when cut.
+fn quote(s: &str) -> String {
+    match s.char_indices().nth(QUOTE_CHARS) {
+        None => s.to_string(),
+        Some((i, _)) => format!("{}...", &s[..i]),
+    }
+}
+
+/// Parses one field (1-based number `field`) into a finite `f64`.
+fn parse_field(word: &str, field: usize) -> Result<f64, LineError> {
+    match word.parse::<f64>() {
+        Ok(v) if v.is_finite() => Ok(v),
+        Ok(value) => Err(LineError::NonFinite {
+            field,
+            text: quote(word),
+            value,
+        }),
+        Err(_) => Err(LineError::NotANumber {
+            field,
+            text: quote(word),
+        }),
+    }
+}
+
+/// Parses exactly `N` finite numbers from one line (its line ending may
+/// still be attached), following the rules of this module. Does not skip
+/// blank or comment lines: check [`is_skippable`] first.
+///
+/// Fields are checked in order: the first bad field among the first `N`
+/// is reported; fields past the `N`th are only counted.
+pub fn parse_numbers<const N: usize>(line: &[u8]) -> Result<[f64; N], LineError> {
+    let text = std::str::from_utf8(line).map_err(|e| LineError::InvalidUtf8 {
+        byte: e.valid_up_to() + 1,
+    })?;
+    let mut values = [0.0; N];
+    let mut count = 0usize;
+    let mut segments = text.split(',').peekable();
+    while let Some(segment) = segments.next() {
+        let last = segments.peek().is_none();
+        let mut words = segment.split_ascii_whitespace().peekable();
+        if words.peek().is_none() {
+            // The last segment: a blank line (no field at all, reported
+            // by the count below) or the part after a trailing comma.
+            if last {
+                break;
+            }
+            return Err(LineError::EmptyField { field: count + 1 });
+        }
+        for word in words {
+            count += 1;
+            if count <= N {
+                values[count - 1] = parse_field(word, count)?;
+            }
+        }
+    }
+    if count != N {
+        return Err(LineError::WrongCount {
+            found: count,
+            expected: N,
+        });
+    }
+    Ok(values)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn p3(s: &str) -> Result<[f64; 3], LineError> {
+        parse_numbers::<3>(s.as_bytes())
+    }
+
+    #[test]
+    fn separators_mix() {
+        assert_eq!(p3("1 2 3"), Ok([1.0, 2.0, 3.0]));
+        assert_eq!(p3("1,2,3"), Ok([1.0, 2.0, 3.0]));
+        assert_eq!(p3("  1 ,\t2,   3  "), Ok([1.0, 2.0, 3.0]));
+        assert_eq!(p3("1,2 3\n"), Ok([1.0, 2.0, 3.0]));
+        assert_eq!(p3("1,2,3\r\n"), Ok([1.0, 2.0, 3.0]));
+        assert_eq!(p3("-0.5 .25 1e-3"), Ok([-0.5, 0.25, 1e-3]));
+        assert_eq!(p3("+1 -0 5."), Ok([1.0, -0.0, 5.0]));
+        let nine = parse_numbers::<9>(b"1,0,0 0 1 0, 0,0,1").unwrap();
+        assert_eq!(nine, [1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0]);
+    }
+
+    #[test]
+    fn trailing_comma_tolerated() {
+        assert_eq!(p3("1,2,3,"), Ok([1.0, 2.0, 3.0]));
+        assert_eq!(p3("1 2 3 , \r\n"), Ok([1.0, 2.0, 3.0]));
+    }
+
+    #[test]
+    fn empty_fields_refused() {
+        assert_eq!(p3(",1,2,3"), Err(LineError::EmptyField { field: 1 }));
+        assert_eq!(p3("1,,2,3"), Err(LineError::EmptyField { field: 2 }));
+        assert_eq!(p3("1, ,2"), Err(LineError::EmptyField { field: 2 }));
+        assert_eq!(p3("1,2,3,,"), Err(LineError::EmptyField { field: 4 }));
+        assert_eq!(p3(","), Err(LineError::EmptyField { field: 1 }));
+    }
+
+    #[test]
+    fn wrong_count() {
+        assert_eq!(
+            p3("1 2"),
+            Err(LineError::WrongCount {
+                found: 2,
+                expected: 3
+            })
+        );
+        assert_eq!(
+            p3("1 2 3 4"),
+            Err(LineError::WrongCount {
+                found: 4,
+                expected: 3
+            })
+        );
+        assert_eq!(
+            p3(""),
+            Err(LineError::WrongCount {
+                found: 0,
+                expected: 3
+            })
+        );
+        // Fields past the third are counted, not parsed.
+        assert_eq!(
+            p3("1 2 3 x"),
+            Err(LineError::WrongCount {
+                found: 4,
+                expected: 3
+            })
+        );
+        let msg = p3("1").unwrap_err().to_string();
+        assert_eq!(msg, "found 1 field, expected 3");
+        let msg = p3("1 2 3 4").unwrap_err().to_string();
+        assert_eq!(msg, "found 4 fields, expected 3");
+    }
+
+    #[test]
+    fn not_a_number_is_quoted_and_truncated() {
+        assert_eq!(
+            p3("1 abc 3"),
+            Err(LineError::NotANumber {
+                field: 2,
+                text: "abc".into()
+            })
+        );
+        let long = "x".repeat(100);
+        let e = p3(&format!("1 2 {long}")).unwrap_err();
+        let msg = e.to_string();
+        assert_eq!(
+            msg,
+            format!("field 3 is not a number: `{}...`", "x".repeat(40))
+        );
+        // Truncation respects character boundaries.
+        let wide = "é".repeat(50);
+        let e = p3(&wide).unwrap_err();
+        assert_eq!(
+            e,
+            LineError::NotANumber {
+                field: 1,
+                text: format!("{}...", "é".repeat(40))
+            }
+        );
+        // A trailing comment is not supported.
+        assert!(matches!(
+            p3("1 2 3 # note"),
+            Err(LineError::WrongCount { found: 5, .. })
+        ));
+        assert!(matches!(
+            p3("1 2 #"),
+            Err(LineError::NotANumber { field: 3, .. })
+        ));
+    }
+
+    #[test]
+    fn non_finite_refused() {
+        for (s, field) in [
+            ("nan 1 2", 1),
+            ("1 inf 2", 2),
+            ("1 2 -Infinity", 3),
+            ("1 NaN 2", 2),
+            ("1e999 0 0", 1),
+        ] {
+            match p3(s) {
+                Err(LineError::NonFinite { field: f, .. }) => assert_eq!(f, field, "{s}"),
+                other => panic!("{s}: {other:?}"),
+            }
+        }
+        let msg = p3("1 inf 2").unwrap_err().to_string();
+        assert!(
+            msg.contains("field 2 is not finite: `inf` parses as inf"),
+            "{msg}"
+        );
+    }
+
+    #[test]
+    fn invalid_utf8() {
+        assert_eq!(
+            parse_numbers::<3>(b"1 2 \xff"),
+            Err(LineError::InvalidUtf8 { byte: 5 })
+        );
+    }
+
+    #[test]
+    fn skippable_lines() {
+        assert!(is_skippable(b""));
+        assert!(is_skippable(b"\n"));
+        assert!(is_skippable(b"  \t\r\n"));
+        assert!(is_skippable(b"# t11 t12 t13"));
+        assert!(is_skippable(b"   # comment\r\n"));
+        assert!(is_skippable(b"#\xff not utf-8"));
+        assert!(!is_skippable(b"1 2 3"));
+        assert!(!is_skippable(b" 1 # late comment"));
+        assert!(!is_skippable(b","));
+    }
+}

@@ -1,0 +1,538 @@
+//! The streaming loops of `rotseq compose` and `rotseq decompose`: one
+//! record per input line, constant memory, errors reported by line number.
+//!
+//! Memory stays bounded whatever the input: one line buffer is reused, and
+//! a line longer than [`MAX_LINE_BYTES`] is reported as malformed and
+//! skipped over without being stored.
+
+use crate::parse::{self, LineError};
+use rotseq::{Angles, Form, Real, SequenceKind};
+use std::fmt::{self, Display};
+use std::io::{self, BufRead, ErrorKind, Write};
+
+/// The longest line accepted, in bytes, without its line ending. A valid
+/// line of nine numbers needs a few hundred bytes; longer lines are
+/// malformed ([`LineError::TooLong`]).
+pub const MAX_LINE_BYTES: usize = 1 << 20;
+
+/// A buffer that has grown past this capacity is shrunk back after the
+/// line that grew it.
+const KEEP_CAPACITY: usize = 64 * 1024;
+
+/// How the loop treats input.
+#[derive(Clone, Copy, Debug)]
+pub struct Options {
+    /// Report invalid lines as `skipped: line N: ...` and go on, rather
+    /// than stopping at the first with `error: line N: ...`.
+    pub skip_invalid: bool,
+    /// The longest line accepted, in bytes ([`MAX_LINE_BYTES`] normally).
+    pub max_line_bytes: usize,
+}
+
+impl Options {
+    /// The defaults with `skip_invalid` as given.
+    pub fn new(skip_invalid: bool) -> Options {
+        Options {
+            skip_invalid,
+            max_line_bytes: MAX_LINE_BYTES,
+        }
+    }
+}
+
+/// How a run ended. The diagnostics are already written when it returns.
+#[derive(Debug)]
+pub enum Outcome {
+    /// All input was read (invalid lines skipped under `--skip-invalid`
+    /// have been reported, with the summary).
+    Finished,
+    /// Stopped at the first invalid line (without `--skip-invalid`).
+    Invalid,
+    /// The output was closed by its reader (broken pipe): stop quietly.
+    Closed,
+    /// Reading the input or writing the output failed otherwise.
+    Failed,
+}
+
+impl Outcome {
+    /// The process exit status: 0 when finished or when the reader closed
+    /// the output, 1 for an invalid line or an I/O failure.
+    pub fn exit_code(&self) -> u8 {
+        match self {
+            Outcome::Finished | Outcome::Closed => 0,
+            Outcome::Invalid | Outcome::Failed => 1,
+        }
+    }
+}
+
+/// What is wrong with one record: its text, or what it says.
+#[derive(Debug)]
+pub enum RecordError<E> {
+    /// The line is not `N` finite numbers.
+    Line(LineError),
+    /// The numbers were refused by the conversion (for decompose: not a
+    /// rotation).
+    Convert(E),
+}
+
+impl<E: Display> Display for RecordError<E> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            RecordError::Line(e) => e.fmt(f),
+            RecordError::Convert(e) => e.fmt(f),
+        }
+    }
+}
+
+/// One line as read by [`read_line`].
+enum Fetched {
+    /// End of input.
+    Eof,
+    /// A line is in the buffer (its `\n`, if any, still attached).
+    Line,
+    /// The line was longer than the limit; it has been consumed, not kept.
+    TooLong,
+}
+
+/// Reads one line into `buf` (cleared first), keeping at most `max + 1`
+/// bytes of it; a longer line is consumed up to and including its `\n` and
+/// reported as [`Fetched::TooLong`].
+fn read_line<R: BufRead>(input: &mut R, buf: &mut Vec<u8>, max: usize) -> io::Result<Fetched> {
+    buf.clear();
+    let limit = max as u64 + 1;
+    let n = io::Read::take(&mut *input, limit).read_until(b'\n', buf)?;
+    if n == 0 {
+        return Ok(Fetched::Eof);
+    }
+    if buf.last() == Some(&b'\n') || (n as u64) < limit {
+        return Ok(Fetched::Line);
+    }
+    // Hit the limit without a line ending: drop the rest of the line.
+    buf.clear();
+    loop {
+        let available = match input.fill_buf() {
+            Ok(b) => b,
+            Err(e) if e.kind() == ErrorKind::Interrupted => continue,
+            Err(e) => return Err(e),
+        };
+        if available.is_empty() {
+            break;
+        }
+        match available.iter().position(|&b| b == b'\n') {
+            Some(i) => {
+                input.consume(i + 1);
+                break;
+            }
+            None => {
+                let len = available.len();
+                input.consume(len);
+            }
+        }
+    }
+    Ok(Fetched::TooLong)
+}
+
+/// Whether an output error means that the reader went away.
+fn is_closed(e: &io::Error) -> bool {
+    e.kind() == ErrorKind::BrokenPipe
+}
+
+/// Writes a diagnostic line, ignoring failure (nowhere left to report it).
+fn diagnose<D: Write>(diagnostics: &mut D, args: fmt::Arguments<'_>) {
+    let _ = diagnostics.write_fmt(args);
+    let _ = diagnostics.flush();
+}
+
+/// The outcome of an output error, reported unless it is a broken pipe.
+fn output_failed<D: Write>(diagnostics: &mut D, e: &io::Error) -> Outcome {
+    if is_closed(e) {
+        Outcome::Closed
+    } else {
+        diagnose(diagnostics, format_args!("error: writing output: {e}\n"));
+        Outcome::Failed
+    }
+}
+
+/// Runs one conversion over every line of `input`: each data line must
+/// hold `N` finite numbers, which `convert` turns into one output line
+/// (written, with its `\n`, into the cleared buffer it is given) or
+/// refuses. Blank and comment lines are skipped (see [`crate::parse`]).
+///
+/// Invalid lines are reported on `diagnostics` as `error: line N: ...`
+/// (stopping, after flushing the output written so far) or, with
+/// [`Options::skip_invalid`], as `skipped: line N: ...` followed at the end
+/// by `K line(s) skipped`. A broken pipe on `output` stops the loop
+/// quietly.
+pub fn run<const N: usize, R, W, D, F, E>(
+    mut input: R,
+    mut output: W,
+    mut diagnostics: D,
+    options: Options,
+    mut convert: F,
+) -> Outcome
+where
+    R: BufRead,
+    W: Write,
+    D: Write,
+    F: FnMut([f64; N], &mut Vec<u8>) -> Result<(), E>,
+    E: Display,
+{
+    let mut buf = Vec::new();
+    let mut record = Vec::new();
+    let mut line_no: u64 = 0;
+    let mut skipped: u64 = 0;
+    loop {
+        let read = match read_line(&mut input, &mut buf, options.max_line_bytes) {
+            Ok(r) => r,
+            Err(e) => {
+                if let Err(e) = output.flush() {
+                    return output_failed(&mut diagnostics, &e);
+                }
+                diagnose(
+                    &mut diagnostics,
+                    format_args!("error: reading input after line {line_no}: {e}\n"),
+                );
+                return Outcome::Failed;
+            }
+        };
+        let result = match read {
+            Fetched::Eof => break,
+            Fetched::TooLong => {
+                line_no += 1;
+                Err(RecordError::Line(LineError::TooLong {
+                    limit: options.max_line_bytes,
+                }))
+            }
+            Fetched::Line => {
+                line_no += 1;
+                if parse::is_skippable(&buf) {
+                    Ok(false)
+                } else {
+                    match parse::parse_numbers::<N>(&buf) {
+                        Err(e) => Err(RecordError::Line(e)),
+                        Ok(values) => {
+                            record.clear();
+                            convert(values, &mut record)
+                                .map(|()| true)
+                                .map_err(RecordError::Convert)
+                        }
+                    }
+                }
+            }
+        };
+        if buf.capacity() > KEEP_CAPACITY {
+            buf = Vec::new();
+        }
+        match result {
+            Ok(false) => {}
+            Ok(true) => {
+                if let Err(e) = output.write_all(&record) {
+                    return output_failed(&mut diagnostics, &e);
+                }
+            }
+            Err(e) if options.skip_invalid => {
+                skipped += 1;
+                diagnose(
+                    &mut diagnostics,
+                    format_args!("skipped: line {line_no}: {e}\n"),
+                );
+            }
+            Err(e) => {
+                if let Err(e) = output.flush() {
+                    return output_failed(&mut diagnostics, &e);
+                }
+                diagnose(
+                    &mut diagnostics,
+                    format_args!("error: line {line_no}: {e}\n"),
+                );
+                return Outcome::Invalid;
+            }
+        }
+    }
+    if let Err(e) = output.flush() {
+        return output_failed(&mut diagnostics, &e);
+    }
+    if skipped > 0 {
+        diagnose(
+            &mut diagnostics,
+            format_args!("{skipped} line(s) skipped\n"),
+        );
+    }
+    Outcome::Finished
+}
+
+/// What to convert: the sequence, the form and the angle unit.
+#[derive(Clone, Copy, Debug)]
+pub struct Conversion {
+    /// The rotation sequence.
+    pub kind: SequenceKind,
+    /// The matrix form.
+    pub form: Form,
+    /// Angles in degrees rather than radians (input of compose, output of
+    /// decompose).
+    pub degrees: bool,
+}
+
+/// `rotseq compose`: three angles per line (radians, or degrees when
+/// `degrees`) to the nine entries of the matrix, row-major, `,`-separated.
+pub fn compose<R: BufRead, W: Write, D: Write>(
+    Conversion {
+        kind,
+        form,
+        degrees,
+    }: Conversion,
+    input: R,
+    output: W,
+    diagnostics: D,
+    options: Options,
+) -> Outcome {
+    run::<3, _, _, _, _, _>(input, output, diagnostics, options, |[a1, a2, a3], out| {
+        let angles = if degrees {
+            Angles::from_degrees(a1, a2, a3)
+        } else {
+            Angles::new(a1, a2, a3)
+        };
+        let m = kind.compose_rows(form, angles);
+        write_record(out, m.as_flattened(), None);
+        Ok::<(), std::convert::Infallible>(())
+    })
+}
+
+/// `rotseq decompose`: nine entries per line (row-major) to
+/// `a1,a2,a3,LOCK` (radians, or degrees when `degrees`), refusing matrices
+/// that are not rotations to within `tolerance`.
+pub fn decompose<R: BufRead, W: Write, D: Write>(
+    Conversion {
+        kind,
+        form,
+        degrees,
+    }: Conversion,
+    tolerance: f64,
+    input: R,
+    output: W,
+    diagnostics: D,
+    options: Options,
+) -> Outcome {
+    run::<9, _, _, _, _, _>(input, output, diagnostics, options, |v, out| {
+        let m = [[v[0], v[1], v[2]], [v[3], v[4], v[5]], [v[6], v[7], v[8]]];
+        let d = kind.decompose_with_tolerance(form, &m, tolerance)?;
+        let angles = if degrees {
+            d.angles.to_degrees()
+        } else {
+            d.angles.to_array()
+        };
+        write_record(out, &angles, Some(&d.lock.label()));
+        Ok::<(), rotseq::RotationError>(())
+    })
+}
+
+/// The default `--tolerance` of decompose.
+pub const DEFAULT_TOLERANCE: f64 = <f64 as Real>::DEFAULT_TOLERANCE;
+
+/// Writes `values` with `{}` (shortest round-trip form), `,`-separated,
+/// then `,label` if given, then `\n`.
+fn write_record(out: &mut Vec<u8>, values: &[f64], label: Option<&str>) {
+    use std::io::Write as _;
+    for (i, v) in values.iter().enumerate() {
+        if i > 0 {
+            out.push(b',');
+        }
+        // Writing into a Vec cannot fail.
+        let _ = write!(out, "{v}");
+    }
+    if let Some(label) = label {
+        out.push(b',');
+        out.extend_from_slice(label.as_bytes());
+    }
+    out.push(b'\n');
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::io::Cursor;
+
+    const XYZ: Conversion = Conversion {
+        kind: SequenceKind::Xyz,
+        form: Form::FrameIntrinsic,
+        degrees: false,
+    };
+
+    fn run_compose(input: &str, skip: bool) -> (Outcome, String, String) {
+        let mut out = Vec::new();
+        let mut err = Vec::new();
+        let o = compose(
+            XYZ,
+            Cursor::new(input.as_bytes().to_vec()),
+            &mut out,
+            &mut err,
+            Options::new(skip),
+        );
+        (
+            o,
+            String::from_utf8(out).unwrap(),
+            String::from_utf8(err).unwrap(),
+        )
+    }
+
+    fn run_decompose(input: &[u8], skip: bool, max: usize) -> (Outcome, String, String) {
+        let mut out = Vec::new();
+        let mut err = Vec::new();
+        let o = decompose(
+            Conversion {
+                kind: SequenceKind::Zyz,
+                form: Form::VectorExtrinsic,
+                degrees: false,
+            },
+            DEFAULT_TOLERANCE,
+            Cursor::new(input.to_vec()),
+            &mut out,
+            &mut err,
+            Options {
+                skip_invalid: skip,
+                max_line_bytes: max,
+            },
+        );
+        (
+            o,
+            String::from_utf8(out).unwrap(),
+            String::from_utf8(err).unwrap(),
+        )
+    }
+
+    #[test]
+    fn compose_identity_and_skipping() {
+        let (o, out, err) = run_compose("# header\n\n0 0 0\r\n  \n0,0,0", false);
+        assert!(matches!(o, Outcome::Finished));
+        assert_eq!(out, "1,0,0,-0,1,0,0,-0,1\n".repeat(2));
+        assert_eq!(err, "");
+    }
+
+    #[test]
+    fn stops_at_first_error_after_output() {
+        let (o, out, err) = run_compose("0 0 0\n1 2\n0 0 0\n", false);
+        assert!(matches!(o, Outcome::Invalid));
+        assert_eq!(o.exit_code(), 1);
+        assert_eq!(out, "1,0,0,-0,1,0,0,-0,1\n");
+        assert_eq!(err, "error: line 2: found 2 fields, expected 3\n");
+    }
+
+    #[test]
+    fn skip_invalid_goes_on_and_summarises() {
+        let (o, out, err) = run_compose("1 2\n0 0 0\nnan 0 0\n0 0 0\n", true);
+        assert!(matches!(o, Outcome::Finished));
+        assert_eq!(o.exit_code(), 0);
+        assert_eq!(out.lines().count(), 2);
+        let lines: Vec<&str> = err.lines().collect();
+        assert_eq!(lines.len(), 3, "{err}");
+        assert!(lines[0].starts_with("skipped: line 1: found 2 fields"));
+        assert!(lines[1].starts_with("skipped: line 3: field 1 is not finite"));
+        assert_eq!(lines[2], "2 line(s) skipped");
+    }
+
+    #[test]
+    fn decompose_refuses_non_rotation() {
+        let (o, out, err) = run_decompose(b"1 0 0 0 1 0 0 0 1\n2 0 0 0 2 0 0 0 2\n", false, 100);
+        assert!(matches!(o, Outcome::Invalid));
+        assert_eq!(out.lines().count(), 1);
+        assert!(err.starts_with("error: line 2: not a rotation"), "{err}");
+        let (o, _, err) = run_decompose(b"-1 0 0 0 1 0 0 0 1\n", false, 100);
+        assert!(matches!(o, Outcome::Invalid));
+        assert!(err.contains("reflection"), "{err}");
+    }
+
+    #[test]
+    fn long_lines_are_malformed_and_consumed() {
+        let mut input = b"1 0 0 0 1 0 0 0 1\n".to_vec();
+        input.extend(std::iter::repeat_n(b' ', 500));
+        input.extend(b"1\n1 0 0 0 1 0 0 0 1");
+        let (o, out, err) = run_decompose(&input, true, 100);
+        assert!(matches!(o, Outcome::Finished));
+        assert_eq!(out.lines().count(), 2);
+        assert!(
+            err.starts_with("skipped: line 2: line is longer than 100 bytes\n"),
+            "{err}"
+        );
+        // Exactly at the limit is fine, and so is the last line without `\n`.
+        let mut exact = vec![b' '; 100 - 17];
+        exact.extend(b"1 0 0 0 1 0 0 0 1");
+        assert_eq!(exact.len(), 100);
+        let (o, out, _) = run_decompose(&exact, false, 100);
+        assert!(matches!(o, Outcome::Finished));
+        assert_eq!(out.lines().count(), 1);
+        exact.push(b'\n');
+        let (o, out, _) = run_decompose(&exact, false, 100);
+        assert!(matches!(o, Outcome::Finished));
+        assert_eq!(out.lines().count(), 1);
+    }
+
+    #[test]
+    fn invalid_utf8_is_a_line_error() {
+        let (o, _, err) = run_decompose(b"1 0 0 0 1 0 0 0 \xff1\n", false, 100);
+        assert!(matches!(o, Outcome::Invalid));
+        assert!(
+            err.starts_with("error: line 1: line is not valid UTF-8"),
+            "{err}"
+        );
+    }
+
+    /// A writer that accepts `room` bytes, then reports a broken pipe.
+    struct Pipe {
+        room: usize,
+    }
+
+    impl Write for Pipe {
+        fn write(&mut self, buf: &[u8]) -> io::Result<usize> {
+            if self.room == 0 {
+                return Err(io::Error::from(ErrorKind::BrokenPipe));
+            }
+            let n = buf.len().min(self.room);
+            self.room -= n;
+            Ok(n)
+        }
+        fn flush(&mut self) -> io::Result<()> {
+            Ok(())
+        }
+    }
+
+    #[test]
+    fn broken_pipe_is_quiet() {
+        let input = "0.1 0.2 0.3\n".repeat(1000);
+        let mut err = Vec::new();
+        let o = compose(
+            XYZ,
+            Cursor::new(input),
+            Pipe { room: 100 },
+            &mut err,
+            Options::new(false),
+        );
+        assert!(matches!(o, Outcome::Closed));
+        assert_eq!(o.exit_code(), 0);
+        assert!(err.is_empty());
+    }
+
+    #[test]
+    fn other_output_errors_are_reported() {
+        struct Full;
+        impl Write for Full {
+            fn write(&mut self, _: &[u8]) -> io::Result<usize> {
+                Err(io::Error::other("disk full"))
+            }
+            fn flush(&mut self) -> io::Result<()> {
+                Ok(())
+            }
+        }
+        let mut err = Vec::new();
+        let o = compose(
+            XYZ,
+            Cursor::new("0 0 0\n"),
+            Full,
+            &mut err,
+            Options::new(false),
+        );
+        assert!(matches!(o, Outcome::Failed));
+        assert_eq!(
+            String::from_utf8(err).unwrap(),
+            "error: writing output: disk full\n"
+        );
+    }
+}
