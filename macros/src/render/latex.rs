@@ -1,7 +1,6 @@
 //! LaTeX, in the look of eq. 1.9: `c(\theta)` shorthand or `\cos\theta`.
 
-use super::Names;
-use crate::sequence::Rotating;
+use super::{Names, poly_with, product_parts};
 use crate::solve::{Derivation, EntryRef, MiddleKind, MiddleValue};
 use crate::symbolic::{Arg, Factor, Mat3, Poly};
 
@@ -53,36 +52,12 @@ fn trig(f: &str, a: &Arg, k: u32, style: Style, names: &Names) -> String {
 
 /// A polynomial in LaTeX.
 pub fn poly(p: &Poly, style: Style, names: &Names) -> String {
-    if p.terms.is_empty() {
-        return "0".into();
-    }
-    let mut out = String::new();
-    for (i, t) in p.terms.iter().enumerate() {
-        let factors: Vec<String> = t
-            .mono
-            .powers()
-            .map(|(f, k)| match f {
-                Factor::Sin(a) => trig("sin", a, k, style, names),
-                Factor::Cos(a) => trig("cos", a, k, style, names),
-                Factor::Entry(r, c) if k == 1 => format!("t_{{{}{}}}", r + 1, c + 1),
-                Factor::Entry(r, c) => format!("t_{{{}{}}}^{{{k}}}", r + 1, c + 1),
-            })
-            .collect();
-        let mag = t.coef.unsigned_abs();
-        let body = match (mag, factors.is_empty()) {
-            (_, true) => mag.to_string(),
-            (1, false) => factors.join(" "),
-            (_, false) => format!("{mag} {}", factors.join(" ")),
-        };
-        match (i, t.coef < 0) {
-            (0, true) => out.push('-'),
-            (0, false) => {}
-            (_, true) => out.push_str(" - "),
-            (_, false) => out.push_str(" + "),
-        }
-        out.push_str(&body);
-    }
-    out
+    poly_with(p, " ", |f, k| match f {
+        Factor::Sin(a) => trig("sin", a, k, style, names),
+        Factor::Cos(a) => trig("cos", a, k, style, names),
+        Factor::Entry(r, c) if k == 1 => format!("t_{{{}{}}}", r + 1, c + 1),
+        Factor::Entry(r, c) => format!("t_{{{}{}}}^{{{k}}}", r + 1, c + 1),
+    })
 }
 
 /// `\begin{bmatrix} ... \end{bmatrix}`.
@@ -123,21 +98,10 @@ fn value(v: MiddleValue) -> &'static str {
 
 /// The product the matrix is: `T = R_z(\psi) R_y(\theta) R_x(\phi)`.
 pub fn product(d: &Derivation, names: &Names) -> String {
-    let (lhs, r) = match d.form.rotating() {
-        Rotating::Frame => ("T", "R"),
-        Rotating::Vector => ("A", "V"),
-    };
-    let fs: Vec<String> = d
-        .form
-        .factors(d.sequence)
+    let (lhs, r, factors) = product_parts(d);
+    let fs: Vec<String> = factors
         .iter()
-        .map(|e| {
-            format!(
-                "{r}_{}({})",
-                e.axis.letter().to_ascii_lowercase(),
-                names.latex[e.angle.index()]
-            )
-        })
+        .map(|(axis, a)| format!("{r}_{axis}({})", names.latex[a.index()]))
         .collect();
     format!("{lhs} = {}", fs.join(" "))
 }

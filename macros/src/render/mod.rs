@@ -7,7 +7,9 @@ pub mod markdown;
 pub mod pretty;
 pub mod text;
 
-use crate::symbolic::Arg;
+use crate::sequence::Rotating;
+use crate::solve::Derivation;
+use crate::symbolic::{Angle, Arg, Factor, Poly};
 
 /// How the three angles are called in output.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -53,4 +55,49 @@ pub fn arg_text(arg: &Arg, names: &[&str; 3]) -> String {
     arg.write_with(&mut s, names, " + ", " - ")
         .expect("writing to a String cannot fail");
     s
+}
+
+/// Writes a polynomial term by term, the part every notation shares: signs
+/// between terms (` + `, ` - `, a leading `-`), the coefficient when it is
+/// not 1, and the factors joined by `times`. `factor` writes one factor to
+/// a power.
+pub fn poly_with(p: &Poly, times: &str, factor: impl Fn(&Factor, u32) -> String) -> String {
+    if p.terms.is_empty() {
+        return "0".into();
+    }
+    let mut out = String::new();
+    for (i, t) in p.terms.iter().enumerate() {
+        let factors: Vec<String> = t.mono.powers().map(|(f, k)| factor(f, k)).collect();
+        let mag = t.coef.unsigned_abs();
+        let body = match (mag, factors.is_empty()) {
+            (_, true) => mag.to_string(),
+            (1, false) => factors.join(times),
+            (_, false) => format!("{mag}{times}{}", factors.join(times)),
+        };
+        match (i, t.coef < 0) {
+            (0, true) => out.push('-'),
+            (0, false) => {}
+            (_, true) => out.push_str(" - "),
+            (_, false) => out.push_str(" + "),
+        }
+        out.push_str(&body);
+    }
+    out
+}
+
+/// The product a form's matrix is, as its parts: the matrix's letter (`T`
+/// for frame forms, `A` for vector forms), the rotations' letter (`R` or
+/// `V`), and each factor's axis (lower case) and angle, left to right.
+pub fn product_parts(d: &Derivation) -> (&'static str, &'static str, Vec<(char, Angle)>) {
+    let (lhs, r) = match d.form.rotating() {
+        Rotating::Frame => ("T", "R"),
+        Rotating::Vector => ("A", "V"),
+    };
+    let factors = d
+        .form
+        .factors(d.sequence)
+        .iter()
+        .map(|e| (e.axis.letter().to_ascii_lowercase(), e.angle))
+        .collect();
+    (lhs, r, factors)
 }

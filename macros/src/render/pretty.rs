@@ -2,8 +2,7 @@
 //! then the inverse and singular formulas. Snapshots and the Markdown pages
 //! use it; it reads without any script.
 
-use super::{Names, arg_text, text};
-use crate::sequence::Rotating;
+use super::{Names, arg_text, poly_with, product_parts, text};
 use crate::solve::{Derivation, MiddleKind};
 use crate::symbolic::{Arg, Factor, Mat3, Poly};
 
@@ -21,38 +20,14 @@ fn trig(f: &str, a: &Arg, names: &Names) -> String {
 
 /// A polynomial with short names: `-sφ·sθ·sψ + cφ·cψ`.
 pub fn poly(p: &Poly, names: &Names) -> String {
-    if p.terms.is_empty() {
-        return "0".into();
-    }
-    let mut out = String::new();
-    for (i, t) in p.terms.iter().enumerate() {
-        let factors: Vec<String> = t
-            .mono
-            .powers()
-            .map(|(f, k)| {
-                let base = match f {
-                    Factor::Sin(a) => trig("s", a, names),
-                    Factor::Cos(a) => trig("c", a, names),
-                    Factor::Entry(r, c) => format!("t{}{}", r + 1, c + 1),
-                };
-                if k == 1 { base } else { format!("{base}^{k}") }
-            })
-            .collect();
-        let mag = t.coef.unsigned_abs();
-        let body = match (mag, factors.is_empty()) {
-            (_, true) => mag.to_string(),
-            (1, false) => factors.join("·"),
-            (_, false) => format!("{mag}·{}", factors.join("·")),
+    poly_with(p, "·", |f, k| {
+        let base = match f {
+            Factor::Sin(a) => trig("s", a, names),
+            Factor::Cos(a) => trig("c", a, names),
+            Factor::Entry(r, c) => format!("t{}{}", r + 1, c + 1),
         };
-        match (i, t.coef < 0) {
-            (0, true) => out.push('-'),
-            (0, false) => {}
-            (_, true) => out.push_str(" - "),
-            (_, false) => out.push_str(" + "),
-        }
-        out.push_str(&body);
-    }
-    out
+        if k == 1 { base } else { format!("{base}^{k}") }
+    })
 }
 
 /// The matrix, one row a line between bars, columns aligned.
@@ -86,21 +61,10 @@ pub fn matrix(m: &Mat3, names: &Names) -> String {
 
 /// `T = Rz(ψ) Ry(θ) Rx(φ)`: the product the matrix is.
 pub fn product(d: &Derivation, names: &Names) -> String {
-    let (lhs, r) = match d.form.rotating() {
-        Rotating::Frame => ("T", "R"),
-        Rotating::Vector => ("A", "V"),
-    };
-    let fs: Vec<String> = d
-        .form
-        .factors(d.sequence)
+    let (lhs, r, factors) = product_parts(d);
+    let fs: Vec<String> = factors
         .iter()
-        .map(|e| {
-            format!(
-                "{r}{}({})",
-                e.axis.letter().to_ascii_lowercase(),
-                names.short[e.angle.index()]
-            )
-        })
+        .map(|(axis, a)| format!("{r}{axis}({})", names.short[a.index()]))
         .collect();
     format!("{lhs} = {}", fs.join(" "))
 }

@@ -6,45 +6,21 @@
 //!
 //! Nothing else may come before these fourteen lines.
 
-use super::{Names, arg_text};
+use super::{Names, arg_text, poly_with};
 use crate::solve::{Derivation, EntryRef, MiddleKind};
 use crate::symbolic::{Factor, Poly};
 
 /// An expression in SymPy/Python syntax: `-sin(phi)*cos(theta)**2 + t12`.
 pub fn poly(p: &Poly, names: &Names) -> String {
     let refs = names.text_refs();
-    if p.terms.is_empty() {
-        return "0".into();
-    }
-    let mut out = String::new();
-    for (i, t) in p.terms.iter().enumerate() {
-        let factors: Vec<String> = t
-            .mono
-            .powers()
-            .map(|(f, k)| {
-                let base = match f {
-                    Factor::Sin(a) => format!("sin({})", arg_text(a, &refs)),
-                    Factor::Cos(a) => format!("cos({})", arg_text(a, &refs)),
-                    Factor::Entry(r, c) => format!("t{}{}", r + 1, c + 1),
-                };
-                if k == 1 { base } else { format!("{base}**{k}") }
-            })
-            .collect();
-        let mag = t.coef.unsigned_abs();
-        let body = match (mag, factors.is_empty()) {
-            (_, true) => mag.to_string(),
-            (1, false) => factors.join("*"),
-            (_, false) => format!("{mag}*{}", factors.join("*")),
+    poly_with(p, "*", |f, k| {
+        let base = match f {
+            Factor::Sin(a) => format!("sin({})", arg_text(a, &refs)),
+            Factor::Cos(a) => format!("cos({})", arg_text(a, &refs)),
+            Factor::Entry(r, c) => format!("t{}{}", r + 1, c + 1),
         };
-        match (i, t.coef < 0) {
-            (0, true) => out.push('-'),
-            (0, false) => {}
-            (_, true) => out.push_str(" - "),
-            (_, false) => out.push_str(" + "),
-        }
-        out.push_str(&body);
-    }
-    out
+        if k == 1 { base } else { format!("{base}**{k}") }
+    })
 }
 
 /// A signed entry: `-t21`.

@@ -74,15 +74,7 @@ fn step(p: &Poly) -> Option<Poly> {
                 let sign = if sine == same { 1 } else { -1 };
                 let (arg, negated) = a.combine(b, sign);
                 let new = trig(t.coef, &rest, sine, arg, negated);
-                let mut terms: Vec<Term> = p
-                    .terms
-                    .iter()
-                    .enumerate()
-                    .filter(|(k, _)| *k != i && *k != j)
-                    .map(|(_, u)| u.clone())
-                    .collect();
-                terms.push(new);
-                return Some(Poly::from_terms(terms));
+                return Some(super::replace_pair(p, i, j, new));
             }
         }
     }

@@ -29,15 +29,7 @@ fn step(p: &Poly) -> Option<Poly> {
                 .iter()
                 .position(|u| u.coef == t.coef && u.mono == partner);
             if let Some(j) = found {
-                let mut terms: Vec<Term> = p
-                    .terms
-                    .iter()
-                    .enumerate()
-                    .filter(|(k, _)| *k != i && *k != j)
-                    .map(|(_, u)| u.clone())
-                    .collect();
-                terms.push(Term::new(t.coef, rest));
-                return Some(Poly { terms });
+                return Some(super::replace_pair(p, i, j, Term::new(t.coef, rest)));
             }
         }
     }
