@@ -45,9 +45,10 @@ pub trait Real:
     /// by the data and returned as they are.
     const LOCK_THRESHOLD: Self;
     /// Default tolerance of the checked entry points: the largest entry of
-    /// `M M^T - I` accepted, and the largest `|det M - 1|`. 1e-6 for f64
-    /// (matrices built from single-precision measurements pass), 1e-4 for
-    /// f32.
+    /// `|M M^T - I|` accepted (a positive determinant is required too; the
+    /// tolerance then bounds `|det M - 1|` by about 1.5 times itself). 1e-6
+    /// for f64, so matrices built from single-precision measurements pass,
+    /// 1e-4 for f32.
     const DEFAULT_TOLERANCE: Self;
 
     /// (sin, cos).
