@@ -2,7 +2,10 @@
 //! streaming compose and decompose on the command line.
 
 mod formula;
+mod joint_angles;
+mod markers;
 mod parse;
+mod plot;
 mod stream;
 
 use clap::{ArgGroup, Args, Parser, Subcommand, ValueEnum};
@@ -108,6 +111,12 @@ enum Command {
         after_help = format!("{INPUT_FORMAT}\n\n{CONVENTIONS}")
     )]
     Decompose(DecomposeArgs),
+    /// Joint angles from marker trajectories (C3D or CSV): CSV out, optional SVG plot.
+    #[command(
+        long_about = joint_angles::ABOUT,
+        after_help = joint_angles::AFTER_HELP
+    )]
+    JointAngles(joint_angles::JointAnglesArgs),
 }
 
 /// `--extrinsic` and `--vector`.
@@ -285,6 +294,7 @@ fn main() -> ExitCode {
             let options = Options::new(args.skip_invalid);
             run_stream(|i, o, e| stream::decompose(conversion, args.tolerance, i, o, e, options))
         }),
+        Command::JointAngles(args) => Ok(joint_angles::run(&args)),
     };
     result.unwrap_or_else(|code| code)
 }

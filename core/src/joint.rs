@@ -55,3 +55,99 @@ pub fn joint_angles<S: Sequence, T: Real>(
     crate::check_rotation(&r_dist.to_rows(), T::DEFAULT_TOLERANCE)?;
     S::decompose(FrameIntrinsic, &joint_rotation(r_prox, r_dist))
 }
+
+/// One frame of [`trial_joint_angles`]: the decomposition of T_c (eq. 1.15),
+/// or missing when either segment frame is.
+pub type TrialFrame = Option<Decomposition<f64>>;
+
+/// Why [`trial_joint_angles`] refused a trial.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum TrialError {
+    /// The two segments' slices have different lengths.
+    LengthMismatch {
+        /// Frames of the proximal segment.
+        proximal: usize,
+        /// Frames of the distal segment.
+        distal: usize,
+    },
+    /// A segment matrix of one frame is not a rotation (zero-based frame
+    /// index). Frames built by [`crate::segment::segment_frame`] always are.
+    NotRotation {
+        /// Index of the frame in the slices.
+        frame: usize,
+        /// What was wrong with it.
+        error: RotationError,
+    },
+}
+
+impl core::fmt::Display for TrialError {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        match self {
+            TrialError::LengthMismatch { proximal, distal } => write!(
+                f,
+                "the proximal segment has {proximal} frames and the distal one {distal}"
+            ),
+            TrialError::NotRotation { frame, error } => {
+                write!(f, "frame index {frame}: {error}")
+            }
+        }
+    }
+}
+
+impl std::error::Error for TrialError {}
+
+/// Joint angles over a whole trial: for each frame, T_c = R_dist^T R_prox
+/// (eq. 1.15) decomposed in the frame/intrinsic form of `kind` (eqs.
+/// 1.9-1.14 give the formulas), with the gimbal-lock state of the frame in
+/// [`Decomposition::lock`]. A frame in which either segment is `None`
+/// (markers missing) stays in the output as `None`: nothing is
+/// interpolated and nothing is dropped, so output index = input index.
+///
+/// Both segment matrices of every present frame are checked to be
+/// rotations to within the default tolerance.
+///
+/// ```
+/// use nalgebra::Rotation3;
+/// use rotseq::SequenceKind;
+/// use rotseq::joint::trial_joint_angles;
+///
+/// let pelvis = [Some(Rotation3::identity()), None, Some(Rotation3::identity())];
+/// let thigh = [
+///     Some(Rotation3::from_axis_angle(&nalgebra::Vector3::z_axis(), 0.5)),
+///     Some(Rotation3::identity()),
+///     Some(Rotation3::identity()),
+/// ];
+/// let hip = trial_joint_angles(SequenceKind::Zxy, &pelvis, &thigh).unwrap();
+/// assert_eq!(hip.len(), 3);
+/// assert!((hip[0].unwrap().angles.a1 - 0.5).abs() < 1e-15);
+/// assert!(hip[1].is_none());
+/// ```
+pub fn trial_joint_angles(
+    kind: crate::SequenceKind,
+    proximal: &[Option<nalgebra::Rotation3<f64>>],
+    distal: &[Option<nalgebra::Rotation3<f64>>],
+) -> Result<Vec<TrialFrame>, TrialError> {
+    if proximal.len() != distal.len() {
+        return Err(TrialError::LengthMismatch {
+            proximal: proximal.len(),
+            distal: distal.len(),
+        });
+    }
+    proximal
+        .iter()
+        .zip(distal)
+        .enumerate()
+        .map(|(frame, pair)| match pair {
+            (Some(p), Some(d)) => {
+                let err = |error| TrialError::NotRotation { frame, error };
+                let (p, d) = (p.matrix(), d.matrix());
+                crate::check_rotation(&p.to_rows(), f64::DEFAULT_TOLERANCE).map_err(err)?;
+                crate::check_rotation(&d.to_rows(), f64::DEFAULT_TOLERANCE).map_err(err)?;
+                kind.decompose(FrameIntrinsic, &joint_rotation(p, d))
+                    .map(Some)
+                    .map_err(err)
+            }
+            _ => Ok(None),
+        })
+        .collect()
+}

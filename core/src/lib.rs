@@ -60,7 +60,9 @@ pub mod form;
 mod formulas;
 pub mod joint;
 pub mod planar;
+pub mod presets;
 mod real;
+pub mod segment;
 mod sequence;
 #[cfg(feature = "serde")]
 mod serde_impls;
@@ -75,7 +77,9 @@ pub use form::{
     VectorIntrinsic,
 };
 pub use formulas::{FormulaFormat, Formulas};
+pub use presets::Preset;
 pub use real::Real;
+pub use segment::{Construction, SegmentError, segment_frame};
 pub use sequence::{Axis, ParseSequenceError, Sequence};
 
 /// Defines a named rotation sequence in your crate, with code and

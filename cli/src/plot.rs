@@ -1,0 +1,206 @@
+//! `--plot`: the three angles against time as an SVG (plotters, SVG
+//! backend only; text is left to the viewer's fonts, so nothing here needs a
+//! font file), with frames whose markers are missing shaded and frames at
+//! gimbal lock marked.
+
+use plotters::prelude::*;
+
+/// What to draw.
+pub struct Series {
+    /// The caption.
+    pub title: String,
+    /// Names of a1, a2, a3.
+    pub names: [String; 3],
+    /// `degrees` or `radians`.
+    pub unit: &'static str,
+    /// The x value of each row: time in seconds, or the frame number.
+    pub x: Vec<f64>,
+    /// Whether `x` is time (else frame numbers).
+    pub x_is_time: bool,
+    /// The angles of each row, `None` where a marker is missing.
+    pub angles: Vec<Option<[f64; 3]>>,
+    /// Whether each row is at gimbal lock.
+    pub locked: Vec<bool>,
+}
+
+const COLOURS: [RGBColor; 3] = [
+    RGBColor(0x1f, 0x77, 0xb4),
+    RGBColor(0xff, 0x7f, 0x0e),
+    RGBColor(0x2c, 0xa0, 0x2c),
+];
+const MISSING: RGBColor = RGBColor(0xbb, 0xbb, 0xbb);
+const LOCK: RGBColor = RGBColor(0xd6, 0x27, 0x28);
+
+/// The plot as SVG text.
+pub fn svg(s: &Series) -> Result<String, String> {
+    let mut out = String::new();
+    draw(s, &mut out).map_err(|e| e.to_string())?;
+    Ok(out)
+}
+
+/// Runs of consecutive rows where `pred` holds, as index ranges.
+fn runs(n: usize, pred: impl Fn(usize) -> bool) -> Vec<(usize, usize)> {
+    let mut out = Vec::new();
+    let mut start = None;
+    for i in 0..=n {
+        match (start, i < n && pred(i)) {
+            (None, true) => start = Some(i),
+            (Some(a), false) => {
+                out.push((a, i - 1));
+                start = None;
+            }
+            _ => {}
+        }
+    }
+    out
+}
+
+fn draw(s: &Series, out: &mut String) -> Result<(), Box<dyn std::error::Error>> {
+    let n = s.x.len();
+    let (mut x0, mut x1) =
+        s.x.iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &x| {
+                (a.min(x), b.max(x))
+            });
+    if x0.partial_cmp(&x1) != Some(std::cmp::Ordering::Less) {
+        let c = if x0.is_finite() { x0 } else { 0.0 };
+        (x0, x1) = (c - 0.5, c + 0.5);
+    }
+    // Half the typical spacing between rows: the width of a shaded frame.
+    let half = if n > 1 {
+        0.5 * (x1 - x0) / (n - 1) as f64
+    } else {
+        0.5
+    };
+    let (mut y0, mut y1) = s
+        .angles
+        .iter()
+        .flatten()
+        .flatten()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &y| {
+            (a.min(y), b.max(y))
+        });
+    if y0.partial_cmp(&y1) != Some(std::cmp::Ordering::Less) {
+        let c = if y0.is_finite() { y0 } else { 0.0 };
+        (y0, y1) = (c - 1.0, c + 1.0);
+    }
+    let pad = 0.08 * (y1 - y0);
+    // Room at the top for the legend.
+    let (y0, y1) = (y0 - pad, y1 + 3.5 * pad);
+
+    let root = SVGBackend::with_string(out, (1000, 560)).into_drawing_area();
+    root.fill(&WHITE)?;
+    let mut chart = ChartBuilder::on(&root)
+        .caption(&s.title, ("sans-serif", 20))
+        .margin(16)
+        .x_label_area_size(48)
+        .y_label_area_size(64)
+        .build_cartesian_2d(x0 - half..x1 + half, y0..y1)?;
+    chart
+        .configure_mesh()
+        .x_desc(if s.x_is_time { "time (s)" } else { "frame" })
+        .y_desc(format!("angle ({})", s.unit))
+        .light_line_style(RGBColor(0xee, 0xee, 0xee))
+        .label_style(("sans-serif", 14))
+        .axis_desc_style(("sans-serif", 16))
+        .draw()?;
+
+    let missing = runs(n, |i| s.angles[i].is_none());
+    let missing_frames = s.angles.iter().filter(|a| a.is_none()).count();
+    chart
+        .draw_series(missing.iter().map(|&(a, b)| {
+            Rectangle::new(
+                [(s.x[a] - half, y0), (s.x[b] + half, y1)],
+                MISSING.mix(0.45).filled(),
+            )
+        }))?
+        .label(format!("marker missing ({missing_frames} frames)"))
+        .legend(|(x, y)| Rectangle::new([(x, y - 6), (x + 18, y + 6)], MISSING.mix(0.45).filled()));
+
+    for k in 0..3 {
+        let colour = COLOURS[k];
+        let style = colour.stroke_width(2);
+        let segments = runs(n, |i| s.angles[i].is_some());
+        let mut first = true;
+        // An empty series still gives the legend entry.
+        let pieces: Vec<(usize, usize)> = if segments.is_empty() {
+            vec![(1, 0)]
+        } else {
+            segments
+        };
+        for (a, b) in pieces {
+            let points = (a..=b).filter_map(|i| s.angles[i].map(|v| (s.x[i], v[k])));
+            let drawn = chart.draw_series(LineSeries::new(points, style))?;
+            if first {
+                drawn
+                    .label(format!("a{}: {}", k + 1, s.names[k]))
+                    .legend(move |(x, y)| {
+                        PathElement::new([(x, y), (x + 18, y)], colour.stroke_width(2))
+                    });
+                first = false;
+            }
+        }
+    }
+
+    let locked_frames = s.locked.iter().filter(|&&l| l).count();
+    chart
+        .draw_series(
+            (0..n)
+                .filter(|&i| s.locked[i])
+                .flat_map(|i| s.angles[i].map(|v| (i, v)))
+                .flat_map(|(i, v)| v.map(|y| Cross::new((s.x[i], y), 4, LOCK.stroke_width(2)))),
+        )?
+        .label(format!("gimbal lock, a3 = 0 ({locked_frames} frames)"))
+        .legend(|(x, y)| Cross::new((x + 9, y), 4, LOCK.stroke_width(2)));
+
+    chart
+        .configure_series_labels()
+        .position(SeriesLabelPosition::UpperRight)
+        .background_style(WHITE.mix(0.85))
+        .border_style(RGBColor(0x88, 0x88, 0x88))
+        .label_font(("sans-serif", 14))
+        .draw()?;
+    root.present()?;
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn runs_of_rows() {
+        assert_eq!(runs(5, |i| i != 2), [(0, 1), (3, 4)]);
+        assert_eq!(runs(3, |_| false), []);
+        assert_eq!(runs(0, |_| true), []);
+    }
+
+    #[test]
+    fn draws_missing_and_locked() {
+        let svg = svg(&Series {
+            title: "t".into(),
+            names: ["p".into(), "q".into(), "r".into()],
+            unit: "degrees",
+            x: vec![0.0, 0.1, 0.2, 0.3],
+            x_is_time: true,
+            angles: vec![Some([1.0, 2.0, 3.0]), None, Some([0.0, 0.0, 0.0]), None],
+            locked: vec![false, false, true, false],
+        })
+        .unwrap();
+        assert!(svg.starts_with("<svg"));
+        assert!(svg.contains("marker missing (2 frames)"));
+        assert!(svg.contains("gimbal lock, a3 = 0 (1 frames)"));
+        assert!(svg.contains("a2: q"));
+        // Nothing to draw is not an error either.
+        let empty = Series {
+            title: "t".into(),
+            names: ["p".into(), "q".into(), "r".into()],
+            unit: "radians",
+            x: vec![],
+            x_is_time: false,
+            angles: vec![],
+            locked: vec![],
+        };
+        assert!(self::svg(&empty).is_ok());
+    }
+}

@@ -1,0 +1,500 @@
+//! Joint angles from real motion capture: rotseq against Vicon's Plug-in
+//! Gait on the c3d.org sample `gait-pig-nz.c3d` (tests/data), through the
+//! library and through `rotseq joint-angles`; and the command's behaviour on
+//! CSV input, missing markers, gimbal lock and bad labels.
+
+use c3dio::C3d;
+use nalgebra::{Rotation3, Vector3};
+use rotseq::joint::trial_joint_angles;
+use rotseq::{Construction, Preset, segment_frame};
+use std::path::PathBuf;
+use std::process::{Command, Output};
+
+/// The binary under test.
+const BIN: &str = env!("CARGO_BIN_EXE_rotseq");
+
+/// The tolerance of the validation, degrees.
+const TOLERANCE_DEG: f64 = 1e-3;
+
+fn data(name: &str) -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("../tests/data")
+        .join(name)
+}
+
+fn sample() -> PathBuf {
+    data("c3d-org-sample03/gait-pig-nz.c3d")
+}
+
+fn run(args: &[&str]) -> Output {
+    Command::new(BIN).args(args).output().expect("run rotseq")
+}
+
+/// The four joints: preset, proximal and distal bone-marker prefixes, and
+/// Vicon's output.
+const JOINTS: [(&str, &str, &str, &str); 4] = [
+    ("pig-right-hip", "PEL", "RFE", "RHipAngles"),
+    ("pig-left-hip", "PEL", "LFE", "LHipAngles"),
+    ("pig-right-knee", "RFE", "RTI", "RKneeAngles"),
+    ("pig-left-knee", "LFE", "LTI", "LKneeAngles"),
+];
+
+/// The four bone markers of a segment in O,X,Y,Z order: Plug-in Gait's
+/// x = A - O (anterior), y = L - O (lateral), z = P - O (proximal).
+fn bone(prefix: &str) -> [String; 4] {
+    ["O", "A", "L", "P"].map(|s| format!("{prefix}{s}"))
+}
+
+struct Sample {
+    c3d: C3d,
+}
+
+impl Sample {
+    fn load() -> Sample {
+        let c3d = C3d::load_path(sample()).expect("tests/data/c3d-org-sample03/gait-pig-nz.c3d");
+        Sample { c3d }
+    }
+
+    fn column(&self, label: &str) -> usize {
+        self.c3d
+            .points
+            .labels
+            .iter()
+            .position(|l| l.trim() == label)
+            .unwrap_or_else(|| panic!("no {label}"))
+    }
+
+    /// The point in every frame, `None` where its residual word is -1.
+    fn point(&self, label: &str) -> Vec<Option<Vector3<f64>>> {
+        let c = self.column(label);
+        let p = &self.c3d.points;
+        (0..p.rows())
+            .map(|r| {
+                let m = &p[(r, c)];
+                let missing = m.residual < 0.0 && m.cameras.iter().all(|&b| b);
+                (!missing).then(|| Vector3::from(m.point.map(f64::from)))
+            })
+            .collect()
+    }
+
+    fn segment(&self, prefix: &str) -> Vec<Option<Rotation3<f64>>> {
+        let markers = bone(prefix).map(|l| self.point(&l));
+        (0..self.c3d.points.rows())
+            .map(|r| {
+                let m: Option<Vec<Vector3<f64>>> = markers.iter().map(|m| m[r]).collect();
+                m.map(|m| segment_frame(Construction::AxisPoints, &m).expect("a segment frame"))
+            })
+            .collect()
+    }
+}
+
+/// The largest deviation, per angle, over the frames both sides have.
+fn deviation(ours: &[Option<[f64; 3]>], vicon: &[Option<Vector3<f64>>]) -> ([f64; 3], usize) {
+    let mut worst = [0.0f64; 3];
+    let mut compared = 0;
+    for (a, v) in ours.iter().zip(vicon) {
+        if let (Some(a), Some(v)) = (a, v) {
+            compared += 1;
+            for k in 0..3 {
+                worst[k] = worst[k].max((a[k] - v[k]).abs());
+            }
+        }
+    }
+    (worst, compared)
+}
+
+#[test]
+fn library_matches_vicon_plug_in_gait_hips_and_knees() {
+    let s = Sample::load();
+    let frames = s.c3d.points.rows();
+    assert_eq!(frames, 301, "frames 300-600");
+    for (preset, prox, dist, vicon) in JOINTS {
+        let p = Preset::find(preset).unwrap();
+        let angles = trial_joint_angles(p.kind, &s.segment(prox), &s.segment(dist)).unwrap();
+        assert_eq!(angles.len(), frames);
+        let ours: Vec<Option<[f64; 3]>> = angles
+            .iter()
+            .map(|d| d.map(|d| p.apply_signs(d.angles.to_degrees())))
+            .collect();
+        let (worst, compared) = deviation(&ours, &s.point(vicon));
+        eprintln!("{vicon}: max deviation {worst:?} degrees over {compared} frames");
+        assert_eq!(
+            compared, frames,
+            "{vicon}: every frame is valid in this file"
+        );
+        assert!(
+            worst.iter().all(|&w| w <= TOLERANCE_DEG),
+            "{vicon}: max deviation {worst:?} degrees > {TOLERANCE_DEG}"
+        );
+        assert!(angles.iter().flatten().all(|d| !d.lock.is_locked()));
+    }
+}
+
+#[test]
+fn only_frame_intrinsic_with_the_stated_signs_reproduces_vicon() {
+    // The other three forms of the same sequence miss by degrees: the match
+    // above is not a coincidence of small angles.
+    use rotseq::Form;
+    let s = Sample::load();
+    let (preset, prox, dist, vicon) = JOINTS[0];
+    let p = Preset::find(preset).unwrap();
+    let (rp, rd) = (s.segment(prox), s.segment(dist));
+    for form in [
+        Form::FrameExtrinsic,
+        Form::VectorIntrinsic,
+        Form::VectorExtrinsic,
+    ] {
+        let ours: Vec<Option<[f64; 3]>> = rp
+            .iter()
+            .zip(&rd)
+            .map(|(a, b)| {
+                let (a, b) = (a.unwrap(), b.unwrap());
+                let t = rotseq::joint::joint_rotation(a.matrix(), b.matrix());
+                let d = p.kind.decompose(form, &t).unwrap();
+                Some(p.apply_signs(d.angles.to_degrees()))
+            })
+            .collect();
+        let (worst, _) = deviation(&ours, &s.point(vicon));
+        assert!(worst.iter().any(|&w| w > 1.0), "{form:?}: {worst:?}");
+    }
+}
+
+/// Parses the command's CSV: header and rows of fields.
+fn csv(text: &str) -> (Vec<String>, Vec<Vec<String>>) {
+    let mut lines = text.lines();
+    let header = lines
+        .next()
+        .unwrap()
+        .split(',')
+        .map(str::to_string)
+        .collect();
+    let rows = lines
+        .map(|l| l.split(',').map(str::to_string).collect())
+        .collect();
+    (header, rows)
+}
+
+#[test]
+fn command_matches_vicon_for_each_preset() {
+    let s = Sample::load();
+    let file = sample();
+    for (preset, prox, dist, vicon) in JOINTS {
+        let out = run(&[
+            "joint-angles",
+            file.to_str().unwrap(),
+            "--preset",
+            preset,
+            "--proximal",
+            &bone(prox).join(","),
+            "--distal",
+            &bone(dist).join(","),
+            "--degrees",
+        ]);
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        assert!(
+            out.stderr.is_empty(),
+            "nothing missing, nothing locked: quiet"
+        );
+        let (header, rows) = csv(std::str::from_utf8(&out.stdout).unwrap());
+        let names = Preset::find(preset).unwrap().angle_names;
+        assert_eq!(
+            header,
+            ["frame", "time", names[0], names[1], names[2], "lock"]
+        );
+        assert_eq!(rows.len(), 301);
+        assert_eq!(rows[0][0], "300");
+        assert_eq!(rows[0][1].parse::<f64>().unwrap(), 299.0 / 120.0);
+        let ours: Vec<Option<[f64; 3]>> = rows
+            .iter()
+            .map(|r| {
+                assert_eq!(r[5], "none");
+                Some([2, 3, 4].map(|i| r[i].parse::<f64>().unwrap()))
+            })
+            .collect();
+        let (worst, compared) = deviation(&ours, &s.point(vicon));
+        assert_eq!(compared, 301);
+        assert!(
+            worst.iter().all(|&w| w <= TOLERANCE_DEG),
+            "{vicon}: {worst:?}"
+        );
+    }
+}
+
+#[test]
+fn plot_and_output_file() {
+    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR"));
+    let csv_path = dir.join("right-hip.csv");
+    let svg_path = dir.join("right-hip.svg");
+    let out = run(&[
+        "joint-angles",
+        sample().to_str().unwrap(),
+        "--preset",
+        "pig-right-hip",
+        "--proximal",
+        "PELO,PELA,PELL,PELP",
+        "--distal",
+        "RFEO,RFEA,RFEL,RFEP",
+        "--degrees",
+        "--output",
+        csv_path.to_str().unwrap(),
+        "--plot",
+        svg_path.to_str().unwrap(),
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(out.stdout.is_empty());
+    let text = std::fs::read_to_string(&csv_path).unwrap();
+    assert_eq!(text.lines().count(), 302);
+    let svg = std::fs::read_to_string(&svg_path).unwrap();
+    assert!(svg.starts_with("<svg"));
+    for label in [
+        "a1: flexion",
+        "time (s)",
+        "marker missing (0 frames)",
+        "gimbal lock",
+    ] {
+        assert!(svg.contains(label), "{label}");
+    }
+}
+
+#[test]
+fn unknown_label_lists_the_closest() {
+    let out = run(&[
+        "joint-angles",
+        sample().to_str().unwrap(),
+        "--sequence",
+        "yxz",
+        "--proximal",
+        "PELO,PELA,PELL,PELX",
+        "--distal",
+        "RFEO,RFEA,RFEL,RFEP",
+    ]);
+    assert_eq!(out.status.code(), Some(1));
+    let err = String::from_utf8(out.stderr).unwrap();
+    assert!(
+        err.starts_with(
+            "error: no marker `PELX` in the file; closest labels: PELA, PELL, PELO, PELP"
+        ),
+        "{err}"
+    );
+    assert!(out.stdout.is_empty());
+}
+
+#[test]
+fn raw_markers_are_valid_in_the_sample_and_the_unlabelled_ones_missing() {
+    // The physical markers have residual bytes of 128 and more (c3dio reads
+    // them as negative), but varying camera masks: they are valid. `*5` is
+    // -1 in every frame.
+    let file = sample();
+    let out = run(&[
+        "joint-angles",
+        file.to_str().unwrap(),
+        "--preset",
+        "hip",
+        "--proximal",
+        "SACR,RASI,LASI",
+        "--proximal-axes",
+        "z,x",
+        "--distal",
+        "RFEO,RFEA,RFEL,RFEP",
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(out.stderr.is_empty());
+    let out = run(&[
+        "joint-angles",
+        file.to_str().unwrap(),
+        "--preset",
+        "hip",
+        "--proximal",
+        "SACR,RASI,*5",
+        "--proximal-axes",
+        "z,x",
+        "--distal",
+        "RFEO,RFEA,RFEL,RFEP",
+    ]);
+    assert!(out.status.success());
+    let (_, rows) = csv(std::str::from_utf8(&out.stdout).unwrap());
+    assert_eq!(rows.len(), 301, "nothing dropped");
+    assert!(rows.iter().all(|r| r[2..] == ["", "", "", "missing"]));
+    assert_eq!(
+        String::from_utf8(out.stderr).unwrap(),
+        "301 of 301 frame(s) missing a marker: written with empty angles and lock `missing`\n"
+    );
+}
+
+#[test]
+fn csv_input_with_gaps_and_the_arm_at_rest() {
+    // Thoracohumeral Y-X-Y locks with the arm hanging at rest (elevation 0);
+    // HUMX is missing in frames 45-49.
+    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR"));
+    let svg_path = dir.join("arm.svg");
+    let out = run(&[
+        "joint-angles",
+        data("arm-at-rest.csv").to_str().unwrap(),
+        "--preset",
+        "thoracohumeral",
+        "--proximal",
+        "THXO,THXX,THXY,THXZ",
+        "--distal",
+        "HUMO,HUMX,HUMY,HUMZ",
+        "--degrees",
+        "--plot",
+        svg_path.to_str().unwrap(),
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let err = String::from_utf8(out.stderr).unwrap();
+    assert!(err.contains("5 of 100 frame(s) missing a marker"), "{err}");
+    assert!(err.contains("41 frame(s) at gimbal lock"), "{err}");
+    let (header, rows) = csv(std::str::from_utf8(&out.stdout).unwrap());
+    assert_eq!(
+        header,
+        [
+            "frame",
+            "time",
+            "plane_of_elevation",
+            "elevation",
+            "axial_rotation",
+            "lock"
+        ]
+    );
+    assert_eq!(rows.len(), 100);
+    for r in &rows {
+        let frame: usize = r[0].parse().unwrap();
+        match frame {
+            45..=49 => assert_eq!(r[2..], ["", "", "", "missing"]),
+            1..=21 | 81..=100 => {
+                assert_eq!(r[5], "0:sum", "frame {frame}");
+                assert_eq!(r[4], "0", "a3 = 0 at lock");
+            }
+            _ => assert_eq!(r[5], "none", "frame {frame}"),
+        }
+    }
+    // Away from lock the angles are the ones the file was made from.
+    let r = &rows[50];
+    assert_eq!(r[0], "51");
+    let a: Vec<f64> = r[2..5].iter().map(|x| x.parse().unwrap()).collect();
+    assert!((a[1] - 90.0).abs() < 1e-9, "{a:?}");
+    let svg = std::fs::read_to_string(&svg_path).unwrap();
+    assert!(svg.contains("marker missing (5 frames)"));
+    assert!(svg.contains("gimbal lock, a3 = 0 (41 frames)"));
+}
+
+#[test]
+fn usage_errors() {
+    let file = sample();
+    let f = file.to_str().unwrap();
+    for (args, needle) in [
+        (
+            vec![
+                "--preset",
+                "shoulder",
+                "--proximal",
+                "A,B,C,D",
+                "--distal",
+                "A,B,C,D",
+            ],
+            "unknown preset `shoulder`",
+        ),
+        (
+            vec![
+                "--sequence",
+                "xxz",
+                "--proximal",
+                "A,B,C,D",
+                "--distal",
+                "A,B,C,D",
+            ],
+            "is not a sequence",
+        ),
+        (
+            vec![
+                "--sequence",
+                "xyz",
+                "--proximal",
+                "A,B,C",
+                "--distal",
+                "A,B,C,D",
+            ],
+            "--proximal-axes",
+        ),
+        (
+            vec![
+                "--sequence",
+                "xyz",
+                "--proximal",
+                "A,B",
+                "--distal",
+                "A,B,C,D",
+            ],
+            "names 2 marker(s)",
+        ),
+    ] {
+        let mut all = vec!["joint-angles", f];
+        all.extend(args);
+        let out = run(&all);
+        assert_eq!(out.status.code(), Some(2), "{all:?}");
+        let err = String::from_utf8(out.stderr).unwrap();
+        assert!(err.contains(needle), "{err}");
+    }
+    let out = run(&[
+        "joint-angles",
+        "/nonexistent.c3d",
+        "--sequence",
+        "xyz",
+        "--proximal",
+        "A,B,C,D",
+        "--distal",
+        "A,B,C,D",
+    ]);
+    assert_eq!(out.status.code(), Some(1));
+    assert!(
+        String::from_utf8(out.stderr)
+            .unwrap()
+            .starts_with("error: reading /nonexistent.c3d")
+    );
+}
+
+#[test]
+fn closed_stdout_is_quiet() {
+    use std::process::Stdio;
+    let mut child = Command::new(BIN)
+        .args([
+            "joint-angles",
+            sample().to_str().unwrap(),
+            "--preset",
+            "pig-right-knee",
+            "--proximal",
+            "RFEO,RFEA,RFEL,RFEP",
+            "--distal",
+            "RTIO,RTIA,RTIL,RTIP",
+        ])
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    // Closed before the command writes anything: its writes fail with a
+    // broken pipe, which ends it quietly with status 0.
+    drop(child.stdout.take());
+    let out = child.wait_with_output().unwrap();
+    assert!(out.status.success());
+    assert!(
+        out.stderr.is_empty(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+}
