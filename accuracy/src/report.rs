@@ -369,9 +369,9 @@ pub fn pooled(cells: &Cells, lib: Lib) -> Summary {
     all.summary()
 }
 
-/// The documented bound on rotseq's recomposition error, in eps: README
-/// ("a few machine epsilons ... worst measured 3.75 eps") and
-/// `Real::LOCK_THRESHOLD` ("the recomposition stays within 4 eps").
+/// The documented bound on rotseq's recomposition error, in eps, beyond
+/// the input's own deviation from orthonormality: README "Conventions" and
+/// `Real::LOCK_THRESHOLD` ("within 4 eps plus the input's own deviation").
 pub const DOCUMENTED_BOUND: f64 = 4.0;
 
 fn num(x: f64) -> String {
@@ -419,17 +419,17 @@ pub fn markdown(cfg: &Config, f64s: &Figures, f32s: &Figures) -> String {
     let _ = writeln!(
         w,
         "The docs promise that the angles rotseq returns rebuild the input \
-         rotation \"to a few machine epsilons everywhere, at and near gimbal \
-         lock included\" (CONVENTIONS.md, README \"Conventions\": worst measured \
-         3.75 eps), and `Real::LOCK_THRESHOLD` says that forcing a3 = 0 at a \
-         distance of at most 2 eps keeps \"the recomposition within 4 eps\". \
-         Checked here as: the largest entry of |compose(decompose(M)) - M|, both \
-         steps in the measured precision, is at most {DOCUMENTED_BOUND} eps for every input of \
+         \"to within 4 machine epsilons plus the input's own deviation from \
+         orthonormality (largest entry of |M M^T - I|), at and near lock \
+         included\" (README \"Conventions\", `Real::LOCK_THRESHOLD`). Checked \
+         here as: the largest entry of |compose(decompose(M)) - M|, both \
+         steps in the measured precision, minus that deviation, is at most \
+         {DOCUMENTED_BOUND} eps for every input of \
          the three rotation classes, in all 48 forms.\n"
     );
     let _ = writeln!(
         w,
-        "| precision | input | rotseq max error | input's own max \\|M M^T - I\\| | max of (error - that deviation) | within {DOCUMENTED_BOUND} eps as documented | within {DOCUMENTED_BOUND} eps + deviation |"
+        "| precision | input | rotseq max error | input's own max \\|M M^T - I\\| | max of (error - that deviation) | within {DOCUMENTED_BOUND} eps alone | within {DOCUMENTED_BOUND} eps + deviation (documented) |"
     );
     let _ = writeln!(w, "|---|---|---|---|---|---|---|");
     let mut refused = Vec::new();
@@ -459,13 +459,13 @@ pub fn markdown(cfg: &Config, f64s: &Figures, f32s: &Figures) -> String {
     }
     let _ = writeln!(
         w,
-        "\nRead: where the claim fails as written, it fails because the input \
-         matrix is itself orthonormal only to that many eps (M = A (A^T T) \
-         computed in f64 carries up to about 20 eps of it, a quaternion-built \
-         f64 matrix about 10), and no set of angles rebuilds a non-rotation \
-         closer than its distance from the rotations. The last column is the \
-         form in which the claim holds: recomposition error <= {DOCUMENTED_BOUND} eps + \
-         max |M M^T - I| of the input. rotseq's checked path accepted every \
+        "\nRead: the deviation term is there because the input matrix is itself \
+         orthonormal only to that many eps (M = A (A^T T) computed in f64 \
+         carries up to about 20 eps of it, a quaternion-built f64 matrix about \
+         10), and no set of angles rebuilds a non-rotation closer than its \
+         distance from the rotations; a bound of {DOCUMENTED_BOUND} eps alone (the \
+         \"alone\" column) therefore fails for such inputs in f64. The last \
+         column is the documented bound. rotseq's checked path accepted every \
          input of these classes (refused: {} in all).\n",
         refused.iter().sum::<usize>()
     );
@@ -678,10 +678,9 @@ fn threshold_verdict(f64s: &Figures, f32s: &Figures) -> String {
          below it: the kept variant (a3 from its pair, a1 from the residual) is \
          as accurate at every distance measured, down to 1e-17, so a smaller \
          threshold would lose nothing in recomposition; what the threshold \
-         decides is where a3, which is then noise, stops being reported as data. \
-         The doc sentence \"the recomposition stays within 4 eps\" should read \
-         \"forcing adds at most about 2 eps to the recomposition error\", since \
-         the total also contains the input's own deviation (first section).\n",
+         decides is where a3, which is then noise, stops being reported as data, \
+         as the `Real::LOCK_THRESHOLD` doc says (\"forcing it adds at most \
+         about 2 eps\").\n",
     );
     o
 }

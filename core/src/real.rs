@@ -39,10 +39,13 @@ pub trait Real:
     /// Euler, read from the matrix) at or below which a decomposition is
     /// reported locked and a3 is set to 0: two machine epsilons.
     ///
-    /// Setting a3 = 0 moves the rebuilt matrix by at most twice this
-    /// distance, so the recomposition stays within 4 eps (measured in
-    /// `ACCURACY.md`); above it the individual angles are still determined
-    /// by the data and returned as they are.
+    /// Setting a3 = 0 moves the rebuilt matrix by about this distance, so
+    /// forcing it adds at most about 2 eps to the recomposition error
+    /// (measured in `ACCURACY.md`, which also shows the cost growing
+    /// linearly for larger thresholds). Above it the individual angles are
+    /// still determined by the data and returned as they are. Either way
+    /// the angles rebuild the input to within 4 eps plus the input's own
+    /// deviation from orthonormality (the largest entry of |M M^T - I|).
     const LOCK_THRESHOLD: Self;
     /// Default tolerance of the checked entry points: the largest entry of
     /// `|M M^T - I|` accepted (a positive determinant is required too; the

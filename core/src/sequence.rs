@@ -113,7 +113,8 @@ pub trait Sequence: Copy + Default + 'static {
     /// (atan2 over sqrt, never asin/acos), whatever the matrix; for a
     /// matrix that is not a rotation they are the angles the formulas of
     /// [`Sequence::FORMULAS`] give, which rebuild some rotation, not `m`.
-    /// NaN or infinite entries give NaN angles: use [`Sequence::decompose`]
+    /// A NaN or infinite entry that a formula reads gives NaN angles (one
+    /// it does not read leaves them finite): use [`Sequence::decompose`]
     /// for input you do not control.
     ///
     /// ```

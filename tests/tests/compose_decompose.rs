@@ -192,12 +192,20 @@ fn near_lock_with_noise_rebuilds_within_a_few_eps() {
             let m = plain::mul(&a, &plain::mul(&plain::transpose(&a), &t));
             let d = k.decompose(f, &m).unwrap();
             let back = compose(k, f, d.angles.to_array());
+            // The documented bound: 4 eps beyond the input's own deviation
+            // from orthonormality, which M = A (A^T T) has by construction.
+            let dev = rotseq::check::orthonormality_deviation(&m) / EPS;
             let err = max_diff(&m, &back) / EPS;
-            worst = worst.max(err);
-            assert!(err <= 8.0, "{k} {f}: {err} eps");
+            worst = worst.max(err - dev);
+            assert!(
+                err <= 4.0 + dev,
+                "{k} {f}: {err} eps, input deviation {dev} eps"
+            );
         }
     }
-    eprintln!("near lock with noise: worst recomposition error {worst:.2} eps");
+    eprintln!(
+        "near lock with noise: worst recomposition error beyond the input deviation {worst:.2} eps"
+    );
 }
 
 #[test]
