@@ -13,6 +13,9 @@ use syn::parse::{Parse, ParseStream};
 use syn::punctuated::Punctuated;
 use syn::{Attribute, Ident, Token, Visibility, parenthesized};
 
+/// The shape of a definition, quoted in syntax errors.
+const EXAMPLE: &str = "pub struct Shoulder = YXY(plane_of_elevation, elevation, axial_rotation);";
+
 /// A checked `sequence!` invocation.
 pub struct SequenceDef {
     /// Outer attributes, doc comments included; passed through.
@@ -30,10 +33,20 @@ pub struct SequenceDef {
 impl Parse for SequenceDef {
     fn parse(input: ParseStream) -> syn::Result<Self> {
         let attrs = input.call(Attribute::parse_outer)?;
+        if input.is_empty() {
+            return Err(input.error(format!("expected a sequence definition like `{EXAMPLE}`")));
+        }
         let vis: Visibility = input.parse()?;
-        input.parse::<Token![struct]>()?;
+        input.parse::<Token![struct]>().map_err(|e| {
+            syn::Error::new(e.span(), format!("expected `struct`, as in `{EXAMPLE}`"))
+        })?;
         let ident: Ident = input.parse()?;
-        input.parse::<Token![=]>()?;
+        input.parse::<Token![=]>().map_err(|e| {
+            syn::Error::new(
+                e.span(),
+                format!("expected `=` before the axes, as in `{EXAMPLE}`"),
+            )
+        })?;
         let axes: Ident = input.parse().map_err(|e| {
             syn::Error::new(
                 e.span(),
@@ -55,8 +68,14 @@ impl Parse for SequenceDef {
         let names = if input.peek(syn::token::Paren) {
             let content;
             let paren = parenthesized!(content in input);
-            let list: Punctuated<Ident, Token![,]> =
-                content.parse_terminated(Ident::parse, Token![,])?;
+            let list: Punctuated<Ident, Token![,]> = content
+                .parse_terminated(Ident::parse, Token![,])
+                .map_err(|e| {
+                    syn::Error::new(
+                        e.span(),
+                        "expected an angle name (an identifier such as `elevation`)",
+                    )
+                })?;
             let v: Vec<Ident> = list.into_iter().collect();
             for (i, n) in v.iter().enumerate() {
                 if v[..i].contains(n) {

@@ -1,0 +1,3 @@
+rotseq::sequence! {}
+
+fn main() {}

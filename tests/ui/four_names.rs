@@ -1,0 +1,5 @@
+rotseq::sequence! {
+    pub struct Joint = ZXY(a, b, c, d);
+}
+
+fn main() {}

@@ -1,0 +1,5 @@
+rotseq::sequence! {
+    pub struct Joint YXY;
+}
+
+fn main() {}

@@ -1,0 +1,6 @@
+rotseq::sequence! {
+    pub struct Hip = ZXY;
+    pub struct Knee = ZXY;
+}
+
+fn main() {}
