@@ -70,26 +70,146 @@ impl<T: Real> Middle<T> {
     /// at the two singular values, in the order (pi/2, -pi/2) or (0, pi).
     #[inline(always)]
     pub fn finish(self, a1: T, combos: [Combination; 2]) -> Decomposition<T> {
-        let lock = if self.locked {
-            let first = self.mid > T::ZERO;
-            let at = match (self.sine_like, first) {
-                (true, true) => LockAt::HalfPi,
-                (true, false) => LockAt::MinusHalfPi,
-                (false, true) => LockAt::Zero,
-                (false, false) => LockAt::Pi,
-            };
-            Lock::Locked {
-                at,
-                combination: combos[usize::from(!first)],
-                value: a1,
-            }
-        } else {
-            Lock::Free
+        assemble_locked(
+            a1,
+            self.a2,
+            self.a3,
+            self.h,
+            self.mid,
+            self.locked,
+            self.sine_like,
+            combos,
+        )
+    }
+}
+
+/// The one place that turns angles and the distance h into a
+/// [`Decomposition`], shared by the scalar and the batch path so that both
+/// report lock the same way.
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+fn assemble_locked<T: Real>(
+    a1: T,
+    a2: T,
+    a3: T,
+    h: T,
+    mid: T,
+    locked: bool,
+    sine_like: bool,
+    combos: [Combination; 2],
+) -> Decomposition<T> {
+    let lock = if locked {
+        let first = mid > T::ZERO;
+        let at = match (sine_like, first) {
+            (true, true) => LockAt::HalfPi,
+            (true, false) => LockAt::MinusHalfPi,
+            (false, true) => LockAt::Zero,
+            (false, false) => LockAt::Pi,
         };
-        Decomposition {
-            angles: Angles::new(a1, self.a2, self.a3),
-            lock,
-            singularity_distance: self.h,
+        Lock::Locked {
+            at,
+            combination: combos[usize::from(!first)],
+            value: a1,
+        }
+    } else {
+        Lock::Free
+    };
+    Decomposition {
+        angles: Angles::new(a1, a2, a3),
+        lock,
+        singularity_distance: h,
+    }
+}
+
+/// [`Middle::finish`] for one lane of a batch: locked exactly when the
+/// scalar path is (`!(h > LOCK_THRESHOLD)`, NaN included).
+#[inline(always)]
+pub(crate) fn assemble<T: Real>(
+    a1: T,
+    a2: T,
+    a3: T,
+    h: T,
+    mid: T,
+    sine_like: bool,
+    combos: [Combination; 2],
+) -> Decomposition<T> {
+    #[allow(clippy::neg_cmp_op_on_partial_ord)]
+    let locked = !(h > T::LOCK_THRESHOLD);
+    assemble_locked(a1, a2, a3, h, mid, locked, sine_like, combos)
+}
+
+pub use crate::batch::lanes::Lanes;
+
+/// [`atan2`] on lanes, mapped into (-pi, pi] the same way.
+#[inline(always)]
+fn atan2_lanes<L: Lanes>(y: L, x: L) -> L {
+    let a = y.atan2(x);
+    let pi = L::splat(L::Scalar::PI);
+    L::select(a.le(-pi), pi, a)
+}
+
+/// [`Middle`] on lanes: the same steps, with selects for the lock branch.
+#[derive(Clone, Copy)]
+pub struct LaneMiddle<L: Lanes> {
+    a2: L,
+    a3: L,
+    /// sin(a3), read from its pair (0 where locked).
+    pub sin3: L,
+    /// cos(a3), read from its pair (1 where locked).
+    pub cos3: L,
+    h: L,
+    mid: L,
+    sine_like: bool,
+}
+
+/// [`middle`] on lanes. h is computed with the same operations as the
+/// scalar path (no fused multiply-add), so the lock decision is bit for bit
+/// the same; so are sin3 and cos3 (true divisions, not a reciprocal).
+#[inline(always)]
+pub fn middle_lanes<L: Lanes, const SINE_LIKE: bool>(mid: L, es: L, ec: L) -> LaneMiddle<L> {
+    let h = (es * es + ec * ec).sqrt();
+    let a2 = if SINE_LIKE {
+        mid.atan2(h)
+    } else {
+        h.atan2(mid)
+    };
+    let free = h.gt(L::splat(L::Scalar::LOCK_THRESHOLD));
+    LaneMiddle {
+        a2,
+        a3: L::select(free, atan2_lanes(es, ec), L::ZERO),
+        sin3: L::select(free, es / h, L::ZERO),
+        cos3: L::select(free, ec / h, L::ONE),
+        h,
+        mid,
+        sine_like: SINE_LIKE,
+    }
+}
+
+/// The lanes of a batch decomposition before they are written out as one
+/// [`Decomposition`] per matrix.
+#[derive(Clone, Copy)]
+pub struct LaneDecomposition<L: Lanes> {
+    pub(crate) a1: L,
+    pub(crate) a2: L,
+    pub(crate) a3: L,
+    pub(crate) h: L,
+    pub(crate) mid: L,
+    pub(crate) sine_like: bool,
+    pub(crate) combos: [Combination; 2],
+}
+
+impl<L: Lanes> LaneMiddle<L> {
+    /// a1 = atan2(y, x) from the residual, and the rest as they are.
+    #[inline(always)]
+    pub fn finish(self, y: L, x: L, combos: [Combination; 2]) -> LaneDecomposition<L> {
+        LaneDecomposition {
+            a1: atan2_lanes(y, x),
+            a2: self.a2,
+            a3: self.a3,
+            h: self.h,
+            mid: self.mid,
+            sine_like: self.sine_like,
+            combos,
         }
     }
 }

@@ -55,6 +55,7 @@
 extern crate self as rotseq;
 
 mod angles;
+pub mod batch;
 pub mod check;
 pub mod form;
 mod formulas;
@@ -71,6 +72,7 @@ mod serde_impls;
 pub mod __private;
 
 pub use angles::{Angles, Combination, Decomposition, Lock, LockAt};
+pub use batch::BatchSequence;
 pub use check::{RotationError, RotationInput, check_rotation, nearest_rotation};
 pub use form::{
     Form, FormSpec, FrameExtrinsic, FrameIntrinsic, ParseFormError, VectorExtrinsic,

@@ -122,11 +122,9 @@ fn lock_tokens(l: &LockCase) -> TokenStream {
     }
 }
 
-fn decompose_fn(d: &Derivation) -> Result<TokenStream, DeriveError> {
-    let [s3, c3] = d.a3_pair;
-    let es = entry_tokens(s3.row, s3.col, s3.sign);
-    let ec = entry_tokens(c3.row, c3.col, c3.sign);
-    let mid = entry_tokens(d.middle.row, d.middle.col, d.middle.sign);
+/// The y and x of a1 = atan2(y, x), read from the residual matrix: the
+/// entries and sn3, cn3 (sin and cos of a3 from its pair).
+fn residual_tokens(d: &Derivation) -> Result<(TokenStream, TokenStream), DeriveError> {
     let factor = |f: &Factor| -> Option<TokenStream> {
         match f {
             Factor::Entry(r, c) => Some(entry_tokens(usize::from(*r), usize::from(*c), 1)),
@@ -135,8 +133,18 @@ fn decompose_fn(d: &Derivation) -> Result<TokenStream, DeriveError> {
             _ => None,
         }
     };
-    let y = poly_tokens(&d.a1_sin, &factor)?;
-    let x = poly_tokens(&d.a1_cos, &factor)?;
+    Ok((
+        poly_tokens(&d.a1_sin, &factor)?,
+        poly_tokens(&d.a1_cos, &factor)?,
+    ))
+}
+
+fn decompose_fn(d: &Derivation) -> Result<TokenStream, DeriveError> {
+    let [s3, c3] = d.a3_pair;
+    let es = entry_tokens(s3.row, s3.col, s3.sign);
+    let ec = entry_tokens(c3.row, c3.col, c3.sign);
+    let mid = entry_tokens(d.middle.row, d.middle.col, d.middle.sign);
+    let (y, x) = residual_tokens(d)?;
     let sine_like = d.middle_kind == MiddleKind::SineLike;
     let [l0, l1] = [lock_tokens(&d.locks[0]), lock_tokens(&d.locks[1])];
     let name = format_ident!("decompose_{}", d.form.snake());
@@ -157,6 +165,45 @@ fn decompose_fn(d: &Derivation) -> Result<TokenStream, DeriveError> {
             let x = #x;
             let a1 = ::rotseq::__private::atan2(y, x);
             middle.finish(a1, [#l0, #l1])
+        }
+    })
+}
+
+/// The lane-generic twin of [`decompose_fn`] for the batch path: the same
+/// entries, signs and residual polynomials (built by the same token
+/// functions), written against `::rotseq::__private::Lanes` so one body
+/// serves 4 x f64 and 8 x f32 SIMD lanes. Named `T` like the scalar
+/// function so that `poly_tokens`' `T::ZERO` and `T::from_f64` apply as
+/// they are.
+fn decompose_lanes_fn(d: &Derivation) -> Result<TokenStream, DeriveError> {
+    let [s3, c3] = d.a3_pair;
+    let es = entry_tokens(s3.row, s3.col, s3.sign);
+    let ec = entry_tokens(c3.row, c3.col, c3.sign);
+    let mid = entry_tokens(d.middle.row, d.middle.col, d.middle.sign);
+    let (y, x) = residual_tokens(d)?;
+    let sine_like = d.middle_kind == MiddleKind::SineLike;
+    let [l0, l1] = [lock_tokens(&d.locks[0]), lock_tokens(&d.locks[1])];
+    let name = format_ident!("decompose_lanes_{}", d.form.snake());
+    let doc = format!(
+        "Decomposes {} matrices on SIMD lanes with the derived formulas (batch path); generated from the same derivation as the scalar function.",
+        d.form.label()
+    );
+    // `inline(always)`: the body must land inside the caller's
+    // `#[target_feature]` loop, where the lane intrinsics inline too.
+    Ok(quote! {
+        #[doc = #doc]
+        #[inline(always)]
+        fn #name<T: ::rotseq::__private::Lanes>(
+            m: &[[T; 3]; 3],
+        ) -> ::rotseq::__private::LaneDecomposition<T> {
+            let mid = #mid;
+            let es = #es;
+            let ec = #ec;
+            let middle = ::rotseq::__private::middle_lanes::<T, #sine_like>(mid, es, ec);
+            let (sn3, cn3) = (middle.sin3, middle.cos3);
+            let y = #y;
+            let x = #x;
+            middle.finish(y, x, [#l0, #l1])
         }
     })
 }
@@ -243,9 +290,11 @@ fn sequence_type(
     }
     doc.push_str(&markdown::rustdoc(&ds, names));
     let mut fns = Vec::new();
+    let mut lane_fns = Vec::new();
     for d in &ds {
         fns.push(compose_fn(d)?);
         fns.push(decompose_fn(d)?);
+        lane_fns.push(decompose_lanes_fn(d)?);
     }
     let variant = kind_variant(seq);
     let axes = seq.axes().map(axis_tokens);
@@ -265,6 +314,10 @@ fn sequence_type(
             const ANGLE_NAMES: [&'static str; 3] = [#(#name_strs),*];
             const FORMULAS: ::rotseq::Formulas = #formulas;
             #(#fns)*
+        }
+
+        impl ::rotseq::batch::BatchSequence for #ident {
+            #(#lane_fns)*
         }
     })
 }
@@ -381,6 +434,14 @@ pub fn builtin() -> Result<TokenStream, DeriveError> {
             /// [`Sequence::compose_rows`] for the sequence chosen at run time.
             pub fn compose_rows<F: FormSpec, T: Real>(self, form: F, angles: Angles<T>) -> [[T; 3]; 3] {
                 match self { #(SequenceKind::#variants => form.compose::<#variants, T>(angles),)* }
+            }
+
+            /// Runs `v` with the type of this sequence: the one dispatch of the
+            /// run-time batch methods (hidden; see `rotseq::batch`).
+            #[doc(hidden)]
+            #[inline]
+            pub fn __visit_batch<V: ::rotseq::batch::KindVisitor>(self, v: V) -> V::Output {
+                match self { #(SequenceKind::#variants => v.visit::<#variants>(),)* }
             }
 
             /// [`Sequence::decompose_rows_unchecked`] for the sequence chosen at run time.

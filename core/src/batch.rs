@@ -1,0 +1,379 @@
+//! Batch decomposition: many matrices per call, into a buffer the caller
+//! provides, on SIMD lanes where the CPU has them.
+//!
+//! The per-sequence code is the same derivation as the scalar path: the
+//! macro emits, next to each scalar `decompose_*`, a lane-generic twin
+//! (`BatchSequence`) with the same entries, signs and residual formulas,
+//! written against [`Lanes`](crate::__private::Lanes) instead of
+//! [`Real`]. Only the three atan2 calls differ: the lanes use a branch-free
+//! polynomial kernel (see [`atan2`] for its bound) instead of libm.
+//!
+//! - Which code runs is decided once per call, at run time: AVX2 + FMA
+//!   (`is_x86_feature_detected!`, cached by std) runs 4 f64 or 8 f32
+//!   matrices per step; any other CPU runs the scalar generated functions in
+//!   a loop. No `-C target-cpu` is needed; [`simd_level`] says which path a
+//!   machine takes.
+//! - Gimbal lock is decided exactly as in the scalar path: the same
+//!   distance h = sqrt(es^2 + ec^2), computed with the same operations, at
+//!   or below [`Real::LOCK_THRESHOLD`] sets a3 = 0 and reports the lock as
+//!   data in each [`Decomposition`]. Lock detection therefore agrees bit for
+//!   bit with [`Sequence::decompose_unchecked`]; the angles agree to the
+//!   atan2 kernel's few ulp.
+//! - Input is not checked (as [`Sequence::decompose_unchecked`]): finite
+//!   input gives finite angles; check untrusted matrices with
+//!   [`check_rotation`](crate::check_rotation) first.
+//! - Mismatched slice lengths are an error ([`LengthMismatch`]), never a
+//!   panic, and nothing is written then.
+//!
+//! ```
+//! use rotseq::batch::{self, BatchSequence};
+//! use rotseq::{Angles, FrameIntrinsic, Sequence, Zxy};
+//!
+//! let ms: Vec<[[f64; 3]; 3]> = (0..10)
+//!     .map(|i| Zxy::compose_rows(FrameIntrinsic, Angles::new(0.1 * i as f64, 0.2, -0.3)))
+//!     .collect();
+//! let mut out = batch::buffer(ms.len());
+//! Zxy::decompose_batch(FrameIntrinsic, &ms, &mut out)?;
+//! assert!((out[7].angles.a1 - 0.7).abs() < 1e-14);
+//!
+//! // Chosen at run time: one dispatch for the whole slice.
+//! let kind: rotseq::SequenceKind = "zxy".parse().unwrap();
+//! kind.decompose_batch(rotseq::Form::FrameIntrinsic, &ms, &mut out)?;
+//! # Ok::<(), batch::LengthMismatch>(())
+//! ```
+
+mod atan;
+pub(crate) mod lanes;
+#[cfg(target_arch = "x86_64")]
+mod x86;
+
+use crate::__private::LaneDecomposition;
+use crate::{
+    Decomposition, Form, FormSpec, FrameExtrinsic, FrameIntrinsic, Real, Sequence, SequenceKind,
+    VectorExtrinsic, VectorIntrinsic,
+};
+use core::fmt;
+use lanes::Lanes;
+
+/// Input and output slices of different lengths.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct LengthMismatch {
+    /// Length of the input slice (matrices, or `y` for [`atan2`]).
+    pub input: usize,
+    /// Length of the output (or the other input) slice.
+    pub output: usize,
+}
+
+impl fmt::Display for LengthMismatch {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(
+            f,
+            "batch slices differ in length: {} in, {} out; give one output per input",
+            self.input, self.output
+        )
+    }
+}
+
+impl std::error::Error for LengthMismatch {}
+
+/// An output buffer for `len` decompositions, filled with the
+/// decomposition of the identity (angles 0, not locked, distance 1): what
+/// the batch functions then overwrite. Allocate it once and reuse it.
+pub fn buffer<T: BatchReal>(len: usize) -> Vec<Decomposition<T>> {
+    let identity = Decomposition {
+        angles: crate::Angles::new(T::ZERO, T::ZERO, T::ZERO),
+        lock: crate::Lock::Free,
+        singularity_distance: T::ONE,
+    };
+    vec![identity; len]
+}
+
+/// Which code the batch functions run on this machine.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum SimdLevel {
+    /// AVX2 + FMA lanes: 4 f64 or 8 f32 per step, the polynomial atan2.
+    Avx2Fma,
+    /// The scalar generated functions in a loop, libm's atan2.
+    Scalar,
+}
+
+/// The path the batch functions take on this CPU (detected at run time).
+pub fn simd_level() -> SimdLevel {
+    #[cfg(target_arch = "x86_64")]
+    if std::is_x86_feature_detected!("avx2") && std::is_x86_feature_detected!("fma") {
+        return SimdLevel::Avx2Fma;
+    }
+    SimdLevel::Scalar
+}
+
+pub(crate) const fn identity<T: Real>() -> [[T; 3]; 3] {
+    [
+        [T::ONE, T::ZERO, T::ZERO],
+        [T::ZERO, T::ONE, T::ZERO],
+        [T::ZERO, T::ZERO, T::ONE],
+    ]
+}
+
+/// A form marker that also selects the generated lane function (hidden:
+/// implemented for the four markers of [`crate::form`]).
+#[doc(hidden)]
+pub trait LaneForm: FormSpec + Default {
+    /// `S`'s generated lane decomposition for this form.
+    fn lanes<S: BatchSequence, L: Lanes>(m: &[[L; 3]; 3]) -> LaneDecomposition<L>;
+}
+
+macro_rules! lane_form {
+    ($marker:ident, $f:ident) => {
+        impl LaneForm for $marker {
+            #[inline(always)]
+            fn lanes<S: BatchSequence, L: Lanes>(m: &[[L; 3]; 3]) -> LaneDecomposition<L> {
+                S::$f(m)
+            }
+        }
+    };
+}
+lane_form!(FrameIntrinsic, decompose_lanes_frame_intrinsic);
+lane_form!(FrameExtrinsic, decompose_lanes_frame_extrinsic);
+lane_form!(VectorIntrinsic, decompose_lanes_vector_intrinsic);
+lane_form!(VectorExtrinsic, decompose_lanes_vector_extrinsic);
+
+mod sealed {
+    pub trait Sealed {}
+    impl Sealed for f32 {}
+    impl Sealed for f64 {}
+}
+
+/// `f32` or `f64` in the batch functions.
+pub trait BatchReal: Real + Send + Sync + sealed::Sealed {
+    #[doc(hidden)]
+    fn decompose_slice<S: BatchSequence, F: LaneForm>(
+        input: &[[[Self; 3]; 3]],
+        out: &mut [Decomposition<Self>],
+    );
+    #[doc(hidden)]
+    fn atan2_slice(y: &[Self], x: &[Self], out: &mut [Self]);
+}
+
+fn scalar_slice<S: Sequence, F: LaneForm, T: Real>(
+    input: &[[[T; 3]; 3]],
+    out: &mut [Decomposition<T>],
+) {
+    for (m, o) in input.iter().zip(out) {
+        *o = F::default().decompose::<S, T>(m);
+    }
+}
+
+macro_rules! batch_real {
+    ($t:ty, $decompose:ident, $atan2:ident) => {
+        impl BatchReal for $t {
+            #[inline]
+            fn decompose_slice<S: BatchSequence, F: LaneForm>(
+                input: &[[[$t; 3]; 3]],
+                out: &mut [Decomposition<$t>],
+            ) {
+                debug_assert_eq!(input.len(), out.len());
+                #[cfg(target_arch = "x86_64")]
+                if simd_level() == SimdLevel::Avx2Fma {
+                    // SAFETY: AVX2 and FMA were just detected; the callers
+                    // checked the lengths.
+                    unsafe { x86::$decompose::<S, F>(input, out) };
+                    return;
+                }
+                scalar_slice::<S, F, $t>(input, out);
+            }
+
+            #[inline]
+            fn atan2_slice(y: &[$t], x: &[$t], out: &mut [$t]) {
+                #[cfg(target_arch = "x86_64")]
+                if simd_level() == SimdLevel::Avx2Fma {
+                    // SAFETY: as above.
+                    unsafe { x86::$atan2(y, x, out) };
+                    return;
+                }
+                for ((y, x), o) in y.iter().zip(x).zip(out) {
+                    *o = y.atan2(*x);
+                }
+            }
+        }
+    };
+}
+batch_real!(f64, decompose_f64, atan2_f64);
+batch_real!(f32, decompose_f32, atan2_f32);
+
+fn check_len(input: usize, output: usize) -> Result<(), LengthMismatch> {
+    if input == output {
+        Ok(())
+    } else {
+        Err(LengthMismatch { input, output })
+    }
+}
+
+/// Decomposes every matrix of `input` (row-major, unchecked) in `form` into
+/// `out[i]`, dispatching on the form once for the slice.
+fn run<S: BatchSequence, F: FormSpec, T: BatchReal>(
+    form: F,
+    input: &[[[T; 3]; 3]],
+    out: &mut [Decomposition<T>],
+) -> Result<(), LengthMismatch> {
+    check_len(input.len(), out.len())?;
+    // A marker type folds this `match` away; a run-time `Form` pays it once.
+    match form.form() {
+        Form::FrameIntrinsic => T::decompose_slice::<S, FrameIntrinsic>(input, out),
+        Form::FrameExtrinsic => T::decompose_slice::<S, FrameExtrinsic>(input, out),
+        Form::VectorIntrinsic => T::decompose_slice::<S, VectorIntrinsic>(input, out),
+        Form::VectorExtrinsic => T::decompose_slice::<S, VectorExtrinsic>(input, out),
+    }
+    Ok(())
+}
+
+/// A sequence with a generated lane (SIMD) decomposition: every built-in
+/// sequence and every type made with [`sequence!`](crate::sequence!). Never
+/// implement it by hand.
+pub trait BatchSequence: Sequence {
+    /// Generated: frame, intrinsic decompose on lanes.
+    #[doc(hidden)]
+    fn decompose_lanes_frame_intrinsic<L: Lanes>(m: &[[L; 3]; 3]) -> LaneDecomposition<L>;
+    /// Generated: frame, extrinsic decompose on lanes.
+    #[doc(hidden)]
+    fn decompose_lanes_frame_extrinsic<L: Lanes>(m: &[[L; 3]; 3]) -> LaneDecomposition<L>;
+    /// Generated: vector, intrinsic decompose on lanes.
+    #[doc(hidden)]
+    fn decompose_lanes_vector_intrinsic<L: Lanes>(m: &[[L; 3]; 3]) -> LaneDecomposition<L>;
+    /// Generated: vector, extrinsic decompose on lanes.
+    #[doc(hidden)]
+    fn decompose_lanes_vector_extrinsic<L: Lanes>(m: &[[L; 3]; 3]) -> LaneDecomposition<L>;
+
+    /// Decomposes every matrix of `input` (row-major `[[T; 3]; 3]`, not
+    /// checked, as [`Sequence::decompose_unchecked`]) in `form` into the
+    /// matching element of `out`. No allocation; the lock state of each
+    /// matrix is in its [`Decomposition`].
+    ///
+    /// # Errors
+    /// [`LengthMismatch`] when `out.len() != input.len()` (nothing written).
+    fn decompose_batch<F: FormSpec, T: BatchReal>(
+        form: F,
+        input: &[[[T; 3]; 3]],
+        out: &mut [Decomposition<T>],
+    ) -> Result<(), LengthMismatch> {
+        run::<Self, F, T>(form, input, out)
+    }
+
+    /// [`BatchSequence::decompose_batch`] split over the rayon thread pool
+    /// in blocks of [`PAR_BLOCK`] matrices.
+    ///
+    /// # Errors
+    /// [`LengthMismatch`] as for [`BatchSequence::decompose_batch`].
+    #[cfg(feature = "rayon")]
+    fn par_decompose_batch<F: FormSpec + Send + Sync, T: BatchReal>(
+        form: F,
+        input: &[[[T; 3]; 3]],
+        out: &mut [Decomposition<T>],
+    ) -> Result<(), LengthMismatch> {
+        use rayon::prelude::*;
+        check_len(input.len(), out.len())?;
+        input
+            .par_chunks(PAR_BLOCK)
+            .zip(out.par_chunks_mut(PAR_BLOCK))
+            .for_each(|(i, o)| {
+                // Lengths are equal block by block.
+                let _ = run::<Self, F, T>(form, i, o);
+            });
+        Ok(())
+    }
+}
+
+/// Matrices per rayon task: large enough that scheduling is noise (about
+/// 30 us of work), small enough to balance two to dozens of cores.
+#[cfg(feature = "rayon")]
+pub const PAR_BLOCK: usize = 4096;
+
+/// Calls [`KindVisitor::visit`] with the type of a [`SequenceKind`]
+/// (hidden: the generated dispatch behind the run-time batch methods).
+#[doc(hidden)]
+pub trait KindVisitor {
+    /// What the visit returns.
+    type Output;
+    /// Runs with `S`.
+    fn visit<S: BatchSequence>(self) -> Self::Output;
+}
+
+struct Batch<'a, F, T: Real> {
+    form: F,
+    input: &'a [[[T; 3]; 3]],
+    out: &'a mut [Decomposition<T>],
+    parallel: bool,
+}
+
+impl<F: FormSpec + Send + Sync, T: BatchReal> KindVisitor for Batch<'_, F, T> {
+    type Output = Result<(), LengthMismatch>;
+    #[inline]
+    fn visit<S: BatchSequence>(self) -> Self::Output {
+        #[cfg(feature = "rayon")]
+        if self.parallel {
+            return S::par_decompose_batch(self.form, self.input, self.out);
+        }
+        let _ = self.parallel;
+        S::decompose_batch(self.form, self.input, self.out)
+    }
+}
+
+impl SequenceKind {
+    /// [`BatchSequence::decompose_batch`] for the sequence chosen at run
+    /// time: one dispatch per slice, then the same loop as the type path.
+    ///
+    /// # Errors
+    /// [`LengthMismatch`] when `out.len() != input.len()` (nothing written).
+    pub fn decompose_batch<F: FormSpec + Send + Sync, T: BatchReal>(
+        self,
+        form: F,
+        input: &[[[T; 3]; 3]],
+        out: &mut [Decomposition<T>],
+    ) -> Result<(), LengthMismatch> {
+        self.__visit_batch(Batch {
+            form,
+            input,
+            out,
+            parallel: false,
+        })
+    }
+
+    /// [`BatchSequence::par_decompose_batch`] for the sequence chosen at run
+    /// time.
+    ///
+    /// # Errors
+    /// [`LengthMismatch`] when `out.len() != input.len()` (nothing written).
+    #[cfg(feature = "rayon")]
+    pub fn par_decompose_batch<F: FormSpec + Send + Sync, T: BatchReal>(
+        self,
+        form: F,
+        input: &[[[T; 3]; 3]],
+        out: &mut [Decomposition<T>],
+    ) -> Result<(), LengthMismatch> {
+        self.__visit_batch(Batch {
+            form,
+            input,
+            out,
+            parallel: true,
+        })
+    }
+}
+
+/// Four-quadrant arctangent of `y[i] / x[i]` into `out[i]`, with the
+/// kernel the batch decomposition uses: on AVX2 + FMA a branch-free
+/// polynomial (one division, 11 FMA pairs, a two-float quadrant constant),
+/// elsewhere libm's `atan2`.
+///
+/// Bound (finite arguments): within 2 ulp of libm's `atan2` (`f64`) and
+/// `atan2f` (`f32`), zeros of both signs and subnormals included; tested
+/// over dense grids and adversarial arguments in `tests/tests/batch.rs`.
+/// Results can be -pi where libm's are (y = -0.0, x < 0). Non-finite
+/// arguments: (inf, inf) gives NaN, not a multiple of pi/4.
+///
+/// # Errors
+/// [`LengthMismatch`] when the three lengths are not equal (nothing written).
+pub fn atan2<T: BatchReal>(y: &[T], x: &[T], out: &mut [T]) -> Result<(), LengthMismatch> {
+    check_len(y.len(), x.len())?;
+    check_len(y.len(), out.len())?;
+    T::atan2_slice(y, x, out);
+    Ok(())
+}

@@ -1,0 +1,254 @@
+//! AVX2 + FMA lanes (4 x f64, 8 x f32) and the slice loops that run the
+//! generated lane decompositions on them. Everything here is reached only
+//! after `is_x86_feature_detected!` said yes (see `super::Level`).
+//!
+//! The lane methods are `#[inline(always)]` without a target feature of
+//! their own: they are always inlined into the `#[target_feature(enable =
+//! "avx2,fma")]` loops below, where the intrinsics then inline as single
+//! instructions. That is what lets one binary carry this path and the
+//! portable one without `-C target-cpu`.
+
+use super::atan::{self, AtanConsts};
+use super::lanes::{Lanes, sealed::Sealed};
+use super::{LaneForm, identity};
+use crate::__private::{LaneDecomposition, assemble};
+use crate::{BatchSequence, Decomposition};
+use core::arch::x86_64::*;
+use core::ops::{Add, Div, Mul, Neg, Sub};
+
+macro_rules! lanes {
+    (
+        $name:ident, $vec:ty, $t:ty, $n:literal, $k:expr,
+        add $add:ident, sub $sub:ident, mul $mul:ident, div $div:ident,
+        sqrt $sqrt:ident, max $max:ident, min $min:ident, fma $fma:ident,
+        cmp $cmp:ident, blend $blend:ident, and $and:ident, andnot $andnot:ident,
+        or $or:ident, xor $xor:ident, set1 $set1:ident
+    ) => {
+        /// AVX2 lanes. Constructing one is sound only where AVX2 and FMA
+        /// were detected; this module is the only place that does.
+        #[derive(Clone, Copy)]
+        pub struct $name($vec);
+
+        impl Sealed for $name {}
+
+        impl Add for $name {
+            type Output = Self;
+            #[inline(always)]
+            fn add(self, o: Self) -> Self {
+                // SAFETY: the type exists only where AVX2 was detected.
+                unsafe { $name($add(self.0, o.0)) }
+            }
+        }
+        impl Sub for $name {
+            type Output = Self;
+            #[inline(always)]
+            fn sub(self, o: Self) -> Self {
+                // SAFETY: as for `add`.
+                unsafe { $name($sub(self.0, o.0)) }
+            }
+        }
+        impl Mul for $name {
+            type Output = Self;
+            #[inline(always)]
+            fn mul(self, o: Self) -> Self {
+                // SAFETY: as for `add`.
+                unsafe { $name($mul(self.0, o.0)) }
+            }
+        }
+        impl Div for $name {
+            type Output = Self;
+            #[inline(always)]
+            fn div(self, o: Self) -> Self {
+                // SAFETY: as for `add`.
+                unsafe { $name($div(self.0, o.0)) }
+            }
+        }
+        impl Neg for $name {
+            type Output = Self;
+            #[inline(always)]
+            fn neg(self) -> Self {
+                // Flipping the sign bit is what scalar negation does (also
+                // for 0 and NaN), unlike 0 - x.
+                // SAFETY: as for `add`.
+                unsafe { $name($xor(self.0, $set1(-0.0))) }
+            }
+        }
+
+        impl Lanes for $name {
+            type Scalar = $t;
+            type Mask = $vec;
+            // SAFETY (both): a SIMD vector is plain bits, as the array.
+            const ZERO: Self = $name(unsafe { core::mem::transmute::<[$t; $n], $vec>([0.0; $n]) });
+            const ONE: Self = $name(unsafe { core::mem::transmute::<[$t; $n], $vec>([1.0; $n]) });
+            #[inline(always)]
+            fn splat(x: $t) -> Self {
+                // SAFETY: as for `add`.
+                unsafe { $name($set1(x)) }
+            }
+            #[inline(always)]
+            fn sqrt(self) -> Self {
+                // SAFETY: as for `add`.
+                unsafe { $name($sqrt(self.0)) }
+            }
+            #[inline(always)]
+            fn abs(self) -> Self {
+                // SAFETY: as for `add`.
+                unsafe { $name($andnot($set1(-0.0), self.0)) }
+            }
+            #[inline(always)]
+            fn max(self, o: Self) -> Self {
+                // SAFETY: as for `add`.
+                unsafe { $name($max(self.0, o.0)) }
+            }
+            #[inline(always)]
+            fn min(self, o: Self) -> Self {
+                // SAFETY: as for `add`.
+                unsafe { $name($min(self.0, o.0)) }
+            }
+            #[inline(always)]
+            fn mul_add(self, a: Self, b: Self) -> Self {
+                // SAFETY: FMA was detected with AVX2.
+                unsafe { $name($fma(self.0, a.0, b.0)) }
+            }
+            #[inline(always)]
+            fn gt(self, o: Self) -> $vec {
+                // SAFETY: as for `add`.
+                unsafe { $cmp::<_CMP_GT_OQ>(self.0, o.0) }
+            }
+            #[inline(always)]
+            fn le(self, o: Self) -> $vec {
+                // SAFETY: as for `add`.
+                unsafe { $cmp::<_CMP_LE_OQ>(self.0, o.0) }
+            }
+            #[inline(always)]
+            fn sign_mask(self) -> $vec {
+                // blendv reads only the sign bit: the value is its own mask.
+                self.0
+            }
+            #[inline(always)]
+            fn mask_xor(a: $vec, b: $vec) -> $vec {
+                // SAFETY: as for `add`.
+                unsafe { $xor(a, b) }
+            }
+            #[inline(always)]
+            fn select(m: $vec, a: Self, b: Self) -> Self {
+                // SAFETY: as for `add`.
+                unsafe { $name($blend(b.0, a.0, m)) }
+            }
+            #[inline(always)]
+            fn with_sign_of(self, y: Self) -> Self {
+                // SAFETY: as for `add`.
+                unsafe { $name($or(self.0, $and(y.0, $set1(-0.0)))) }
+            }
+            #[inline(always)]
+            fn atan2(self, x: Self) -> Self {
+                const K: &AtanConsts<$t> = &$k;
+                atan::atan2(self, x, K)
+            }
+        }
+
+        impl $name {
+            #[inline(always)]
+            fn load(v: &[$t; $n]) -> Self {
+                // SAFETY: `v` holds exactly one vector; AVX2 as for `add`.
+                unsafe { $name(core::mem::transmute::<[$t; $n], $vec>(*v)) }
+            }
+            #[inline(always)]
+            fn store(self) -> [$t; $n] {
+                // SAFETY: a SIMD vector is plain bits, as the array.
+                unsafe { core::mem::transmute::<$vec, [$t; $n]>(self.0) }
+            }
+        }
+    };
+}
+
+lanes!(
+    F64x4, __m256d, f64, 4, atan::F64,
+    add _mm256_add_pd, sub _mm256_sub_pd, mul _mm256_mul_pd, div _mm256_div_pd,
+    sqrt _mm256_sqrt_pd, max _mm256_max_pd, min _mm256_min_pd, fma _mm256_fmadd_pd,
+    cmp _mm256_cmp_pd, blend _mm256_blendv_pd, and _mm256_and_pd, andnot _mm256_andnot_pd,
+    or _mm256_or_pd, xor _mm256_xor_pd, set1 _mm256_set1_pd
+);
+lanes!(
+    F32x8, __m256, f32, 8, atan::F32,
+    add _mm256_add_ps, sub _mm256_sub_ps, mul _mm256_mul_ps, div _mm256_div_ps,
+    sqrt _mm256_sqrt_ps, max _mm256_max_ps, min _mm256_min_ps, fma _mm256_fmadd_ps,
+    cmp _mm256_cmp_ps, blend _mm256_blendv_ps, and _mm256_and_ps, andnot _mm256_andnot_ps,
+    or _mm256_or_ps, xor _mm256_xor_ps, set1 _mm256_set1_ps
+);
+
+macro_rules! runs {
+    ($decompose:ident, $atan2:ident, $name:ident, $t:ty, $n:literal) => {
+        /// The slice loop on AVX2 lanes: transposes each block of matrices
+        /// into one vector per entry (entries the formulas never read are
+        /// dead code after inlining), runs the generated lane function and
+        /// writes one scalar `Decomposition` per matrix. The tail is padded
+        /// with identity matrices.
+        ///
+        /// # Safety
+        /// AVX2 and FMA must be available; `input` and `out` have equal
+        /// lengths.
+        #[target_feature(enable = "avx2,fma")]
+        pub(super) unsafe fn $decompose<S: BatchSequence, F: LaneForm>(
+            input: &[[[$t; 3]; 3]],
+            out: &mut [Decomposition<$t>],
+        ) {
+            #[inline(always)]
+            fn block<S: BatchSequence, F: LaneForm>(
+                ms: &[[[$t; 3]; 3]; $n],
+                out: &mut [Decomposition<$t>],
+            ) {
+                let m: [[$name; 3]; 3] = core::array::from_fn(|r| {
+                    core::array::from_fn(|c| $name::load(&core::array::from_fn(|k| ms[k][r][c])))
+                });
+                let d: LaneDecomposition<$name> = F::lanes::<S, $name>(&m);
+                let (a1, a2, a3) = (d.a1.store(), d.a2.store(), d.a3.store());
+                let (h, mid) = (d.h.store(), d.mid.store());
+                for (k, o) in out.iter_mut().enumerate() {
+                    *o = assemble(a1[k], a2[k], a3[k], h[k], mid[k], d.sine_like, d.combos);
+                }
+            }
+            let mut blocks = input.chunks_exact($n);
+            let mut outs = out.chunks_exact_mut($n);
+            for (ms, o) in (&mut blocks).zip(&mut outs) {
+                let ms: &[[[$t; 3]; 3]; $n] = ms.try_into().expect("chunks_exact");
+                block::<S, F>(ms, o);
+            }
+            let rest = blocks.remainder();
+            if !rest.is_empty() {
+                let mut pad = [identity::<$t>(); $n];
+                pad[..rest.len()].copy_from_slice(rest);
+                block::<S, F>(&pad, outs.into_remainder());
+            }
+        }
+
+        /// atan2 over slices on AVX2 lanes, the tail padded with (0, 1).
+        ///
+        /// # Safety
+        /// AVX2 and FMA must be available; the slices have equal lengths.
+        #[target_feature(enable = "avx2,fma")]
+        pub(super) unsafe fn $atan2(y: &[$t], x: &[$t], out: &mut [$t]) {
+            let mut ys = y.chunks_exact($n);
+            let mut xs = x.chunks_exact($n);
+            let mut os = out.chunks_exact_mut($n);
+            for ((y, x), o) in (&mut ys).zip(&mut xs).zip(&mut os) {
+                let yv = $name::load(y.try_into().expect("chunks_exact"));
+                let xv = $name::load(x.try_into().expect("chunks_exact"));
+                o.copy_from_slice(&yv.atan2(xv).store());
+            }
+            let (yr, xr) = (ys.remainder(), xs.remainder());
+            if !yr.is_empty() {
+                let (mut yp, mut xp) = ([0.0; $n], [1.0; $n]);
+                yp[..yr.len()].copy_from_slice(yr);
+                xp[..xr.len()].copy_from_slice(xr);
+                let r = $name::load(&yp).atan2($name::load(&xp)).store();
+                let o = os.into_remainder();
+                let len = o.len();
+                o.copy_from_slice(&r[..len]);
+            }
+        }
+    };
+}
+
+runs!(decompose_f64, atan2_f64, F64x4, f64, 4);
+runs!(decompose_f32, atan2_f32, F32x8, f32, 8);

@@ -1,0 +1,410 @@
+//! The batch path: the vectorised atan2 kernel against libm, and batch
+//! decomposition against the scalar path and by recomposition, for all 12
+//! sequences x 4 forms on random, near-lock-with-noise and exact-lock
+//! input. Accuracy only: no timing here.
+
+use rotseq::batch::{self, BatchSequence, LengthMismatch, SimdLevel};
+use rotseq::{Angles, Form, FrameIntrinsic, Lock, SequenceKind};
+use rotseq_tests::plain::{self, M3, angle_diff, max_diff};
+use std::f64::consts::{FRAC_PI_2, PI};
+
+const EPS: f64 = f64::EPSILON;
+
+/// SplitMix64, as in the other integration tests.
+struct Rng(u64);
+impl Rng {
+    fn next(&mut self) -> u64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^ (z >> 31)
+    }
+    fn unit(&mut self) -> f64 {
+        (self.next() >> 11) as f64 / (1u64 << 53) as f64
+    }
+    fn range(&mut self, lo: f64, hi: f64) -> f64 {
+        lo + (hi - lo) * self.unit()
+    }
+}
+
+/// Distance in units in the last place, through the ordered integer
+/// images of the floats (so 0.0 and -0.0 are 0 apart, and the count is
+/// exact across binades and signs).
+fn ulps64(a: f64, b: f64) -> u64 {
+    let key = |x: f64| {
+        let i = x.to_bits() as i64;
+        if i < 0 { i64::MIN - i } else { i }
+    };
+    key(a).abs_diff(key(b))
+}
+
+fn ulps32(a: f32, b: f32) -> u32 {
+    let key = |x: f32| {
+        let i = x.to_bits() as i32;
+        if i < 0 { i32::MIN - i } else { i }
+    };
+    key(a).abs_diff(key(b))
+}
+
+/// Dense and adversarial (y, x) pairs: a fine sweep of the angle at many
+/// radii, random pairs over wide exponent ranges, and the edges (signed
+/// zeros, subnormals, |y| = |x| and one ulp off it, x = -0 and tiny
+/// negative x, ratios at the quadrant constants' roundings).
+fn pairs64() -> Vec<(f64, f64)> {
+    let mut v = Vec::new();
+    let n = 200_000;
+    for r in [1.0, 1e-300, 3e-310, 1e300, 0.7] {
+        for i in 0..n {
+            let t = -PI + 2.0 * PI * (i as f64 + 0.5) / n as f64;
+            v.push((r * t.sin(), r * t.cos()));
+        }
+    }
+    let mut rng = Rng(11);
+    for _ in 0..200_000 {
+        let y = rng.range(-1.0, 1.0) * 2f64.powf(rng.range(-60.0, 60.0));
+        let x = rng.range(-1.0, 1.0) * 2f64.powf(rng.range(-60.0, 60.0));
+        v.push((y, x));
+        v.push((rng.range(-1.0, 1.0), rng.range(-1.0, 1.0)));
+    }
+    let edge = [
+        0.0,
+        -0.0,
+        f64::MIN_POSITIVE,
+        -f64::MIN_POSITIVE,
+        5e-324,
+        -5e-324,
+        1e-300,
+        1.0,
+        -1.0,
+        1.0 + EPS,
+        1.0 - EPS / 2.0,
+        -1.0 - EPS,
+        f64::MAX,
+        -f64::MAX,
+        0.5,
+        2.0,
+        1e-17,
+        -1e-17,
+    ];
+    for &y in &edge {
+        for &x in &edge {
+            v.push((y, x));
+        }
+    }
+    // Near |y| = |x|, where the reduction swaps.
+    for i in 0..20_000 {
+        let x = 1.0 + i as f64 * 1e-5;
+        for k in -3i64..=3 {
+            let y = f64::from_bits((x.to_bits() as i64 + k) as u64);
+            v.extend([(y, x), (-y, x), (y, -x), (-y, -x)]);
+        }
+    }
+    v
+}
+
+#[test]
+fn atan2_f64_is_within_2_ulp_of_libm() {
+    let (y, x): (Vec<f64>, Vec<f64>) = pairs64().into_iter().unzip();
+    let mut out = vec![0.0; y.len()];
+    batch::atan2(&y, &x, &mut out).unwrap();
+    let mut worst = (0, 0.0, 0.0);
+    for i in 0..y.len() {
+        let want = y[i].atan2(x[i]);
+        let u = ulps64(out[i], want);
+        assert!(
+            u <= 2,
+            "atan2({:e}, {:e}) = {:e}, libm {:e}: {u} ulp",
+            y[i],
+            x[i],
+            out[i],
+            want
+        );
+        if u > worst.0 {
+            worst = (u, y[i], x[i]);
+        }
+    }
+    eprintln!(
+        "atan2 f64 ({:?}): worst {} ulp at ({:e}, {:e}) over {} pairs",
+        batch::simd_level(),
+        worst.0,
+        worst.1,
+        worst.2,
+        y.len()
+    );
+}
+
+#[test]
+fn atan2_f32_is_within_2_ulp_of_libm() {
+    let mut pairs: Vec<(f32, f32)> = pairs64()
+        .into_iter()
+        .map(|(y, x)| (y as f32, x as f32))
+        .filter(|(y, x)| y.is_finite() && x.is_finite())
+        .collect();
+    for &y in &[0.0f32, -0.0, f32::MIN_POSITIVE, 1e-45, -1e-45, 1.0, -1.0] {
+        for &x in &[0.0f32, -0.0, f32::MIN_POSITIVE, 1e-45, -1e-45, 1.0, -1.0] {
+            pairs.push((y, x));
+        }
+    }
+    let (y, x): (Vec<f32>, Vec<f32>) = pairs.into_iter().unzip();
+    let mut out = vec![0.0; y.len()];
+    batch::atan2(&y, &x, &mut out).unwrap();
+    let mut worst = 0;
+    for i in 0..y.len() {
+        let want = y[i].atan2(x[i]);
+        let u = ulps32(out[i], want);
+        assert!(
+            u <= 2,
+            "atan2f({:e}, {:e}) = {:e}, libm {:e}: {u} ulp",
+            y[i],
+            x[i],
+            out[i],
+            want
+        );
+        worst = worst.max(u);
+    }
+    eprintln!("atan2 f32: worst {worst} ulp over {} pairs", y.len());
+}
+
+fn all_forms() -> impl Iterator<Item = (SequenceKind, Form)> {
+    SequenceKind::ALL
+        .into_iter()
+        .flat_map(|k| Form::ALL.into_iter().map(move |f| (k, f)))
+}
+
+fn compose(k: SequenceKind, f: Form, a: [f64; 3]) -> M3 {
+    k.compose_rows(f, Angles::from(a))
+}
+
+/// Random, near-lock-with-noise (M = A (A^T T) in floating point, T within
+/// 1e-13..1e-7 rad of lock) and exact-lock matrices for one sequence.
+fn inputs(k: SequenceKind, f: Form, rng: &mut Rng) -> Vec<M3> {
+    let singular: [f64; 2] = if k.is_euler() {
+        [0.0, PI]
+    } else {
+        [FRAC_PI_2, -FRAC_PI_2]
+    };
+    let mut v = Vec::new();
+    for _ in 0..203 {
+        let a = [rng.range(-PI, PI), rng.range(-PI, PI), rng.range(-PI, PI)];
+        v.push(compose(k, f, a));
+    }
+    for _ in 0..201 {
+        let off = 10f64.powf(rng.range(-13.0, -7.0)) * if rng.unit() < 0.5 { 1.0 } else { -1.0 };
+        let a2 = singular[usize::from(rng.unit() < 0.5)] + off;
+        let t = compose(k, f, [rng.range(-PI, PI), a2, rng.range(-PI, PI)]);
+        let a = plain::compose(
+            [2, 1, 0],
+            Form::VectorIntrinsic,
+            [rng.range(-PI, PI), rng.range(-PI, PI), rng.range(-PI, PI)],
+        );
+        v.push(plain::mul(&a, &plain::mul(&plain::transpose(&a), &t)));
+    }
+    for i in 0..50 {
+        let a2 = singular[i % 2];
+        v.push(compose(k, f, [rng.range(-PI, PI), a2, rng.range(-PI, PI)]));
+    }
+    v
+}
+
+#[test]
+fn batch_rebuilds_and_matches_the_scalar_path_for_all_48() {
+    let mut rng = Rng(3);
+    let (mut worst_rebuild, mut worst_vs_scalar) = (0.0f64, 0.0f64);
+    let mut locked = 0;
+    for (k, f) in all_forms() {
+        let ms = inputs(k, f, &mut rng);
+        let mut out = batch::buffer(ms.len());
+        k.decompose_batch(f, &ms, &mut out).unwrap();
+        for (m, d) in ms.iter().zip(&out) {
+            let s = k.decompose_unchecked(f, m);
+            // The lock policy is the scalar one, bit for bit.
+            assert_eq!(s.singularity_distance, d.singularity_distance, "{k} {f}");
+            assert_eq!(s.lock.is_locked(), d.lock.is_locked(), "{k} {f}");
+            if let (
+                Lock::Locked {
+                    at, combination, ..
+                },
+                Lock::Locked {
+                    at: at2,
+                    combination: c2,
+                    value,
+                },
+            ) = (s.lock, d.lock)
+            {
+                locked += 1;
+                assert_eq!((at, combination), (at2, c2), "{k} {f}");
+                assert_eq!(d.angles.a3, 0.0);
+                assert_eq!(value, d.angles.a1);
+            }
+            for (a, b) in s.angles.to_array().into_iter().zip(d.angles.to_array()) {
+                assert!(b > -PI && b <= PI, "{k} {f}: {b} out of range");
+                worst_vs_scalar = worst_vs_scalar.max(angle_diff(a, b).abs() / EPS);
+            }
+            let back = compose(k, f, d.angles.to_array());
+            // The documented bound: 4 eps beyond the input's own deviation
+            // from orthonormality.
+            let dev = rotseq::check::orthonormality_deviation(m) / EPS;
+            let err = max_diff(m, &back) / EPS;
+            worst_rebuild = worst_rebuild.max(err - dev);
+            assert!(
+                err <= 4.0 + dev,
+                "{k} {f}: rebuilt to {err} eps (input {dev}): {m:?} {d:?}"
+            );
+        }
+    }
+    assert!(locked > 0);
+    // The angles differ from the scalar ones only by the atan2 kernel; far
+    // from lock that is a few eps of the angle (up to pi).
+    assert!(worst_vs_scalar <= 64.0, "{worst_vs_scalar} eps from scalar");
+    eprintln!(
+        "batch ({:?}): worst recomposition beyond the input deviation {worst_rebuild:.2} eps; worst angle vs scalar {worst_vs_scalar:.2} eps",
+        batch::simd_level()
+    );
+}
+
+#[test]
+fn batch_f32_rebuilds_within_f32_eps() {
+    let mut rng = Rng(5);
+    let mut worst = 0.0f64;
+    for (k, f) in all_forms() {
+        let ms: Vec<[[f32; 3]; 3]> = inputs(k, f, &mut rng)
+            .iter()
+            .map(|m| m.map(|r| r.map(|x| x as f32)))
+            .collect();
+        let mut out = batch::buffer(ms.len());
+        k.decompose_batch(f, &ms, &mut out).unwrap();
+        for (m, d) in ms.iter().zip(&out) {
+            let s = k.decompose_unchecked(f, m);
+            assert_eq!(s.lock.is_locked(), d.lock.is_locked(), "{k} {f}");
+            let back = k.compose_rows(f, d.angles);
+            let e = (0..9)
+                .map(|i| (m[i / 3][i % 3] - back[i / 3][i % 3]).abs())
+                .fold(0.0f32, f32::max);
+            let e = f64::from(e / f32::EPSILON);
+            worst = worst.max(e);
+            // The f32 rounding of the input is itself a few f32 eps off a
+            // rotation; the scalar f32 path meets the same bound.
+            assert!(e <= 12.0, "{k} {f}: {e} f32 eps");
+        }
+    }
+    eprintln!("batch f32: worst recomposition {worst:.2} f32 eps");
+}
+
+#[test]
+fn every_tail_length_and_the_type_path_agree() {
+    let mut rng = Rng(9);
+    let ms: Vec<M3> = (0..21)
+        .map(|_| {
+            compose(
+                SequenceKind::Zxy,
+                Form::FrameIntrinsic,
+                [rng.range(-PI, PI), rng.range(-1.5, 1.5), rng.range(-PI, PI)],
+            )
+        })
+        .collect();
+    for n in 0..=ms.len() {
+        let mut by_type = batch::buffer(n);
+        let mut by_kind = batch::buffer(n);
+        rotseq::Zxy::decompose_batch(FrameIntrinsic, &ms[..n], &mut by_type).unwrap();
+        SequenceKind::Zxy
+            .decompose_batch(Form::FrameIntrinsic, &ms[..n], &mut by_kind)
+            .unwrap();
+        assert_eq!(by_type, by_kind);
+        // A downstream sequence! type has the batch path too.
+        let mut hip = batch::buffer(n);
+        rotseq_tests::Hip::decompose_batch(FrameIntrinsic, &ms[..n], &mut hip).unwrap();
+        assert_eq!(by_type, hip);
+        for (m, d) in ms[..n].iter().zip(&by_type) {
+            let back = compose(SequenceKind::Zxy, Form::FrameIntrinsic, d.angles.to_array());
+            assert!(max_diff(m, &back) <= 8.0 * EPS);
+        }
+    }
+}
+
+#[test]
+fn mismatched_lengths_are_an_error_and_write_nothing() {
+    let ms = [[[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]; 3];
+    let mut out = batch::buffer::<f64>(2);
+    let e = SequenceKind::Xyz
+        .decompose_batch(Form::FrameIntrinsic, &ms, &mut out)
+        .unwrap_err();
+    assert_eq!(
+        e,
+        LengthMismatch {
+            input: 3,
+            output: 2
+        }
+    );
+    assert!(e.to_string().contains("3 in, 2 out"));
+    assert_eq!(out, batch::buffer(2));
+    let mut o = [0.0; 2];
+    assert!(batch::atan2(&[1.0, 2.0], &[1.0], &mut o).is_err());
+    assert!(batch::atan2(&[1.0], &[1.0], &mut o).is_err());
+}
+
+#[test]
+fn non_finite_input_does_not_panic() {
+    let ms = [
+        [[f64::NAN; 3]; 3],
+        [[f64::INFINITY, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]],
+    ];
+    let mut out = batch::buffer(2);
+    SequenceKind::Zyz
+        .decompose_batch(Form::VectorExtrinsic, &ms, &mut out)
+        .unwrap();
+    // NaN takes the locked path, as in the scalar code.
+    assert!(out[0].lock.is_locked());
+    eprintln!("simd level: {:?}", batch::simd_level());
+    assert!(matches!(
+        batch::simd_level(),
+        SimdLevel::Avx2Fma | SimdLevel::Scalar
+    ));
+}
+
+/// The unchecked promise holds on the batch path too: finite input, however
+/// large, gives finite angles (the kernel's atan2 must not turn an
+/// overflowed inf / inf into NaN), as the scalar path does.
+#[test]
+fn huge_finite_input_gives_finite_angles() {
+    let ms = [
+        [
+            [1e300, -1e300, 1e300],
+            [1e300, 1e300, -1e300],
+            [-1e300, 1e300, 1e300],
+        ],
+        [
+            [f64::MAX, f64::MAX, 0.0],
+            [0.0, -f64::MAX, f64::MAX],
+            [f64::MAX, 0.0, f64::MAX],
+        ],
+        [[1e-300, 0.0, 5e-324], [0.0, 0.0, 0.0], [2.0, -3.0, 1e200]],
+    ];
+    // Entries of 1e150 keep the pair's sqrt finite while entries near
+    // f64::MAX make the residual's sums overflow to inf / inf: every mix of
+    // the two over the nine entries, in whole SIMD blocks (not only the
+    // scalar tail).
+    let vals = [1e150, -1e150, f64::MAX, -f64::MAX];
+    let mut ms: Vec<M3> = ms.to_vec();
+    for n in 0u32..1024 {
+        let h = n.wrapping_mul(2_654_435_761);
+        ms.push(std::array::from_fn(|r| {
+            std::array::from_fn(|c| vals[((h >> (2 * (3 * r + c))) & 3) as usize])
+        }));
+    }
+    for (k, f) in all_forms() {
+        let mut out = batch::buffer(ms.len());
+        k.decompose_batch(f, &ms, &mut out).unwrap();
+        for (m, d) in ms.iter().zip(&out) {
+            let s = k.decompose_unchecked(f, m);
+            assert!(
+                s.angles.to_array().iter().all(|x| x.is_finite()),
+                "{k} {f} scalar {s:?}"
+            );
+            assert!(
+                d.angles.to_array().iter().all(|x| x.is_finite()),
+                "{k} {f} batch {d:?}"
+            );
+        }
+    }
+}
