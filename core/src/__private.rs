@@ -20,9 +20,10 @@ pub fn atan2<T: Real>(y: T, x: T) -> T {
 pub struct Middle<T> {
     a2: T,
     a3: T,
-    /// sin(a3), read from its pair (0 when locked).
+    /// h sin(a3): the pair's sine-like entry itself (scaled by 1/h when
+    /// h > 1; 0 when locked).
     pub sin3: T,
-    /// cos(a3), read from its pair (1 when locked).
+    /// h cos(a3): the pair's cosine-like entry itself (1 when locked).
     pub cos3: T,
     h: T,
     mid: T,
@@ -48,10 +49,20 @@ pub fn middle<T: Real, const SINE_LIKE: bool>(mid: T, es: T, ec: T) -> Middle<T>
     // path, which needs no division.
     #[allow(clippy::neg_cmp_op_on_partial_ord)]
     let locked = !(h > T::LOCK_THRESHOLD);
+    // The residual entries a1 is read from are linear in (sin a3, cos a3)
+    // (the generator checks this), and atan2(y, x) does not change when both
+    // are scaled by the same positive factor: so for a rotation (h <= 1) the
+    // pair goes in as it is, h (sin a3, cos a3), with no division. Only
+    // when h > 1 (not a rotation) is it scaled down by 1/h: with both at
+    // most 1 in size, each residual product stays finite for finite input,
+    // so y and x are never inf - inf (the unchecked path's promise).
     let (a3, sin3, cos3) = if locked {
         (T::ZERO, T::ZERO, T::ONE)
+    } else if h <= T::ONE {
+        (atan2(es, ec), es, ec)
     } else {
-        (atan2(es, ec), es / h, ec / h)
+        let r = T::ONE / h;
+        (atan2(es, ec), es * r, ec * r)
     };
     Middle {
         a2,
@@ -153,9 +164,9 @@ fn atan2_lanes<L: Lanes>(y: L, x: L) -> L {
 pub struct LaneMiddle<L: Lanes> {
     a2: L,
     a3: L,
-    /// sin(a3), read from its pair (0 where locked).
+    /// h sin(a3), the pair's entry (0 where locked); see [`Middle::sin3`].
     pub sin3: L,
-    /// cos(a3), read from its pair (1 where locked).
+    /// h cos(a3), the pair's entry (1 where locked).
     pub cos3: L,
     h: L,
     mid: L,
@@ -164,7 +175,7 @@ pub struct LaneMiddle<L: Lanes> {
 
 /// [`middle`] on lanes. h is computed with the same operations as the
 /// scalar path (no fused multiply-add), so the lock decision is bit for bit
-/// the same; so are sin3 and cos3 (true divisions, not a reciprocal).
+/// the same; sin3 and cos3 are the pair's entries, as there.
 #[inline(always)]
 pub fn middle_lanes<L: Lanes, const SINE_LIKE: bool>(mid: L, es: L, ec: L) -> LaneMiddle<L> {
     let h = (es * es + ec * ec).sqrt();
@@ -174,11 +185,16 @@ pub fn middle_lanes<L: Lanes, const SINE_LIKE: bool>(mid: L, es: L, ec: L) -> La
         h.atan2(mid)
     };
     let free = h.gt(L::splat(L::Scalar::LOCK_THRESHOLD));
+    let small = h.le(L::ONE);
+    let r = L::ONE / h;
     LaneMiddle {
         a2,
         a3: L::select(free, atan2_lanes(es, ec), L::ZERO),
-        sin3: L::select(free, es / h, L::ZERO),
-        cos3: L::select(free, ec / h, L::ONE),
+        // As in the scalar path: the pair itself for a rotation, scaled by
+        // 1/h where h > 1, with the same operations so lanes and scalar
+        // agree bit for bit.
+        sin3: L::select(free, L::select(small, es, es * r), L::ZERO),
+        cos3: L::select(free, L::select(small, ec, ec * r), L::ONE),
         h,
         mid,
         sine_like: SINE_LIKE,
