@@ -5,29 +5,11 @@
 //! default tolerance against orthonormality 1e-6, 1e-9, 1e-12, and a real
 //! `| head -1` pipeline.
 
-use std::io::Write;
-use std::process::{Command, Output, Stdio};
-use std::thread;
+use std::process::Command;
 
-const BIN: &str = env!("CARGO_BIN_EXE_rotseq");
+mod common;
 
-fn run(args: &[&str], stdin: &[u8]) -> Output {
-    let mut child = Command::new(BIN)
-        .args(args)
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .expect("spawn rotseq");
-    let mut input = child.stdin.take().unwrap();
-    let data = stdin.to_vec();
-    let writer = thread::spawn(move || {
-        let _ = input.write_all(&data);
-    });
-    let out = child.wait_with_output().expect("wait for rotseq");
-    writer.join().unwrap();
-    out
-}
+use common::{BIN, run};
 
 fn text(b: &[u8]) -> String {
     String::from_utf8(b.to_vec()).unwrap()

@@ -6,29 +6,9 @@ use std::io::{BufRead, BufReader, Write};
 use std::process::{Command, Output, Stdio};
 use std::thread;
 
-/// The binary under test.
-const BIN: &str = env!("CARGO_BIN_EXE_rotseq");
+mod common;
 
-/// Runs the binary with `args`, feeding `stdin` from a thread (so large
-/// inputs and outputs cannot deadlock).
-fn run(args: &[&str], stdin: &[u8]) -> Output {
-    let mut child = Command::new(BIN)
-        .args(args)
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .expect("spawn rotseq");
-    let mut input = child.stdin.take().unwrap();
-    let data = stdin.to_vec();
-    let writer = thread::spawn(move || {
-        // The child may stop reading early (on an error); that is fine.
-        let _ = input.write_all(&data);
-    });
-    let out = child.wait_with_output().expect("wait for rotseq");
-    writer.join().unwrap();
-    out
-}
+use common::{BIN, run};
 
 /// The captured stdout as text.
 fn stdout(o: &Output) -> String {

@@ -155,14 +155,43 @@ fn residual_tokens(d: &Derivation) -> Result<(TokenStream, TokenStream), DeriveE
     ))
 }
 
-fn decompose_fn(d: &Derivation) -> Result<TokenStream, DeriveError> {
+/// The parts of a decomposition both the scalar and the lane function are
+/// built from: the signed entries of the middle angle and the a3 pair, the
+/// residual's y and x for a1, and the two lock combinations.
+struct DecomposeParts {
+    mid: TokenStream,
+    es: TokenStream,
+    ec: TokenStream,
+    y: TokenStream,
+    x: TokenStream,
+    sine_like: bool,
+    locks: [TokenStream; 2],
+}
+
+fn decompose_parts(d: &Derivation) -> Result<DecomposeParts, DeriveError> {
     let [s3, c3] = d.a3_pair;
-    let es = entry_tokens(s3.row, s3.col, s3.sign);
-    let ec = entry_tokens(c3.row, c3.col, c3.sign);
-    let mid = entry_tokens(d.middle.row, d.middle.col, d.middle.sign);
     let (y, x) = residual_tokens(d)?;
-    let sine_like = d.middle_kind == MiddleKind::SineLike;
-    let [l0, l1] = [lock_tokens(&d.locks[0]), lock_tokens(&d.locks[1])];
+    Ok(DecomposeParts {
+        mid: entry_tokens(d.middle.row, d.middle.col, d.middle.sign),
+        es: entry_tokens(s3.row, s3.col, s3.sign),
+        ec: entry_tokens(c3.row, c3.col, c3.sign),
+        y,
+        x,
+        sine_like: d.middle_kind == MiddleKind::SineLike,
+        locks: [lock_tokens(&d.locks[0]), lock_tokens(&d.locks[1])],
+    })
+}
+
+fn decompose_fn(d: &Derivation) -> Result<TokenStream, DeriveError> {
+    let DecomposeParts {
+        mid,
+        es,
+        ec,
+        y,
+        x,
+        sine_like,
+        locks: [l0, l1],
+    } = decompose_parts(d)?;
     let name = format_ident!("decompose_{}", d.form.snake());
     let doc = format!(
         "Decomposes a {} matrix (row-major, not checked) into (a1, a2, a3) with the derived formulas; generated from the symbolic derivation (see the type's documentation).",
@@ -192,13 +221,15 @@ fn decompose_fn(d: &Derivation) -> Result<TokenStream, DeriveError> {
 /// function so that `poly_tokens`' `T::ZERO` and `T::from_f64` apply as
 /// they are.
 fn decompose_lanes_fn(d: &Derivation) -> Result<TokenStream, DeriveError> {
-    let [s3, c3] = d.a3_pair;
-    let es = entry_tokens(s3.row, s3.col, s3.sign);
-    let ec = entry_tokens(c3.row, c3.col, c3.sign);
-    let mid = entry_tokens(d.middle.row, d.middle.col, d.middle.sign);
-    let (y, x) = residual_tokens(d)?;
-    let sine_like = d.middle_kind == MiddleKind::SineLike;
-    let [l0, l1] = [lock_tokens(&d.locks[0]), lock_tokens(&d.locks[1])];
+    let DecomposeParts {
+        mid,
+        es,
+        ec,
+        y,
+        x,
+        sine_like,
+        locks: [l0, l1],
+    } = decompose_parts(d)?;
     let name = format_ident!("decompose_lanes_{}", d.form.snake());
     let doc = format!(
         "Decomposes {} matrices on SIMD lanes with the derived formulas (batch path); generated from the same derivation as the scalar function.",

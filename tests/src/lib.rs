@@ -86,6 +86,43 @@ pub mod plain {
     }
 }
 
+/// All 48 (sequence, form) pairs, in listing order.
+pub fn all_forms() -> impl Iterator<Item = (rotseq::SequenceKind, rotseq::Form)> {
+    rotseq::SequenceKind::ALL
+        .into_iter()
+        .flat_map(|k| rotseq::Form::ALL.into_iter().map(move |f| (k, f)))
+}
+
+/// The generated compose, by run-time sequence and form.
+pub fn compose(k: rotseq::SequenceKind, f: rotseq::Form, a: [f64; 3]) -> plain::M3 {
+    k.compose_rows(f, rotseq::Angles::from(a))
+}
+
+/// A small deterministic generator (SplitMix64), so the tests need no
+/// random-number crate and every run sees the same inputs.
+pub struct Rng(pub u64);
+
+impl Rng {
+    /// The next 64 random bits.
+    pub fn next_u64(&mut self) -> u64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^ (z >> 31)
+    }
+
+    /// Uniform in [0, 1).
+    pub fn unit(&mut self) -> f64 {
+        (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64
+    }
+
+    /// Uniform in [lo, hi).
+    pub fn range(&mut self, lo: f64, hi: f64) -> f64 {
+        lo + (hi - lo) * self.unit()
+    }
+}
+
 /// Axis indices of a built-in sequence.
 pub fn axis_indices(k: rotseq::SequenceKind) -> [usize; 3] {
     k.axes().map(|a| a as usize)

@@ -4,29 +4,12 @@
 //! input. Accuracy only: no timing here.
 
 use rotseq::batch::{self, BatchSequence, LengthMismatch, SimdLevel};
-use rotseq::{Angles, Form, FrameIntrinsic, Lock, SequenceKind};
+use rotseq::{Form, FrameIntrinsic, Lock, SequenceKind};
 use rotseq_tests::plain::{self, M3, angle_diff, max_diff};
+use rotseq_tests::{Rng, all_forms, compose};
 use std::f64::consts::{FRAC_PI_2, PI};
 
 const EPS: f64 = f64::EPSILON;
-
-/// SplitMix64, as in the other integration tests.
-struct Rng(u64);
-impl Rng {
-    fn next(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-    fn unit(&mut self) -> f64 {
-        (self.next() >> 11) as f64 / (1u64 << 53) as f64
-    }
-    fn range(&mut self, lo: f64, hi: f64) -> f64 {
-        lo + (hi - lo) * self.unit()
-    }
-}
 
 /// Distance in units in the last place, through the ordered integer
 /// images of the floats (so 0.0 and -0.0 are 0 apart, and the count is
@@ -164,16 +147,6 @@ fn atan2_f32_is_within_2_ulp_of_libm() {
         worst = worst.max(u);
     }
     eprintln!("atan2 f32: worst {worst} ulp over {} pairs", y.len());
-}
-
-fn all_forms() -> impl Iterator<Item = (SequenceKind, Form)> {
-    SequenceKind::ALL
-        .into_iter()
-        .flat_map(|k| Form::ALL.into_iter().map(move |f| (k, f)))
-}
-
-fn compose(k: SequenceKind, f: Form, a: [f64; 3]) -> M3 {
-    k.compose_rows(f, Angles::from(a))
 }
 
 /// Random, near-lock-with-noise (M = A (A^T T) in floating point, T within

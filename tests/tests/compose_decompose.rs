@@ -2,21 +2,11 @@
 //! against the plain implementation and the conventions.
 
 use rotseq::{Angles, Form, Lock, SequenceKind};
-use rotseq_tests::axis_indices;
-use rotseq_tests::plain::{self, M3, angle_diff, max_diff};
+use rotseq_tests::plain::{self, angle_diff, max_diff};
+use rotseq_tests::{Rng, all_forms, axis_indices, compose};
 use std::f64::consts::{FRAC_PI_2, PI};
 
 const EPS: f64 = f64::EPSILON;
-
-fn all_forms() -> impl Iterator<Item = (SequenceKind, Form)> {
-    SequenceKind::ALL
-        .into_iter()
-        .flat_map(|k| Form::ALL.into_iter().map(move |f| (k, f)))
-}
-
-fn compose(k: SequenceKind, f: Form, a: [f64; 3]) -> M3 {
-    k.compose_rows(f, Angles::from(a))
-}
 
 #[test]
 fn compose_equals_the_product_of_elementary_matrices() {
@@ -148,21 +138,6 @@ fn exact_lock_is_reported_with_the_combination() {
             let back = compose(k, f, d.angles.to_array());
             assert!(max_diff(&m, &back) <= 4.0 * EPS);
         }
-    }
-}
-
-/// A small deterministic generator (SplitMix64).
-struct Rng(u64);
-impl Rng {
-    fn unit(&mut self) -> f64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
-    }
-    fn range(&mut self, lo: f64, hi: f64) -> f64 {
-        lo + (hi - lo) * self.unit()
     }
 }
 
