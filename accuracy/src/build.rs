@@ -126,26 +126,9 @@ pub fn max_diff<T: rotseq::Real>(a: &M3<T>, b: &M3<T>) -> f64 {
 }
 
 /// A uniformly distributed rotation (a normalised Gaussian quaternion),
-/// computed in f64.
+/// computed in f64 by nalgebra's quaternion-to-matrix conversion.
 pub fn random_rotation(rng: &mut crate::rng::Rng) -> M3<f64> {
-    let q = [rng.normal(), rng.normal(), rng.normal(), rng.normal()];
-    let n = q.iter().map(|x| x * x).sum::<f64>().sqrt();
-    let [w, x, y, z] = q.map(|v| v / n);
-    [
-        [
-            1.0 - 2.0 * (y * y + z * z),
-            2.0 * (x * y - w * z),
-            2.0 * (x * z + w * y),
-        ],
-        [
-            2.0 * (x * y + w * z),
-            1.0 - 2.0 * (x * x + z * z),
-            2.0 * (y * z - w * x),
-        ],
-        [
-            2.0 * (x * z - w * y),
-            2.0 * (y * z + w * x),
-            1.0 - 2.0 * (x * x + y * y),
-        ],
-    ]
+    let q = nalgebra::Quaternion::new(rng.normal(), rng.normal(), rng.normal(), rng.normal());
+    let m = nalgebra::UnitQuaternion::from_quaternion(q).to_rotation_matrix();
+    std::array::from_fn(|i| std::array::from_fn(|j| m[(i, j)]))
 }

@@ -460,11 +460,11 @@ pub fn markdown(cfg: &Config, f64s: &Figures, f32s: &Figures) -> String {
     let _ = writeln!(
         w,
         "\nRead: the deviation term is there because the input matrix is itself \
-         orthonormal only to that many eps (M = A (A^T T) computed in f64 \
-         carries up to about 20 eps of it, a quaternion-built f64 matrix about \
-         10), and no set of angles rebuilds a non-rotation closer than its \
+         orthonormal only to that many eps (the column before: rounding in \
+         the quaternion-to-matrix conversion and in M = A (A^T T) leaves it \
+         there), and no set of angles rebuilds a non-rotation closer than its \
          distance from the rotations; a bound of {DOCUMENTED_BOUND} eps alone (the \
-         \"alone\" column) therefore fails for such inputs in f64. The last \
+         \"alone\" column) can fail for such inputs. The last \
          column is the documented bound. rotseq's checked path accepted every \
          input of these classes (refused: {} in all).\n",
         refused.iter().sum::<usize>()

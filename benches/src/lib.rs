@@ -33,26 +33,9 @@ impl Rng {
             let (u, v) = (self.unit().max(1e-300), self.unit());
             (-2.0 * u.ln()).sqrt() * (std::f64::consts::TAU * v).cos()
         };
-        let (w, x, y, z) = (g(), g(), g(), g());
-        let n = (w * w + x * x + y * y + z * z).sqrt();
-        let (w, x, y, z) = (w / n, x / n, y / n, z / n);
-        [
-            [
-                1.0 - 2.0 * (y * y + z * z),
-                2.0 * (x * y - w * z),
-                2.0 * (x * z + w * y),
-            ],
-            [
-                2.0 * (x * y + w * z),
-                1.0 - 2.0 * (x * x + z * z),
-                2.0 * (y * z - w * x),
-            ],
-            [
-                2.0 * (x * z - w * y),
-                2.0 * (y * z + w * x),
-                1.0 - 2.0 * (x * x + y * y),
-            ],
-        ]
+        let q = nalgebra::Quaternion::new(g(), g(), g(), g());
+        let m = nalgebra::UnitQuaternion::from_quaternion(q).to_rotation_matrix();
+        std::array::from_fn(|i| std::array::from_fn(|j| m[(i, j)]))
     }
 }
 
