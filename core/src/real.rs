@@ -56,7 +56,9 @@ pub trait Real:
 
     /// (sin, cos).
     fn sin_cos(self) -> (Self, Self);
-    /// Four-quadrant arctangent of `self / x`.
+    /// Four-quadrant arctangent of `self / x`: the standard library's
+    /// (libm's) `atan2`, in [-pi, pi]: -pi where x < 0 and y is -0.0 or a
+    /// negative too small to move it.
     fn atan2(self, x: Self) -> Self;
     /// Square root.
     fn sqrt(self) -> Self;

@@ -91,10 +91,12 @@ pub(crate) const F32: AtanConsts<f32> = AtanConsts {
     },
 };
 
-/// atan2(y, x) in (-pi, pi] up to the sign of zero results (-pi where libm
-/// gives -pi: the caller maps that as the scalar path does).
+/// The polynomial kernel: atan2(y, x) in (-pi, pi] up to the sign of zero
+/// results (-pi where libm gives -pi: the decomposition maps that as the
+/// scalar path does), with the constants `k` of the lanes' precision. What
+/// [`Lanes::atan2_poly`] runs.
 #[inline(always)]
-pub(crate) fn atan2<L: Lanes>(y: L, x: L, k: &AtanConsts<L::Scalar>) -> L {
+pub(crate) fn atan2_poly<L: Lanes>(y: L, x: L, k: &AtanConsts<L::Scalar>) -> L {
     let (ax, ay) = (x.abs(), y.abs());
     let swap = ay.gt(ax);
     let num = ax.min(ay);

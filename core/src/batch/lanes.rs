@@ -64,7 +64,9 @@ pub trait Lanes:
     fn select(m: Self::Mask, a: Self, b: Self) -> Self;
     /// `self` (non-negative) with the sign bit of `y`.
     fn with_sign_of(self, y: Self) -> Self;
-    /// Four-quadrant arctangent of `self / x`, branch-free; see
-    /// [`crate::batch::atan2`] for the bound.
-    fn atan2(self, x: Self) -> Self;
+    /// Four-quadrant arctangent of `self / x` with the branch-free
+    /// polynomial kernel (`batch/atan.rs`) at this lane type's precision;
+    /// see [`crate::batch::atan2`] for the bound. Like libm it can give -pi
+    /// (y = -0.0, x < 0): the decomposition maps that into (-pi, pi].
+    fn atan2_poly(self, x: Self) -> Self;
 }

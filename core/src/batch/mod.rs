@@ -4,9 +4,10 @@
 //! The per-sequence code is the same derivation as the scalar path: the
 //! macro emits, next to each scalar `decompose_*`, a lane-generic twin
 //! (`BatchSequence`) with the same entries, signs and residual formulas,
-//! written against [`Lanes`](crate::__private::Lanes) instead of
-//! [`Real`]. Only the three atan2 calls differ: the lanes use a branch-free
-//! polynomial kernel (see [`atan2`] for its bound) instead of libm.
+//! written against [`Lanes`] instead of [`Real`] (its steps in
+//! `batch/decompose.rs`, the lane twin of `decompose.rs`). Only the three
+//! atan2 calls differ: the lanes use a branch-free polynomial kernel (see
+//! [`atan2`] for its bound) instead of libm.
 //!
 //! - Which code runs is decided once per call, at run time: AVX2 + FMA
 //!   (`is_x86_feature_detected!`, cached by std) runs 4 f64 or 8 f32
@@ -43,16 +44,17 @@
 //! ```
 
 mod atan;
+pub(crate) mod decompose;
 pub(crate) mod lanes;
 #[cfg(target_arch = "x86_64")]
 mod x86;
 
-use crate::__private::LaneDecomposition;
 use crate::{
     Decomposition, Form, FormSpec, FrameExtrinsic, FrameIntrinsic, Real, Sequence, SequenceKind,
     VectorExtrinsic, VectorIntrinsic,
 };
 use core::fmt;
+use decompose::LaneDecomposition;
 use lanes::Lanes;
 
 /// Input and output slices of different lengths.
@@ -145,11 +147,16 @@ mod sealed {
 
 /// `f32` or `f64` in the batch functions.
 pub trait BatchReal: Real + Send + Sync + sealed::Sealed {
+    /// The slice loop behind [`BatchSequence::decompose_batch`] at this
+    /// precision: the AVX2 lanes where detected, else the scalar functions.
     #[doc(hidden)]
     fn decompose_slice<S: BatchSequence, F: LaneForm>(
         input: &[[[Self; 3]; 3]],
         out: &mut [Decomposition<Self>],
     );
+    /// The slice loop behind the public [`atan2`] at this precision (lengths
+    /// already checked): the polynomial kernel on AVX2 lanes where
+    /// detected, else libm's [`Real::atan2`]; not range-mapped.
     #[doc(hidden)]
     fn atan2_slice(y: &[Self], x: &[Self], out: &mut [Self]);
 }
@@ -164,7 +171,7 @@ fn scalar_slice<S: Sequence, F: LaneForm, T: Real>(
 }
 
 macro_rules! batch_real {
-    ($t:ty, $decompose:ident, $atan2:ident) => {
+    ($t:ty, $decompose:ident, $atan2_slice:ident) => {
         impl BatchReal for $t {
             #[inline]
             fn decompose_slice<S: BatchSequence, F: LaneForm>(
@@ -187,7 +194,7 @@ macro_rules! batch_real {
                 #[cfg(target_arch = "x86_64")]
                 if simd_level() == SimdLevel::Avx2Fma {
                     // SAFETY: as above.
-                    unsafe { x86::$atan2(y, x, out) };
+                    unsafe { x86::$atan2_slice(y, x, out) };
                     return;
                 }
                 for ((y, x), o) in y.iter().zip(x).zip(out) {
@@ -197,8 +204,8 @@ macro_rules! batch_real {
         }
     };
 }
-batch_real!(f64, decompose_f64, atan2_f64);
-batch_real!(f32, decompose_f32, atan2_f32);
+batch_real!(f64, decompose_f64, atan2_slice_f64);
+batch_real!(f32, decompose_f32, atan2_slice_f32);
 
 fn check_len(input: usize, output: usize) -> Result<(), LengthMismatch> {
     if input == output {

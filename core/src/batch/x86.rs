@@ -1,6 +1,6 @@
 //! AVX2 + FMA lanes (4 x f64, 8 x f32) and the slice loops that run the
 //! generated lane decompositions on them. Everything here is reached only
-//! after `is_x86_feature_detected!` said yes (see `super::Level`).
+//! after `is_x86_feature_detected!` said yes (see `super::simd_level`).
 //!
 //! The lane methods are `#[inline(always)]` without a target feature of
 //! their own: they are always inlined into the `#[target_feature(enable =
@@ -9,9 +9,10 @@
 //! portable one without `-C target-cpu`.
 
 use super::atan::{self, AtanConsts};
+use super::decompose::LaneDecomposition;
 use super::lanes::{Lanes, sealed::Sealed};
 use super::{LaneForm, identity};
-use crate::__private::{LaneDecomposition, assemble};
+use crate::decompose::finish_lane;
 use crate::{BatchSequence, Decomposition};
 use core::arch::x86_64::*;
 use core::ops::{Add, Div, Mul, Neg, Sub};
@@ -141,9 +142,9 @@ macro_rules! lanes {
                 unsafe { $name($or(self.0, $and(y.0, $set1(-0.0)))) }
             }
             #[inline(always)]
-            fn atan2(self, x: Self) -> Self {
+            fn atan2_poly(self, x: Self) -> Self {
                 const K: &AtanConsts<$t> = &$k;
-                atan::atan2(self, x, K)
+                atan::atan2_poly(self, x, K)
             }
         }
 
@@ -178,7 +179,7 @@ lanes!(
 );
 
 macro_rules! runs {
-    ($decompose:ident, $atan2:ident, $name:ident, $t:ty, $n:literal) => {
+    ($decompose:ident, $atan2_slice:ident, $name:ident, $t:ty, $n:literal) => {
         /// The slice loop on AVX2 lanes: transposes each block of matrices
         /// into one vector per entry (entries the formulas never read are
         /// dead code after inlining), runs the generated lane function and
@@ -205,7 +206,7 @@ macro_rules! runs {
                 let (a1, a2, a3) = (d.a1.store(), d.a2.store(), d.a3.store());
                 let (h, mid) = (d.h.store(), d.mid.store());
                 for (k, o) in out.iter_mut().enumerate() {
-                    *o = assemble(a1[k], a2[k], a3[k], h[k], mid[k], d.sine_like, d.combos);
+                    *o = finish_lane(a1[k], a2[k], a3[k], h[k], mid[k], d.sine_like, d.combos);
                 }
             }
             let mut blocks = input.chunks_exact($n);
@@ -222,26 +223,28 @@ macro_rules! runs {
             }
         }
 
-        /// atan2 over slices on AVX2 lanes, the tail padded with (0, 1).
+        /// The kernel over slices on AVX2 lanes (what the public
+        /// `batch::atan2` runs here), the tail padded with (0, 1); not
+        /// range-mapped, so -pi stays -pi as in libm.
         ///
         /// # Safety
         /// AVX2 and FMA must be available; the slices have equal lengths.
         #[target_feature(enable = "avx2,fma")]
-        pub(super) unsafe fn $atan2(y: &[$t], x: &[$t], out: &mut [$t]) {
+        pub(super) unsafe fn $atan2_slice(y: &[$t], x: &[$t], out: &mut [$t]) {
             let mut ys = y.chunks_exact($n);
             let mut xs = x.chunks_exact($n);
             let mut os = out.chunks_exact_mut($n);
             for ((y, x), o) in (&mut ys).zip(&mut xs).zip(&mut os) {
                 let yv = $name::load(y.try_into().expect("chunks_exact"));
                 let xv = $name::load(x.try_into().expect("chunks_exact"));
-                o.copy_from_slice(&yv.atan2(xv).store());
+                o.copy_from_slice(&yv.atan2_poly(xv).store());
             }
             let (yr, xr) = (ys.remainder(), xs.remainder());
             if !yr.is_empty() {
                 let (mut yp, mut xp) = ([0.0; $n], [1.0; $n]);
                 yp[..yr.len()].copy_from_slice(yr);
                 xp[..xr.len()].copy_from_slice(xr);
-                let r = $name::load(&yp).atan2($name::load(&xp)).store();
+                let r = $name::load(&yp).atan2_poly($name::load(&xp)).store();
                 let o = os.into_remainder();
                 let len = o.len();
                 o.copy_from_slice(&r[..len]);
@@ -250,5 +253,5 @@ macro_rules! runs {
     };
 }
 
-runs!(decompose_f64, atan2_f64, F64x4, f64, 4);
-runs!(decompose_f32, atan2_f32, F32x8, f32, 8);
+runs!(decompose_f64, atan2_slice_f64, F64x4, f64, 4);
+runs!(decompose_f32, atan2_slice_f32, F32x8, f32, 8);
