@@ -1,26 +1,26 @@
 //! The input classes of the report, built from the conventions'
-//! elementary rotations ([`crate::build`]), not from rotseq's generated
+//! elementary rotations ([`crate::matrices`]), not from rotseq's generated
 //! compose, so a mistake there cannot hide itself.
 
-use crate::build::{self, compose_sc};
+use crate::matrices::{self, compose_sc};
 use crate::rng::Rng;
 use crate::{Case, M3, Prec};
 use core::f64::consts::PI;
 
 /// `m` rounded entry by entry to `T`.
 pub fn round<T: Prec>(m: &M3<f64>) -> M3<T> {
-    build::map(m, |&x| <T as rotseq::Real>::from_f64(x))
+    matrices::map(m, |&x| <T as rotseq::Real>::from_f64(x))
 }
 
 /// `m` as f64 (exact).
 pub fn widen<T: Prec>(m: &M3<T>) -> M3<f64> {
-    build::map(m, |&x| x.to_f64())
+    matrices::map(m, |&x| x.to_f64())
 }
 
 /// A uniformly random rotation, computed in f64 and rounded to `T` (so
 /// orthonormal to about one `T` epsilon).
 pub fn uniform<T: Prec>(rng: &mut Rng) -> M3<T> {
-    round(&build::random_rotation(rng))
+    round(&matrices::random_rotation(rng))
 }
 
 /// An outer angle, uniform in (-pi, pi).
@@ -56,7 +56,7 @@ pub fn near_lock<T: Prec>(case: Case, rng: &mut Rng, d: f64) -> M3<T> {
         [a1.sin_cos(), mid, a3.sin_cos()],
     ));
     let a: M3<T> = uniform(rng);
-    build::mul(&a, &build::mul(&build::transpose(&a), &t))
+    matrices::mul(&a, &matrices::mul(&matrices::transpose(&a), &t))
 }
 
 /// A rotation exactly at gimbal lock: the middle rotation has sine and
@@ -85,7 +85,7 @@ pub fn exact_lock<T: Prec>(case: Case, rng: &mut Rng) -> M3<T> {
 /// in [-1, 1] (in f64, then rounded to `T`), and the rotation nearest to
 /// the rounded matrix (polar factor, rotseq::nearest_rotation in f64).
 pub fn non_orthonormal<T: Prec>(rng: &mut Rng, p: f64) -> (M3<T>, M3<f64>) {
-    let r = build::random_rotation(rng);
+    let r = matrices::random_rotation(rng);
     let mut noisy = r;
     for x in noisy.iter_mut().flatten() {
         *x += p * rng.range(-1.0, 1.0);

@@ -8,9 +8,9 @@
 //! results. Regenerate it with
 //! `cargo run --release -p rotseq-accuracy > ACCURACY.md`.
 
-pub mod build;
 pub mod inputs;
 pub mod libs;
+pub mod matrices;
 pub mod reference;
 pub mod report;
 pub mod rng;
@@ -48,7 +48,7 @@ impl Case {
 
 /// The float types measured: `f32` and `f64`, with what the report needs
 /// beyond [`rotseq::Real`] (glam's matrix type differs per precision).
-pub trait Prec: rotseq::Real + nalgebra::RealField + build::Ring + Copy {
+pub trait Prec: rotseq::Real + nalgebra::RealField + matrices::Ring + Copy {
     /// `f32` or `f64`.
     const NAME: &'static str;
     /// The nearest value of this type to a decimal string (correctly
@@ -65,7 +65,7 @@ impl Prec for f64 {
     }
     fn glam_to_euler(m: &M3<f64>, order: glam::EulerRot) -> [f64; 3] {
         // glam takes columns: column j of M is row j of M^T.
-        let g = glam::DMat3::from_cols_array_2d(&build::transpose(m));
+        let g = glam::DMat3::from_cols_array_2d(&matrices::transpose(m));
         let (a, b, c) = g.to_euler(order);
         [a, b, c]
     }
@@ -77,7 +77,7 @@ impl Prec for f32 {
         s.parse().expect("astro-float prints a decimal number")
     }
     fn glam_to_euler(m: &M3<f32>, order: glam::EulerRot) -> [f32; 3] {
-        let g = glam::Mat3::from_cols_array_2d(&build::transpose(m));
+        let g = glam::Mat3::from_cols_array_2d(&matrices::transpose(m));
         let (a, b, c) = g.to_euler(order);
         [a, b, c]
     }

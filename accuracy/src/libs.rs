@@ -14,7 +14,7 @@
 //!   orthogonal, so it panics on every proper Euler sequence: those are
 //!   not measured (see [`nalgebra_supports`]).
 
-use crate::{Case, M3, Prec, build};
+use crate::{Case, M3, Prec, matrices};
 use nalgebra::{Matrix3, Rotation3, Unit, Vector3};
 use rotseq::{Angles, Axis, Form, SequenceKind};
 
@@ -74,7 +74,7 @@ pub fn decompose<T: Prec>(lib: Lib, case: Case, m: &M3<T>) -> Option<[T; 3]> {
     }
     let vector_input = match case.form {
         Form::VectorIntrinsic | Form::VectorExtrinsic => *m,
-        Form::FrameIntrinsic | Form::FrameExtrinsic => build::transpose(m),
+        Form::FrameIntrinsic | Form::FrameExtrinsic => matrices::transpose(m),
     };
     let extrinsic = matches!(case.form, Form::FrameExtrinsic | Form::VectorExtrinsic);
     Some(match lib {
@@ -144,7 +144,7 @@ pub fn check_mapping() -> Result<(), String> {
             let Some(got) = decompose(lib, case, &m) else {
                 continue;
             };
-            let err = build::max_diff(&compose(case, got), &m);
+            let err = matrices::max_diff(&compose(case, got), &m);
             // glam returns the other triple of the rotation for proper
             // Euler sequences (a2 in [-pi, 0]); either is the same rotation.
             let near =

@@ -11,7 +11,7 @@
 //! enough, but a fixed precision gives no such self-check of its sine and
 //! cosine, which are the part of the reference that matters.
 
-use crate::build::{self, Ring};
+use crate::matrices::{self, Ring};
 use crate::{Case, M3, Prec};
 use astro_float::{BigFloat, Consts, RoundingMode};
 
@@ -79,8 +79,8 @@ impl Reference {
                 Big(x.cos(bits, RM, &mut self.cc), bits),
             )
         });
-        let m = build::compose_sc(case.kind, case.form, sc);
-        build::map(&m, |b| round::<T>(&b.0))
+        let m = matrices::compose_sc(case.kind, case.form, sc);
+        matrices::map(&m, |b| round::<T>(&b.0))
     }
 }
 

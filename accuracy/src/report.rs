@@ -1,8 +1,8 @@
 //! The measurements and the Markdown of `ACCURACY.md`.
 
-use crate::build::max_diff;
 use crate::inputs::{self, twin, wrap};
 use crate::libs::{self, Lib};
+use crate::matrices::max_diff;
 use crate::reference::Reference;
 use crate::rng::{Rng, seed};
 use crate::stats::{Sample, Summary};
@@ -299,7 +299,7 @@ fn middle_entry(case: Case) -> (usize, usize) {
         a2.sin()
     };
     let m = |a1: f64, a3: f64| {
-        crate::build::compose_sc(
+        crate::matrices::compose_sc(
             case.kind,
             case.form,
             [a1.sin_cos(), a2.sin_cos(), a3.sin_cos()],

@@ -6,8 +6,8 @@
 //! threshold variants).
 
 use nalgebra::{Rotation3, Vector3};
-use rotseq_accuracy::build::{compose_sc, max_diff};
 use rotseq_accuracy::libs::{self, Lib};
+use rotseq_accuracy::matrices::{compose_sc, max_diff};
 use rotseq_accuracy::reference::Reference;
 use rotseq_accuracy::report::{self, DOCUMENTED_BOUND, Floor, pooled};
 use rotseq_accuracy::rng::Rng;
