@@ -98,6 +98,35 @@ pub fn compose(k: rotseq::SequenceKind, f: rotseq::Form, a: [f64; 3]) -> plain::
     k.compose_rows(f, rotseq::Angles::from(a))
 }
 
+/// The two singular values of the middle angle, in the order the lock
+/// combinations are listed: Cardan (pi/2, -pi/2), Euler (0, pi).
+pub fn singular_middles(k: rotseq::SequenceKind) -> [f64; 2] {
+    use std::f64::consts::{FRAC_PI_2, PI};
+    if k.is_euler() {
+        [0.0, PI]
+    } else {
+        [FRAC_PI_2, -FRAC_PI_2]
+    }
+}
+
+/// A near-lock matrix with rounding noise in every entry, as
+/// M = A (A^T T) computed in floating point: T a rotation whose middle
+/// angle is within 1e-13..1e-7 rad of a singular value (either side), A a
+/// random rotation. M is off orthonormal by a few eps, as measured input
+/// near lock is; the tests that use it hold the decomposition to that.
+pub fn near_lock_with_noise(k: rotseq::SequenceKind, f: rotseq::Form, rng: &mut Rng) -> plain::M3 {
+    use std::f64::consts::PI;
+    let off = 10f64.powf(rng.range(-13.0, -7.0)) * if rng.unit() < 0.5 { 1.0 } else { -1.0 };
+    let a2 = singular_middles(k)[usize::from(rng.unit() < 0.5)] + off;
+    let t = compose(k, f, [rng.range(-PI, PI), a2, rng.range(-PI, PI)]);
+    let a = plain::compose(
+        [2, 1, 0],
+        rotseq::Form::VectorIntrinsic,
+        [rng.range(-PI, PI), rng.range(-PI, PI), rng.range(-PI, PI)],
+    );
+    plain::mul(&a, &plain::mul(&plain::transpose(&a), &t))
+}
+
 /// A small deterministic generator (SplitMix64), so the tests need no
 /// random-number crate and every run sees the same inputs.
 pub struct Rng(pub u64);

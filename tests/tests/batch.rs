@@ -5,9 +5,9 @@
 
 use rotseq::batch::{self, BatchSequence, LengthMismatch, SimdLevel};
 use rotseq::{Form, FrameIntrinsic, Lock, SequenceKind};
-use rotseq_tests::plain::{self, M3, angle_diff, max_diff};
-use rotseq_tests::{Rng, all_forms, compose};
-use std::f64::consts::{FRAC_PI_2, PI};
+use rotseq_tests::plain::{M3, angle_diff, max_diff};
+use rotseq_tests::{Rng, all_forms, compose, near_lock_with_noise, singular_middles};
+use std::f64::consts::PI;
 
 const EPS: f64 = f64::EPSILON;
 
@@ -152,26 +152,14 @@ fn atan2_f32_is_within_2_ulp_of_libm() {
 /// Random, near-lock-with-noise (M = A (A^T T) in floating point, T within
 /// 1e-13..1e-7 rad of lock) and exact-lock matrices for one sequence.
 fn inputs(k: SequenceKind, f: Form, rng: &mut Rng) -> Vec<M3> {
-    let singular: [f64; 2] = if k.is_euler() {
-        [0.0, PI]
-    } else {
-        [FRAC_PI_2, -FRAC_PI_2]
-    };
+    let singular = singular_middles(k);
     let mut v = Vec::new();
     for _ in 0..203 {
         let a = [rng.range(-PI, PI), rng.range(-PI, PI), rng.range(-PI, PI)];
         v.push(compose(k, f, a));
     }
     for _ in 0..201 {
-        let off = 10f64.powf(rng.range(-13.0, -7.0)) * if rng.unit() < 0.5 { 1.0 } else { -1.0 };
-        let a2 = singular[usize::from(rng.unit() < 0.5)] + off;
-        let t = compose(k, f, [rng.range(-PI, PI), a2, rng.range(-PI, PI)]);
-        let a = plain::compose(
-            [2, 1, 0],
-            Form::VectorIntrinsic,
-            [rng.range(-PI, PI), rng.range(-PI, PI), rng.range(-PI, PI)],
-        );
-        v.push(plain::mul(&a, &plain::mul(&plain::transpose(&a), &t)));
+        v.push(near_lock_with_noise(k, f, rng));
     }
     for i in 0..50 {
         let a2 = singular[i % 2];

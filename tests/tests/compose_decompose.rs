@@ -3,7 +3,7 @@
 
 use rotseq::{Angles, Form, Lock, SequenceKind};
 use rotseq_tests::plain::{self, angle_diff, max_diff};
-use rotseq_tests::{Rng, all_forms, axis_indices, compose};
+use rotseq_tests::{Rng, all_forms, axis_indices, compose, near_lock_with_noise, singular_middles};
 use std::f64::consts::{FRAC_PI_2, PI};
 
 const EPS: f64 = f64::EPSILON;
@@ -103,12 +103,7 @@ fn sweep_recovers_angles_or_the_lock_combination() {
 #[test]
 fn exact_lock_is_reported_with_the_combination() {
     for (k, f) in all_forms() {
-        let singular: [f64; 2] = if k.is_euler() {
-            [0.0, PI]
-        } else {
-            [FRAC_PI_2, -FRAC_PI_2]
-        };
-        for (n, a2) in singular.into_iter().enumerate() {
+        for (n, a2) in singular_middles(k).into_iter().enumerate() {
             let (a1, a3) = (0.9, -0.35);
             let m = compose(k, f, [a1, a2, a3]);
             let d = k.decompose(f, &m).unwrap();
@@ -149,22 +144,8 @@ fn near_lock_with_noise_rebuilds_within_a_few_eps() {
     let mut rng = Rng(7);
     let mut worst = 0.0f64;
     for (k, f) in all_forms() {
-        let singular: [f64; 2] = if k.is_euler() {
-            [0.0, PI]
-        } else {
-            [FRAC_PI_2, -FRAC_PI_2]
-        };
         for _ in 0..300 {
-            let off =
-                10f64.powf(rng.range(-13.0, -7.0)) * if rng.unit() < 0.5 { 1.0 } else { -1.0 };
-            let a2 = singular[usize::from(rng.unit() < 0.5)] + off;
-            let t = compose(k, f, [rng.range(-PI, PI), a2, rng.range(-PI, PI)]);
-            let a = plain::compose(
-                [2, 1, 0],
-                Form::VectorIntrinsic,
-                [rng.range(-PI, PI), rng.range(-PI, PI), rng.range(-PI, PI)],
-            );
-            let m = plain::mul(&a, &plain::mul(&plain::transpose(&a), &t));
+            let m = near_lock_with_noise(k, f, &mut rng);
             let d = k.decompose(f, &m).unwrap();
             let back = compose(k, f, d.angles.to_array());
             // The documented bound: 4 eps beyond the input's own deviation
