@@ -106,4 +106,11 @@ pub use sequence::{Axis, ParseSequenceError, Sequence};
 /// with names, `NameAngles<T>` holds the angles under those names.
 pub use rotseq_macros::sequence;
 
+// Generates the twelve sequence types `Xyz` .. `Zyz` (each with its formula
+// rustdoc, `impl Sequence` and `impl batch::BatchSequence`), the run-time
+// `SequenceKind` enum with its dispatch, and `FORMULA_PAGE`. To read what it
+// expands to, open `snapshots/expand/builtin.snap` (the enum and dispatch)
+// and `snapshots/expand/hip_zxy.snap` (one sequence type's code); the tokens
+// are emitted by `builtin()` in `macros/src/expand.rs` from the derivations
+// of `rotseq-engine` (`engine/src/derive.rs`, rendered by `engine/src/render/`).
 rotseq_macros::__builtin_sequences!();

@@ -1,15 +1,17 @@
-//! Emission: the only module that builds tokens. Turns derivations into
-//! the specialised compose and decompose functions, the formula strings
-//! and the rustdoc of each sequence type.
+//! Emission: the only module that builds tokens, from the engine's derivations.
+//!
+//! Turns each [`Derivation`] into the specialised compose and decompose
+//! functions, the formula strings and the rustdoc of a sequence type, and
+//! the twelve built-in types into `SequenceKind` and its dispatch.
 
 use crate::input::SequenceDef;
-use crate::render::latex::{self, Style};
-use crate::render::{Names, markdown, text};
-use crate::sequence::{Axis, Form, Kind, Sequence};
-use crate::solve::{Derivation, DeriveError, LockCase, MiddleKind};
-use crate::symbolic::{Angle, Factor, Poly};
 use proc_macro2::{Literal, TokenStream};
 use quote::{format_ident, quote};
+use rotseq_engine::derive::LockCase;
+use rotseq_engine::render::latex::{self, Style};
+use rotseq_engine::render::{Names, markdown, text};
+use rotseq_engine::symbolic::{Angle, Factor, Poly};
+use rotseq_engine::{Axis, Derivation, DeriveError, Family, Form, MiddleTrig, Sequence};
 
 /// Tokens for a polynomial, each factor mapped by `factor`.
 fn poly_tokens(
@@ -155,102 +157,77 @@ fn residual_tokens(d: &Derivation) -> Result<(TokenStream, TokenStream), DeriveE
     ))
 }
 
-/// The parts of a decomposition both the scalar and the lane function are
-/// built from: the signed entries of the middle angle and the a3 pair, the
-/// residual's y and x for a1, and the two lock combinations.
-struct DecomposeParts {
-    mid: TokenStream,
-    es: TokenStream,
-    ec: TokenStream,
-    y: TokenStream,
-    x: TokenStream,
-    sine_like: bool,
-    locks: [TokenStream; 2],
+/// The two decomposition functions generated from each derivation.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Path {
+    /// `Sequence::decompose_*`: one matrix of `T: Real`.
+    Scalar,
+    /// `BatchSequence::decompose_lanes_*`, the batch path: the same body
+    /// written against `::rotseq::__private::Lanes`, so one function serves
+    /// 4 x f64 and 8 x f32 SIMD lanes.
+    Lanes,
 }
 
-fn decompose_parts(d: &Derivation) -> Result<DecomposeParts, DeriveError> {
+/// The decompose function of `d` on `path`. Both paths share every line
+/// that comes from the derivation (the signed entries of the middle angle
+/// and the a3 pair, the residual's y and x for a1, the lock combinations),
+/// built by the same token functions; they differ only in the signature
+/// and in the last step, which follows the `finish` of
+/// `rotseq::__private::Middle` (takes a1) or `LaneMiddle` (takes y and x).
+/// The lane type is named `T` like the scalar one so that `poly_tokens`'
+/// `T::ZERO` and `T::from_f64` apply to both.
+fn decompose_fn(d: &Derivation, path: Path) -> Result<TokenStream, DeriveError> {
     let [s3, c3] = d.a3_pair;
     let (y, x) = residual_tokens(d)?;
-    Ok(DecomposeParts {
-        mid: entry_tokens(d.middle.row, d.middle.col, d.middle.sign),
-        es: entry_tokens(s3.row, s3.col, s3.sign),
-        ec: entry_tokens(c3.row, c3.col, c3.sign),
-        y,
-        x,
-        sine_like: d.middle_kind == MiddleKind::SineLike,
-        locks: [lock_tokens(&d.locks[0]), lock_tokens(&d.locks[1])],
-    })
-}
-
-fn decompose_fn(d: &Derivation) -> Result<TokenStream, DeriveError> {
-    let DecomposeParts {
-        mid,
-        es,
-        ec,
-        y,
-        x,
-        sine_like,
-        locks: [l0, l1],
-    } = decompose_parts(d)?;
-    let name = format_ident!("decompose_{}", d.form.snake());
-    let doc = format!(
-        "Decomposes a {} matrix (row-major, not checked) into (a1, a2, a3) with the derived formulas; generated from the symbolic derivation (see the type's documentation).",
-        d.form.label()
-    );
+    let mid = entry_tokens(d.middle.row, d.middle.col, d.middle.sign);
+    let es = entry_tokens(s3.row, s3.col, s3.sign);
+    let ec = entry_tokens(c3.row, c3.col, c3.sign);
+    let sine_like = d.middle_trig == MiddleTrig::SineLike;
+    let [l0, l1] = [lock_tokens(&d.locks[0]), lock_tokens(&d.locks[1])];
+    let (form, label) = (d.form.snake(), d.form.label());
+    let (name, doc, inline, signature, middle, finish) = match path {
+        Path::Scalar => (
+            format_ident!("decompose_{form}"),
+            format!(
+                "Decomposes a {label} matrix (row-major, not checked) into (a1, a2, a3) with the derived formulas; generated from the symbolic derivation (see the type's documentation)."
+            ),
+            quote!(#[inline]),
+            quote!(<T: ::rotseq::Real>(m: &[[T; 3]; 3]) -> ::rotseq::Decomposition<T>),
+            quote!(::rotseq::__private::middle),
+            quote! {
+                let a1 = ::rotseq::__private::atan2(y, x);
+                middle.finish(a1, [#l0, #l1])
+            },
+        ),
+        // `inline(always)`: the body must land inside the caller's
+        // `#[target_feature]` loop, where the lane intrinsics inline too.
+        Path::Lanes => (
+            format_ident!("decompose_lanes_{form}"),
+            format!(
+                "Decomposes {label} matrices on SIMD lanes with the derived formulas (batch path); generated from the same derivation as the scalar function."
+            ),
+            quote!(#[inline(always)]),
+            quote! {
+                <T: ::rotseq::__private::Lanes>(
+                    m: &[[T; 3]; 3],
+                ) -> ::rotseq::__private::LaneDecomposition<T>
+            },
+            quote!(::rotseq::__private::middle_lanes),
+            quote!(middle.finish(y, x, [#l0, #l1])),
+        ),
+    };
     Ok(quote! {
         #[doc = #doc]
-        #[inline]
-        fn #name<T: ::rotseq::Real>(m: &[[T; 3]; 3]) -> ::rotseq::Decomposition<T> {
+        #inline
+        fn #name #signature {
             let mid = #mid;
             let es = #es;
             let ec = #ec;
-            let middle = ::rotseq::__private::middle::<T, #sine_like>(mid, es, ec);
+            let middle = #middle::<T, #sine_like>(mid, es, ec);
             let (sn3, cn3) = (middle.sin3, middle.cos3);
             let y = #y;
             let x = #x;
-            let a1 = ::rotseq::__private::atan2(y, x);
-            middle.finish(a1, [#l0, #l1])
-        }
-    })
-}
-
-/// The lane-generic twin of [`decompose_fn`] for the batch path: the same
-/// entries, signs and residual polynomials (built by the same token
-/// functions), written against `::rotseq::__private::Lanes` so one body
-/// serves 4 x f64 and 8 x f32 SIMD lanes. Named `T` like the scalar
-/// function so that `poly_tokens`' `T::ZERO` and `T::from_f64` apply as
-/// they are.
-fn decompose_lanes_fn(d: &Derivation) -> Result<TokenStream, DeriveError> {
-    let DecomposeParts {
-        mid,
-        es,
-        ec,
-        y,
-        x,
-        sine_like,
-        locks: [l0, l1],
-    } = decompose_parts(d)?;
-    let name = format_ident!("decompose_lanes_{}", d.form.snake());
-    let doc = format!(
-        "Decomposes {} matrices on SIMD lanes with the derived formulas (batch path); generated from the same derivation as the scalar function.",
-        d.form.label()
-    );
-    // `inline(always)`: the body must land inside the caller's
-    // `#[target_feature]` loop, where the lane intrinsics inline too.
-    Ok(quote! {
-        #[doc = #doc]
-        #[inline(always)]
-        fn #name<T: ::rotseq::__private::Lanes>(
-            m: &[[T; 3]; 3],
-        ) -> ::rotseq::__private::LaneDecomposition<T> {
-            let mid = #mid;
-            let es = #es;
-            let ec = #ec;
-            let middle = ::rotseq::__private::middle_lanes::<T, #sine_like>(mid, es, ec);
-            let (sn3, cn3) = (middle.sin3, middle.cos3);
-            let y = #y;
-            let x = #x;
-            middle.finish(y, x, [#l0, #l1])
+            #finish
         }
     })
 }
@@ -274,24 +251,24 @@ fn derive_all(seq: Sequence) -> Result<Vec<Derivation>, DeriveError> {
 
 fn intro(seq: Sequence, names: &Names) -> String {
     let [a, b, c] = seq.axes().map(|x| x.letter());
-    let kind = match seq.kind() {
-        Kind::Cardan => "Cardan (Tait-Bryan)",
-        Kind::Euler => "proper Euler",
+    let family = match seq.family() {
+        Family::Cardan => "Cardan (Tait-Bryan)",
+        Family::Euler => "proper Euler",
     };
     let [n1, n2, n3] = &names.text;
-    let range2 = match seq.kind() {
-        Kind::Cardan => "[-pi/2, pi/2]",
-        Kind::Euler => "[0, pi]",
+    let range2 = match seq.family() {
+        Family::Cardan => "[-pi/2, pi/2]",
+        Family::Euler => "[0, pi]",
     };
     format!(
-        "The {a}-{b}-{c} {kind} sequence: `{n1}` (a1) about {a}, then `{n2}` (a2) about {b}, then `{n3}` (a3) about {c}.\n\n\
+        "The {a}-{b}-{c} {family} sequence: `{n1}` (a1) about {a}, then `{n2}` (a2) about {b}, then `{n3}` (a3) about {c}.\n\n\
          Decomposition returns `{n2}` in {range2} and `{n1}`, `{n3}` in (-pi, pi], in radians. \
          Frame rotations are the passive matrices of eqs. 1.6-1.8 (R), vector rotations their \
          transposes (V); the four forms are listed below, each with its closed-form matrix, the \
          inverse formulas in the order they are evaluated (`tIJ` is the entry in row I, column J \
          of the input) and the two gimbal-lock cases, where the decomposition sets `{n3}` = 0 \
          and gives `{n1}` the combined angle.\n\n\
-         Everything below was derived by the symbolic engine of `rotseq-macros` and the code \
+         Everything below was derived by the symbolic engine `rotseq-engine` and the code \
          of this type was generated from the same derivation.\n\n"
     )
 }
@@ -340,8 +317,8 @@ fn sequence_type(
     let mut lane_fns = Vec::new();
     for d in &ds {
         fns.push(compose_fn(d)?);
-        fns.push(decompose_fn(d)?);
-        lane_fns.push(decompose_lanes_fn(d)?);
+        fns.push(decompose_fn(d, Path::Scalar)?);
+        lane_fns.push(decompose_fn(d, Path::Lanes)?);
     }
     let variant = kind_variant(seq);
     let axes = seq.axes().map(axis_tokens);
@@ -443,7 +420,7 @@ pub fn builtin() -> Result<TokenStream, DeriveError> {
         .iter()
         .map(|s| {
             let [a, b, c] = s.axes().map(|x| x.letter());
-            format!("{a}-{b}-{c}, see [`{}`].", s.type_name())
+            format!(" {a}-{b}-{c}, see [`{}`].", s.type_name())
         })
         .collect();
     let names_str: Vec<String> = Sequence::all().iter().map(|s| s.name()).collect();

@@ -1,5 +1,4 @@
-//! Parsing of `sequence!` input into a checked model, with every problem
-//! reported at the user's tokens.
+//! Parsing of `sequence!` input into a checked model, every problem reported at the user's tokens.
 //!
 //! ```text
 //! sequence! {
@@ -8,7 +7,7 @@
 //! }
 //! ```
 
-use crate::sequence::{Sequence, SequenceError};
+use rotseq_engine::{AXIS_RULE, Sequence, SequenceError};
 use syn::parse::{Parse, ParseStream};
 use syn::punctuated::Punctuated;
 use syn::{Attribute, Ident, Token, Visibility, parenthesized};
@@ -48,10 +47,7 @@ impl Parse for SequenceDef {
             )
         })?;
         let axes: Ident = input.parse().map_err(|e| {
-            syn::Error::new(
-                e.span(),
-                "expected three axes after `=`, like `ZXY` or `YXY`; neighbouring axes must differ",
-            )
+            syn::Error::new(e.span(), format!("not a sequence after `=`: {AXIS_RULE}"))
         })?;
         let mut errors: Option<syn::Error> = None;
         let mut push = |e: syn::Error| match &mut errors {

@@ -1,26 +1,25 @@
-//! Proc macros of rotseq, and the symbolic engine they stand on.
+//! The proc macros of rotseq: a thin front end that parses, calls `rotseq-engine`, and emits tokens.
 //!
-//! The entry points only parse and hand over. The engine
-//! (`symbolic`, `sequence`, `solve`, `render`) is plain Rust with no
-//! proc-macro types in it; `input` parses and `expand` is the only module
-//! that builds tokens. Use the macros through `rotseq`, which re-exports
-//! them; the generated code refers to `::rotseq` paths.
+//! Two modules, one phase each, as in thiserror's `impl` crate:
+//!
+//! - `input` parses `sequence!` into a checked model (an
+//!   [`rotseq_engine::Sequence`] and the angle names), reporting every
+//!   problem at the user's tokens;
+//! - `expand` is the only module that builds tokens: it asks the engine
+//!   for the [`rotseq_engine::Derivation`] of each form and renders its
+//!   formulas, then emits the compose and decompose functions.
+//!
+//! All the mathematics (symbolic matrices, simplification, inverse and
+//! gimbal-lock formulas, their text, LaTeX and Markdown) is in
+//! `rotseq-engine`, a plain library the CLI calls too. Use the macros
+//! through `rotseq`, which re-exports them; the generated code refers to
+//! `::rotseq` paths.
 
 mod expand;
 mod input;
-// The engine's numeric side (`eval`, the reference `Derivation::decompose`)
-// exists for its tests, which compare symbolic and numeric results; the
-// macros themselves only derive and render.
-#[cfg_attr(not(test), allow(dead_code))]
-mod render;
-#[cfg_attr(not(test), allow(dead_code))]
-mod sequence;
-#[cfg_attr(not(test), allow(dead_code))]
-mod solve;
-#[cfg_attr(not(test), allow(dead_code))]
-mod symbolic;
 
 use proc_macro::TokenStream;
+use rotseq_engine::DeriveError;
 
 /// Defines a named rotation sequence in a downstream crate: a type that
 /// implements `rotseq::Sequence` with code and documentation generated from
@@ -43,8 +42,8 @@ pub fn sequence(input: TokenStream) -> TokenStream {
         Ok(def) => match expand::sequence(&def) {
             Ok(ts) => ts.into(),
             Err(e) => {
-                let msg = e.to_string();
-                quote::quote!(::core::compile_error!(#msg); #fallback).into()
+                let err = internal_error(&e);
+                quote::quote!(#err #fallback).into()
             }
         },
         Err(e) => {
@@ -69,7 +68,37 @@ fn stub(input: proc_macro2::TokenStream) -> proc_macro2::TokenStream {
     proc_macro2::TokenStream::new()
 }
 
-/// The twelve built-in sequences; invoked once, inside `rotseq`.
+/// The message for a broken engine invariant. Input that parsed is a valid
+/// sequence and every valid sequence derives, so a [`DeriveError`] is a bug
+/// in rotseq, not the user's mistake: say so, and ask for a report.
+fn internal_error_message(e: &DeriveError) -> String {
+    format!("internal error in rotseq-macros (please report): {e}")
+}
+
+/// `compile_error!` with [`internal_error_message`].
+fn internal_error(e: &DeriveError) -> proc_macro2::TokenStream {
+    let msg = internal_error_message(e);
+    quote::quote!(::core::compile_error!(#msg);)
+}
+
+/// Generates the twelve built-in sequences; invoked once, on the last line
+/// of `core/src/lib.rs`, and nowhere else.
+///
+/// What it expands to (see `expand::builtin` in `macros/src/expand.rs`):
+///
+/// - the twelve sequence types `Xyz` .. `Zyz`, each a unit struct with its
+///   formula rustdoc, `impl Sequence` (compose and decompose in all four
+///   forms) and `impl batch::BatchSequence` (the lane functions), the same
+///   code `sequence!` generates for a downstream type;
+/// - `enum SequenceKind` (one variant per type) with `ALL`, `name`, `axes`,
+///   `formulas` and the run-time dispatch `compose_rows`,
+///   `decompose_rows_unchecked` and `__visit_batch`;
+/// - `const FORMULA_PAGE`, the Markdown of `docs/FORMULAS.md`.
+///
+/// To read the expansion, open `snapshots/expand/builtin.snap` (the enum
+/// and its dispatch; the types' code is what `snapshots/expand/hip_zxy.snap`
+/// shows for one sequence). The formulas come from `rotseq-engine`
+/// (`engine/src/derive.rs`, rendered by `engine/src/render/`).
 #[doc(hidden)]
 #[proc_macro]
 pub fn __builtin_sequences(input: TokenStream) -> TokenStream {
@@ -79,14 +108,39 @@ pub fn __builtin_sequences(input: TokenStream) -> TokenStream {
     }
     match expand::builtin() {
         Ok(ts) => ts.into(),
-        Err(e) => {
-            let msg = e.to_string();
-            quote::quote!(::core::compile_error!(#msg);).into()
-        }
+        Err(e) => internal_error(&e).into(),
     }
 }
 
 #[cfg(test)]
-mod engine_tests;
-#[cfg(test)]
 mod snapshot_tests;
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn engine_failures_read_as_internal_errors() {
+        let e = DeriveError("XYZ (frame, intrinsic): no entry holds the middle angle alone".into());
+        assert_eq!(
+            internal_error_message(&e),
+            "internal error in rotseq-macros (please report): \
+             XYZ (frame, intrinsic): no entry holds the middle angle alone"
+        );
+        let tokens = internal_error(&e).to_string();
+        assert!(tokens.starts_with(":: core :: compile_error !"), "{tokens}");
+        assert!(
+            tokens.contains("\"internal error in rotseq-macros (please report): XYZ"),
+            "{tokens}"
+        );
+    }
+
+    #[test]
+    fn stub_names_the_users_type() {
+        let input: proc_macro2::TokenStream = "pub struct Hip = ZXZX;".parse().unwrap();
+        assert_eq!(
+            stub(input).to_string(),
+            "# [allow (dead_code)] struct Hip ;"
+        );
+    }
+}

@@ -1,17 +1,16 @@
-//! Snapshots of every derivation (12 sequences x 4 forms) in the readable
-//! layout, and of the macro expansion. They live in the workspace's one
-//! `snapshots/` tree.
+//! Snapshots of the macro expansions: `sequence!` for a Cardan and an Euler sequence, and the built-in sequences.
+//!
+//! `prettyplease::unparse` of the emitted tokens (as borsh-derive's
+//! `test_helpers.rs` does), in the workspace's one `snapshots/` tree under
+//! `snapshots/expand/`. The derivations themselves are snapshotted by
+//! `rotseq-engine` under `snapshots/derivation/`.
 
-use crate::render::{Names, pretty};
-use crate::solve::Derivation;
+const DIR: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../snapshots/expand");
 
-/// Runs `f` with insta bound to `snapshots/<area>`.
-pub(crate) fn in_snapshots(area: &str, f: impl FnOnce()) {
+/// Runs `f` with insta bound to `snapshots/expand`.
+fn in_snapshots(f: impl FnOnce()) {
     let mut settings = insta::Settings::clone_current();
-    settings.set_snapshot_path(format!(
-        "{}/../snapshots/{area}",
-        env!("CARGO_MANIFEST_DIR")
-    ));
+    settings.set_snapshot_path(DIR);
     settings.set_prepend_module_to_snapshot(false);
     settings.bind(f);
 }
@@ -19,9 +18,8 @@ pub(crate) fn in_snapshots(area: &str, f: impl FnOnce()) {
 /// Snapshot files no test writes any more fail here, so the tree holds
 /// only reviewed, referenced snapshots (what `cargo insta test
 /// --unreferenced=reject` would check, without the extra tool).
-fn assert_no_orphans(area: &str, expected: &[String]) {
-    let dir = format!("{}/../snapshots/{area}", env!("CARGO_MANIFEST_DIR"));
-    let mut found: Vec<String> = std::fs::read_dir(&dir)
+fn assert_no_orphans(expected: &[&str]) {
+    let mut found: Vec<String> = std::fs::read_dir(DIR)
         .expect("snapshot folder")
         .map(|e| e.expect("entry").file_name().to_string_lossy().into_owned())
         .filter(|n| n.ends_with(".snap"))
@@ -29,24 +27,11 @@ fn assert_no_orphans(area: &str, expected: &[String]) {
     found.sort();
     let mut want: Vec<String> = expected.iter().map(|n| format!("{n}.snap")).collect();
     want.sort();
-    assert_eq!(found, want, "snapshots/{area} holds files no test writes");
+    assert_eq!(found, want, "snapshots/expand holds files no test writes");
 }
 
-#[test]
-fn every_derivation() {
-    let names = Names::standard();
-    in_snapshots("derivation", || {
-        for d in Derivation::all().expect("all 48 derive") {
-            let name = format!("{}_{}", d.sequence, d.form.snake());
-            insta::assert_snapshot!(name, pretty::derivation(&d, &names));
-        }
-    });
-    let names: Vec<String> = Derivation::all()
-        .expect("all 48 derive")
-        .iter()
-        .map(|d| format!("{}_{}", d.sequence, d.form.snake()))
-        .collect();
-    assert_no_orphans("derivation", &names);
+fn strip_docs(attrs: &mut Vec<syn::Attribute>) {
+    attrs.retain(|a| !a.path().is_ident("doc"));
 }
 
 /// The expansion of `sequence!` with the doc attributes taken out (the
@@ -56,19 +41,18 @@ fn expansion(input: &str) -> String {
     let def: crate::input::SequenceDef = syn::parse_str(input).expect("valid input");
     let ts = crate::expand::sequence(&def).expect("derives");
     let mut file: syn::File = syn::parse2(ts).expect("generated code parses");
-    let strip = |attrs: &mut Vec<syn::Attribute>| attrs.retain(|a| !a.path().is_ident("doc"));
     for item in &mut file.items {
         match item {
             syn::Item::Struct(s) => {
-                strip(&mut s.attrs);
+                strip_docs(&mut s.attrs);
                 for f in &mut s.fields {
-                    strip(&mut f.attrs);
+                    strip_docs(&mut f.attrs);
                 }
             }
             syn::Item::Impl(i) => {
                 for it in &mut i.items {
                     if let syn::ImplItem::Fn(f) = it {
-                        strip(&mut f.attrs);
+                        strip_docs(&mut f.attrs);
                     }
                     if let syn::ImplItem::Const(c) = it {
                         if c.ident == "FORMULAS" {
@@ -83,14 +67,54 @@ fn expansion(input: &str) -> String {
     prettyplease::unparse(&file)
 }
 
+/// The expansion of `__builtin_sequences!()`, what the last line of
+/// `core/src/lib.rs` compiles in, reduced to what is particular to it:
+/// the twelve structs keep their declarations (their formula rustdoc taken
+/// out), while their `impl Sequence` and `impl BatchSequence` blocks, the
+/// same code as `hip_zxy.snap` shows for one sequence, are left out; the
+/// `SequenceKind` enum and its dispatch are shown whole, docs included;
+/// `FORMULA_PAGE` (`docs/FORMULAS.md` byte for byte) is elided.
+fn builtin_expansion() -> String {
+    let ts = crate::expand::builtin().expect("derives");
+    let mut file: syn::File = syn::parse2(ts).expect("generated code parses");
+    let mut sequence_impls = 0;
+    file.items.retain_mut(|item| match item {
+        syn::Item::Struct(s) => {
+            strip_docs(&mut s.attrs);
+            true
+        }
+        syn::Item::Impl(i) if i.trait_.is_some() => {
+            sequence_impls += 1;
+            false
+        }
+        syn::Item::Const(c) => {
+            assert_eq!(c.ident, "FORMULA_PAGE");
+            c.expr = syn::parse_quote!(FORMULA_PAGE_ELIDED_IN_THIS_SNAPSHOT);
+            true
+        }
+        _ => true,
+    });
+    assert_eq!(sequence_impls, 24, "two trait impls per built-in sequence");
+    prettyplease::unparse(&file)
+}
+
 #[test]
 fn expansion_of_a_cardan_and_an_euler_sequence() {
-    in_snapshots("expand", || {
+    in_snapshots(|| {
         insta::assert_snapshot!(
             "hip_zxy",
             expansion("pub struct Hip = ZXY(flexion, adduction, internal_rotation);")
         );
         insta::assert_snapshot!("shoulder_yxy", expansion("pub struct Shoulder = yxy;"));
     });
-    assert_no_orphans("expand", &["hip_zxy".into(), "shoulder_yxy".into()]);
+}
+
+#[test]
+fn expansion_of_the_builtin_sequences() {
+    in_snapshots(|| insta::assert_snapshot!("builtin", builtin_expansion()));
+}
+
+#[test]
+fn no_orphan_snapshots() {
+    assert_no_orphans(&["builtin", "hip_zxy", "shoulder_yxy"]);
 }

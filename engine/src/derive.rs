@@ -1,7 +1,8 @@
-//! Derivation of the inverse: which entries give each angle, the residual
-//! that gives a1, and the two singular (gimbal-lock) cases. Everything is
-//! found by inspecting the symbolic matrix; nothing is tabulated per
-//! sequence.
+//! The derivation of one sequence in one form: its matrix, inverse formulas and gimbal-lock cases.
+//!
+//! Which entries give each angle, the residual that gives a1, and the two
+//! singular cases: everything is found by inspecting the symbolic matrix;
+//! nothing is tabulated per sequence.
 
 use crate::sequence::{Form, Sequence};
 use crate::symbolic::pass;
@@ -26,9 +27,12 @@ impl EntryRef {
     }
 }
 
-/// How the middle angle shows alone in the matrix.
+/// Which trigonometric function of the middle angle a2 one matrix entry
+/// equals alone: the sine (Cardan) or the cosine (Euler). It decides how
+/// a2 is read back, its range, and where the sequence locks. (The generated
+/// code passes the same fact as `SINE_LIKE` to `rotseq::__private::middle`.)
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub enum MiddleKind {
+pub enum MiddleTrig {
     /// An entry is +-sin(a2) (Cardan): a2 = atan2(entry, hypot(pair)),
     /// in [-pi/2, pi/2]; singular at cos(a2) = 0.
     SineLike,
@@ -37,9 +41,11 @@ pub enum MiddleKind {
     CosineLike,
 }
 
-/// A singular value of the middle angle.
+/// A singular value of the middle angle, where the sequence is in gimbal
+/// lock: the same concept, name and variants as `rotseq::LockAt`, which
+/// reports it at run time.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub enum MiddleValue {
+pub enum LockAt {
     /// a2 = pi/2.
     HalfPi,
     /// a2 = -pi/2.
@@ -50,24 +56,24 @@ pub enum MiddleValue {
     Pi,
 }
 
-impl MiddleValue {
+impl LockAt {
     /// (sin, cos) of the value, exactly.
     pub fn sin_cos(self) -> (i64, i64) {
         match self {
-            MiddleValue::HalfPi => (1, 0),
-            MiddleValue::MinusHalfPi => (-1, 0),
-            MiddleValue::Zero => (0, 1),
-            MiddleValue::Pi => (0, -1),
+            LockAt::HalfPi => (1, 0),
+            LockAt::MinusHalfPi => (-1, 0),
+            LockAt::Zero => (0, 1),
+            LockAt::Pi => (0, -1),
         }
     }
 
     /// `pi/2`, `-pi/2`, `0`, `pi`.
     pub fn text(self) -> &'static str {
         match self {
-            MiddleValue::HalfPi => "pi/2",
-            MiddleValue::MinusHalfPi => "-pi/2",
-            MiddleValue::Zero => "0",
-            MiddleValue::Pi => "pi",
+            LockAt::HalfPi => "pi/2",
+            LockAt::MinusHalfPi => "-pi/2",
+            LockAt::Zero => "0",
+            LockAt::Pi => "pi",
         }
     }
 
@@ -75,10 +81,10 @@ impl MiddleValue {
     pub fn radians(self) -> f64 {
         use std::f64::consts::{FRAC_PI_2, PI};
         match self {
-            MiddleValue::HalfPi => FRAC_PI_2,
-            MiddleValue::MinusHalfPi => -FRAC_PI_2,
-            MiddleValue::Zero => 0.0,
-            MiddleValue::Pi => PI,
+            LockAt::HalfPi => FRAC_PI_2,
+            LockAt::MinusHalfPi => -FRAC_PI_2,
+            LockAt::Zero => 0.0,
+            LockAt::Pi => PI,
         }
     }
 }
@@ -86,8 +92,9 @@ impl MiddleValue {
 /// One singular case.
 #[derive(Clone, Debug, PartialEq, Eq, Hash)]
 pub struct LockCase {
-    /// The middle angle's value.
-    pub middle: MiddleValue,
+    /// Where it sits: the middle angle's singular value (named `at` as in
+    /// `rotseq::Lock::Locked`).
+    pub at: LockAt,
     /// The matrix with that value substituted and angle sums folded.
     pub reduced: Mat3,
     /// The combination the reduced matrix depends on: a1 + a3 or a1 - a3.
@@ -124,8 +131,8 @@ pub struct Derivation {
     pub form: Form,
     /// The closed-form matrix in a1, a2, a3.
     pub matrix: Mat3,
-    /// How a2 shows alone.
-    pub middle_kind: MiddleKind,
+    /// Whether the middle entry is sin(a2) or cos(a2).
+    pub middle_trig: MiddleTrig,
     /// The entry equal to sin(a2) or cos(a2).
     pub middle: EntryRef,
     /// Entries equal to f(a2) sin(a3) and f(a2) cos(a3), f = cos (Cardan) or
@@ -148,7 +155,9 @@ pub struct Derivation {
     pub locks: [LockCase; 2],
 }
 
-/// A structure the engine expected but did not find.
+/// A structure the engine expected but did not find: a broken invariant of
+/// the engine, never a mistake of the caller (every valid sequence
+/// derives). Front ends report it as an internal error.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct DeriveError(pub String);
 
@@ -263,16 +272,16 @@ impl Derivation {
         for r in 0..3 {
             for c in 0..3 {
                 if let Some((sign, f)) = unit_factor(&matrix.rows[r][c]) {
-                    let kind = match f {
-                        Factor::Sin(a) if a.single() == Some(Angle::A2) => MiddleKind::SineLike,
-                        Factor::Cos(a) if a.single() == Some(Angle::A2) => MiddleKind::CosineLike,
+                    let trig = match f {
+                        Factor::Sin(a) if a.single() == Some(Angle::A2) => MiddleTrig::SineLike,
+                        Factor::Cos(a) if a.single() == Some(Angle::A2) => MiddleTrig::CosineLike,
                         _ => continue,
                     };
                     if middle.is_some() {
                         return err(format!("{what}: two entries hold the middle angle alone"));
                     }
                     middle = Some((
-                        kind,
+                        trig,
                         EntryRef {
                             row: r,
                             col: c,
@@ -282,15 +291,15 @@ impl Derivation {
                 }
             }
         }
-        let Some((middle_kind, mid)) = middle else {
+        let Some((middle_trig, mid)) = middle else {
             return err(format!("{what}: no entry holds the middle angle alone"));
         };
 
         // 2. Its row and column pair to give the outer angles, scaled by the
         // cofactor f2 that is non-negative over the range of a2.
-        let f2 = match middle_kind {
-            MiddleKind::SineLike => Factor::cos(Angle::A2),
-            MiddleKind::CosineLike => Factor::sin(Angle::A2),
+        let f2 = match middle_trig {
+            MiddleTrig::SineLike => Factor::cos(Angle::A2),
+            MiddleTrig::CosineLike => Factor::sin(Angle::A2),
         };
         let others = |i: usize| -> [usize; 2] {
             let v: Vec<usize> = (0..3).filter(|&k| k != i).collect();
@@ -348,9 +357,9 @@ impl Derivation {
         let a1_cos = residual.rows[c1.row][c1.col].scale(c1.sign);
 
         // 4. The singular cases.
-        let values = match middle_kind {
-            MiddleKind::SineLike => [MiddleValue::HalfPi, MiddleValue::MinusHalfPi],
-            MiddleKind::CosineLike => [MiddleValue::Zero, MiddleValue::Pi],
+        let values = match middle_trig {
+            MiddleTrig::SineLike => [LockAt::HalfPi, LockAt::MinusHalfPi],
+            MiddleTrig::CosineLike => [LockAt::Zero, LockAt::Pi],
         };
         let locks = [
             lock_case(&matrix, values[0], &what)?,
@@ -361,7 +370,7 @@ impl Derivation {
             sequence,
             form,
             matrix,
-            middle_kind,
+            middle_trig,
             middle: mid,
             a3_pair,
             a1_pair,
@@ -394,9 +403,9 @@ impl Derivation {
         let [s3, c3] = self.a3_pair.map(|e| e.eval(t));
         let h = s3.hypot(c3);
         let m = self.middle.eval(t);
-        let a2 = match self.middle_kind {
-            MiddleKind::SineLike => m.atan2(h),
-            MiddleKind::CosineLike => h.atan2(m),
+        let a2 = match self.middle_trig {
+            MiddleTrig::SineLike => m.atan2(h),
+            MiddleTrig::CosineLike => h.atan2(m),
         };
         let (a3, sin3, cos3) = if h <= threshold {
             (0.0, 0.0, 1.0)
@@ -438,8 +447,8 @@ pub fn eval_with_a3(p: &Poly, env: &Env, sin3: f64, cos3: f64) -> f64 {
         .sum()
 }
 
-fn lock_case(matrix: &Mat3, middle: MiddleValue, what: &str) -> Result<LockCase, DeriveError> {
-    let (s, c) = middle.sin_cos();
+fn lock_case(matrix: &Mat3, at: LockAt, what: &str) -> Result<LockCase, DeriveError> {
+    let (s, c) = at.sin_cos();
     let reduced = matrix.map(|p| pass::simplify_with_angle_sums(&p.substitute(Angle::A2, s, c)));
     let is_comb = |a: &Arg| matches!(a.terms(), [(Angle::A1, 1), (Angle::A3, k)] if k.abs() == 1);
     let (Some((sin, comb)), Some((cos, comb2))) = (
@@ -448,13 +457,13 @@ fn lock_case(matrix: &Mat3, middle: MiddleValue, what: &str) -> Result<LockCase,
     ) else {
         return err(format!(
             "{what}: at a2 = {} no entry holds a1 +- a3 alone",
-            middle.text()
+            at.text()
         ));
     };
     if comb != comb2 {
         return err(format!(
             "{what}: at a2 = {} sine and cosine disagree",
-            middle.text()
+            at.text()
         ));
     }
     // Every angle left must be inside the combination: the matrix depends
@@ -465,14 +474,14 @@ fn lock_case(matrix: &Mat3, middle: MiddleValue, what: &str) -> Result<LockCase,
                 if f.arg() != Some(&comb) {
                     return err(format!(
                         "{what}: at a2 = {} the reduced matrix still holds separate angles",
-                        middle.text()
+                        at.text()
                     ));
                 }
             }
         }
     }
     Ok(LockCase {
-        middle,
+        at,
         reduced,
         combination: comb,
         sin,

@@ -1,6 +1,8 @@
-//! Pass: collect like terms. Adds the coefficients of equal monomials, drops
-//! zeros, and orders terms canonically (higher degree first, then by the
-//! factor order), so equal polynomials compare equal and print alike.
+//! Pass: collect like terms.
+//!
+//! Adds the coefficients of equal monomials, drops zeros, and orders terms
+//! canonically (higher degree first, then by the factor order), so equal
+//! polynomials compare equal and print alike.
 
 use crate::symbolic::poly::Poly;
 use crate::symbolic::term::{Monomial, Term};

@@ -1,9 +1,11 @@
-//! The aligned, readable layout: the matrix with short names (`cθ·cψ`),
-//! then the inverse and singular formulas. Snapshots and the Markdown pages
+//! The aligned, readable layout of a derivation, as in the snapshots.
+//!
+//! The matrix with short names (`cθ·cψ`), then the inverse and singular
+//! formulas. Snapshots and the Markdown pages
 //! use it; it reads without any script.
 
 use super::{Names, arg_text, poly_with, product_parts, text};
-use crate::solve::{Derivation, MiddleKind};
+use crate::derive::{Derivation, MiddleTrig};
 use crate::symbolic::{Arg, Factor, Mat3, Poly};
 
 fn short_refs(names: &Names) -> [&str; 3] {
@@ -72,9 +74,9 @@ pub fn product(d: &Derivation, names: &Names) -> String {
 /// The range line: `θ in [-π/2, π/2]; φ, ψ in (-π, π]`.
 pub fn ranges(d: &Derivation, names: &Names) -> String {
     let [n1, n2, n3] = short_refs(names);
-    let r2 = match d.middle_kind {
-        MiddleKind::SineLike => "[-π/2, π/2]",
-        MiddleKind::CosineLike => "[0, π]",
+    let r2 = match d.middle_trig {
+        MiddleTrig::SineLike => "[-π/2, π/2]",
+        MiddleTrig::CosineLike => "[0, π]",
     };
     format!("{n2} in {r2}; {n1}, {n3} in (-π, π]")
 }
@@ -97,15 +99,15 @@ pub fn derivation(d: &Derivation, names: &Names) -> String {
         out.push_str(&l);
         out.push('\n');
     }
-    let singular = match d.middle_kind {
-        MiddleKind::SineLike => "cos",
-        MiddleKind::CosineLike => "sin",
+    let singular = match d.middle_trig {
+        MiddleTrig::SineLike => "cos",
+        MiddleTrig::CosineLike => "sin",
     };
     for (l, line) in d.locks.iter().zip(text::lock_lines(d, names)) {
         out.push_str(&format!(
             "\ngimbal lock at {} = {} ({singular} {} = 0): the matrix depends on {} alone\n",
             refs[1],
-            l.middle.text().replace("pi", "π"),
+            l.at.text().replace("pi", "π"),
             refs[1],
             arg_text(&l.combination, &refs)
         ));

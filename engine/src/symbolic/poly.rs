@@ -1,32 +1,13 @@
-//! Polynomials: sums of terms. Arithmetic keeps the raw expansion; the
-//! passes in [`super::pass`] bring a polynomial to canonical form.
+//! Polynomials: sums of terms, with raw (uncollected) arithmetic.
+//!
+//! Arithmetic keeps the raw expansion; the passes in [`super::pass`], which
+//! sit above this module, bring a polynomial to canonical form.
 
 use super::angle::Angle;
-use super::pass;
 use super::term::{Factor, Monomial, Term};
 
-/// Numeric values for evaluation: the three angles (radians) and the nine
-/// matrix entries t11..t33 (row-major, zero-based).
-#[derive(Clone, Copy, Debug, Default)]
-pub struct Env {
-    /// a1, a2, a3.
-    pub angles: [f64; 3],
-    /// t_ij at `entries[i-1][j-1]`.
-    pub entries: [[f64; 3]; 3],
-}
-
-impl Env {
-    /// Angles only; entries zero.
-    pub fn angles(angles: [f64; 3]) -> Env {
-        Env {
-            angles,
-            entries: [[0.0; 3]; 3],
-        }
-    }
-}
-
-/// A sum of terms. Not necessarily canonical: call [`Poly::simplified`] or a
-/// pass to collect it.
+/// A sum of terms. Not necessarily canonical: run
+/// [`pass::simplify`](super::pass::simplify) or another pass to collect it.
 #[derive(Clone, Debug, Default, PartialEq, Eq, Hash)]
 pub struct Poly {
     /// The terms, in the order the last operation left them.
@@ -133,11 +114,6 @@ impl Poly {
         Poly::from_terms(terms)
     }
 
-    /// Numeric value.
-    pub fn eval(&self, env: &Env) -> f64 {
-        self.terms.iter().map(|t| t.eval(env)).sum()
-    }
-
     /// Whether any term mentions `angle`.
     pub fn mentions(&self, angle: Angle) -> bool {
         self.terms.iter().any(|t| t.mono.mentions(angle))
@@ -156,17 +132,12 @@ impl Poly {
             _ => None,
         }
     }
-
-    /// Canonical form without angle-sum rewriting: collect like terms and
-    /// apply sin^2 + cos^2 = 1 until nothing changes.
-    pub fn simplified(&self) -> Poly {
-        pass::simplify(self)
-    }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::symbolic::Env;
 
     #[test]
     fn product_expands_and_evaluates() {

@@ -1,6 +1,7 @@
-//! 3x3 matrices of polynomials, with product, transpose and evaluation.
+//! 3x3 matrices of polynomials, with a simplifying product and transpose.
 
-use super::poly::{Env, Poly};
+use super::pass;
+use super::poly::Poly;
 
 /// A 3x3 matrix of polynomials, row-major: `rows[i][j]` is t_{i+1, j+1}.
 #[derive(Clone, Debug, PartialEq, Eq, Hash)]
@@ -34,7 +35,7 @@ impl Mat3 {
             for k in 0..3 {
                 acc = acc.add(&self.rows[i][k].mul(&other.rows[k][j]));
             }
-            acc.simplified()
+            pass::simplify(&acc)
         })
     }
 
@@ -47,17 +48,12 @@ impl Mat3 {
     pub fn map(&self, f: impl Fn(&Poly) -> Poly) -> Mat3 {
         Mat3::from_fn(|i, j| f(&self.rows[i][j]))
     }
-
-    /// Numeric value.
-    pub fn eval(&self, env: &Env) -> [[f64; 3]; 3] {
-        std::array::from_fn(|i| std::array::from_fn(|j| self.rows[i][j].eval(env)))
-    }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::symbolic::Angle;
+    use crate::symbolic::{Angle, Env};
 
     #[test]
     fn product_matches_numeric_product() {
@@ -77,6 +73,6 @@ mod tests {
                 assert!((nab[i][j] - want).abs() < 1e-14);
             }
         }
-        assert_eq!(Mat3::identity().mul(&a), a.map(Poly::simplified));
+        assert_eq!(Mat3::identity().mul(&a), a.map(pass::simplify));
     }
 }

@@ -1,11 +1,12 @@
-//! Markdown: the reference page (`docs/FORMULAS.md`) and the rustdoc of each
-//! sequence. Everything a reader needs is in plain-text blocks, so a page
+//! Markdown: the reference page (`docs/FORMULAS.md`) and the rustdoc of each sequence.
+//!
+//! Everything a reader needs is in plain-text blocks, so a page
 //! reads well without any script; rustdoc adds hidden TeX that the KaTeX
 //! header (`core/katex-header.html`) renders where it is loaded.
 
 use super::latex::{self, Style};
 use super::{Names, pretty, text};
-use crate::solve::{Derivation, MiddleKind};
+use crate::derive::{Derivation, MiddleTrig};
 
 fn fence(body: &str) -> String {
     format!("```text\n{}```\n", body)
@@ -26,9 +27,9 @@ pub fn section(d: &Derivation, names: &Names, heading: &str) -> String {
         .map(|l| format!("{l}\n"))
         .collect();
     out.push_str(&fence(&inv));
-    let singular = match d.middle_kind {
-        MiddleKind::SineLike => "cos",
-        MiddleKind::CosineLike => "sin",
+    let singular = match d.middle_trig {
+        MiddleTrig::SineLike => "cos",
+        MiddleTrig::CosineLike => "sin",
     };
     out.push_str(&format!(
         "\nGimbal lock where {singular} {} = 0; the decomposition then sets {} = 0 and gives {} the combination:\n\n",

@@ -1,28 +1,29 @@
-//! Tests of the whole derivation against independent statements: eq. 1.9
-//! typed in by hand, the identities of CONVENTIONS.md, and evaluation of
-//! every derived formula at many random angles, singular ones included.
+//! Tests of the whole derivation against independent statements.
+//!
+//! Eq. 1.9 typed in by hand, the identities of CONVENTIONS.md, and
+//! evaluation of every derived formula at many random angles, singular ones
+//! included.
 
-use crate::sequence::{Form, Sequence};
-use crate::solve::{Derivation, MiddleKind};
-use crate::symbolic::{Angle, Arg, Env, Factor, Mat3, Poly};
+use rotseq_engine::symbolic::{Angle, Arg, Env, Factor, Mat3, Poly, pass};
+use rotseq_engine::{Derivation, Family, Form, MiddleTrig, Sequence};
 use std::f64::consts::{FRAC_PI_2, PI};
 
 /// A small deterministic generator (xorshift64*), so tests need no crate.
-pub(crate) struct Rng(u64);
+struct Rng(u64);
 
 impl Rng {
-    pub(crate) fn new(seed: u64) -> Rng {
+    fn new(seed: u64) -> Rng {
         Rng(seed.wrapping_mul(0x9E37_79B9_7F4A_7C15) | 1)
     }
     /// Uniform in [0, 1).
-    pub(crate) fn unit(&mut self) -> f64 {
+    fn unit(&mut self) -> f64 {
         self.0 ^= self.0 >> 12;
         self.0 ^= self.0 << 25;
         self.0 ^= self.0 >> 27;
         let x = self.0.wrapping_mul(0x2545_F491_4F6C_DD1D);
         (x >> 11) as f64 / (1u64 << 53) as f64
     }
-    pub(crate) fn range(&mut self, lo: f64, hi: f64) -> f64 {
+    fn range(&mut self, lo: f64, hi: f64) -> f64 {
         lo + (hi - lo) * self.unit()
     }
 }
@@ -56,7 +57,7 @@ fn eq_1_9() -> Mat3 {
         ],
         [s(T), prod(&[s(P), c(T)]).neg(), prod(&[c(P), c(T)])],
     ];
-    Mat3 { rows }.map(Poly::simplified)
+    Mat3 { rows }.map(pass::simplify)
 }
 
 fn xyz() -> Sequence {
@@ -78,7 +79,7 @@ fn frame_intrinsic_xyz_is_eq_1_9_term_by_term() {
 fn reduced_matrix_at_half_pi_is_the_notes() {
     let d = Derivation::new(xyz(), Form::FrameIntrinsic).unwrap();
     let lock = &d.locks[0];
-    assert_eq!(lock.middle.text(), "pi/2");
+    assert_eq!(lock.at.text(), "pi/2");
     let sum = Arg::angle(P).combine(&Arg::angle(S), 1).0;
     let sp = Poly::factor(Factor::Sin(sum.clone()));
     let cp = Poly::factor(Factor::Cos(sum.clone()));
@@ -141,7 +142,7 @@ fn swap_outer(p: &Poly) -> Poly {
         }
         out = out.add(&m);
     }
-    out.simplified()
+    pass::simplify(&out)
 }
 
 #[test]
@@ -175,13 +176,13 @@ fn every_matrix_is_orthonormal_symbolically() {
 }
 
 #[test]
-fn engine_finds_kind_from_the_matrix() {
+fn engine_finds_the_family_from_the_matrix() {
     for d in Derivation::all().unwrap() {
-        let want = match d.sequence.kind() {
-            crate::sequence::Kind::Cardan => MiddleKind::SineLike,
-            crate::sequence::Kind::Euler => MiddleKind::CosineLike,
+        let want = match d.sequence.family() {
+            Family::Cardan => MiddleTrig::SineLike,
+            Family::Euler => MiddleTrig::CosineLike,
         };
-        assert_eq!(d.middle_kind, want, "{}", d.sequence);
+        assert_eq!(d.middle_trig, want, "{}", d.sequence);
     }
 }
 
@@ -235,9 +236,9 @@ fn symbolic_matrix_evaluates_like_the_numeric_product() {
 fn inverse_recovers_random_angles_and_rebuilds_the_matrix() {
     let mut rng = Rng::new(2);
     for d in Derivation::all().unwrap() {
-        let (lo, hi) = match d.middle_kind {
-            MiddleKind::SineLike => (-FRAC_PI_2, FRAC_PI_2),
-            MiddleKind::CosineLike => (0.0, PI),
+        let (lo, hi) = match d.middle_trig {
+            MiddleTrig::SineLike => (-FRAC_PI_2, FRAC_PI_2),
+            MiddleTrig::CosineLike => (0.0, PI),
         };
         for _ in 0..200 {
             let a = [rng.range(-PI, PI), rng.range(lo, hi), rng.range(-PI, PI)];
@@ -270,7 +271,7 @@ fn inverse_rebuilds_near_and_at_lock() {
                     10f64.powf(rng.range(-16.0, -2.0))
                 };
                 let side = if k % 2 == 0 { 1.0 } else { -1.0 };
-                let a2 = lock.middle.radians() + side * off;
+                let a2 = lock.at.radians() + side * off;
                 let a = [rng.range(-PI, PI), a2, rng.range(-PI, PI)];
                 let m = compose(&d, a);
                 for threshold in [0.0, 2.0 * f64::EPSILON] {
@@ -294,11 +295,7 @@ fn lock_formula_gives_the_combination_and_policy_agrees() {
     for d in Derivation::all().unwrap() {
         for lock in &d.locks {
             for _ in 0..100 {
-                let a = [
-                    rng.range(-PI, PI),
-                    lock.middle.radians(),
-                    rng.range(-PI, PI),
-                ];
+                let a = [rng.range(-PI, PI), lock.at.radians(), rng.range(-PI, PI)];
                 let m = compose(&d, a);
                 // The reduced matrix equals the full one at the singular angle.
                 let r = lock.reduced.eval(&Env::angles(a));
@@ -327,9 +324,9 @@ fn pairs_are_scaled_sines_and_cosines() {
     for d in Derivation::all().unwrap() {
         let a = [rng.range(-PI, PI), 0.4, rng.range(-PI, PI)];
         let m = compose(&d, a);
-        let f2 = match d.middle_kind {
-            MiddleKind::SineLike => a[1].cos(),
-            MiddleKind::CosineLike => a[1].sin(),
+        let f2 = match d.middle_trig {
+            MiddleTrig::SineLike => a[1].cos(),
+            MiddleTrig::CosineLike => a[1].sin(),
         };
         for (pair, x) in [(d.a3_pair, a[2]), (d.a1_pair, a[0])] {
             assert!((pair[0].eval(&m) - f2 * x.sin()).abs() < 1e-15);

@@ -1,4 +1,4 @@
-//! The plain-text format, a contract other tools parse (SymPy syntax):
+//! The plain-text format, a contract other tools parse (SymPy syntax).
 //!
 //! 1. nine lines `tIJ = EXPR`, row-major;
 //! 2. three lines for the angles, in the order they are evaluated;
@@ -7,7 +7,7 @@
 //! Nothing else may come before these fourteen lines.
 
 use super::{Names, arg_text, poly_with};
-use crate::solve::{Derivation, EntryRef, MiddleKind};
+use crate::derive::{Derivation, EntryRef, MiddleTrig};
 use crate::symbolic::{Factor, Poly};
 
 /// An expression in SymPy/Python syntax: `-sin(phi)*cos(theta)**2 + t12`.
@@ -42,9 +42,9 @@ pub fn inverse_lines(d: &Derivation, names: &Names) -> [String; 3] {
     let [n1, n2, n3] = names.text_refs();
     let hyp = format!("hypot({}, {})", bare(d.a3_pair[0]), bare(d.a3_pair[1]));
     let mid = entry(d.middle);
-    let a2 = match d.middle_kind {
-        MiddleKind::SineLike => format!("{n2} = atan2({mid}, {hyp})"),
-        MiddleKind::CosineLike => format!("{n2} = atan2({hyp}, {mid})"),
+    let a2 = match d.middle_trig {
+        MiddleTrig::SineLike => format!("{n2} = atan2({mid}, {hyp})"),
+        MiddleTrig::CosineLike => format!("{n2} = atan2({hyp}, {mid})"),
     };
     let a3 = format!(
         "{n3} = atan2({}, {})",
@@ -66,7 +66,7 @@ pub fn lock_lines(d: &Derivation, names: &Names) -> [String; 2] {
         format!(
             "lock {} = {}: {} = atan2({}, {})",
             refs[1],
-            l.middle.text(),
+            l.at.text(),
             arg_text(&l.combination, &refs),
             entry(l.sin),
             entry(l.cos)
@@ -102,17 +102,18 @@ pub fn derivation(d: &Derivation, names: &Names) -> String {
 mod tests {
     use super::*;
     use crate::sequence::{Form, Sequence};
-    use crate::symbolic::Angle;
+    use crate::symbolic::{Angle, pass};
 
     #[test]
     fn poly_syntax() {
         let n = Names::standard();
-        let p = Poly::sin(Angle::A1)
-            .mul(&Poly::cos(Angle::A2))
-            .mul(&Poly::cos(Angle::A2))
-            .scale(-2)
-            .add(&Poly::entry(0, 1))
-            .simplified();
+        let p = pass::simplify(
+            &Poly::sin(Angle::A1)
+                .mul(&Poly::cos(Angle::A2))
+                .mul(&Poly::cos(Angle::A2))
+                .scale(-2)
+                .add(&Poly::entry(0, 1)),
+        );
         assert_eq!(poly(&p, &n), "-2*sin(phi)*cos(theta)**2 + t12");
         assert_eq!(poly(&Poly::zero(), &n), "0");
         assert_eq!(poly(&Poly::constant(-1), &n), "-1");

@@ -1,7 +1,7 @@
 //! LaTeX, in the look of eq. 1.9: `c(\theta)` shorthand or `\cos\theta`.
 
 use super::{Names, poly_with, product_parts};
-use crate::solve::{Derivation, EntryRef, MiddleKind, MiddleValue};
+use crate::derive::{Derivation, EntryRef, LockAt, MiddleTrig};
 use crate::symbolic::{Arg, Factor, Mat3, Poly};
 
 /// Which notation for sine and cosine.
@@ -87,12 +87,12 @@ fn entry(e: EntryRef) -> String {
     )
 }
 
-fn value(v: MiddleValue) -> &'static str {
+fn value(v: LockAt) -> &'static str {
     match v {
-        MiddleValue::HalfPi => "\\frac{\\pi}{2}",
-        MiddleValue::MinusHalfPi => "-\\frac{\\pi}{2}",
-        MiddleValue::Zero => "0",
-        MiddleValue::Pi => "\\pi",
+        LockAt::HalfPi => "\\frac{\\pi}{2}",
+        LockAt::MinusHalfPi => "-\\frac{\\pi}{2}",
+        LockAt::Zero => "0",
+        LockAt::Pi => "\\pi",
     }
 }
 
@@ -120,11 +120,11 @@ pub fn equations(d: &Derivation, style: Style, names: &Names) -> Vec<String> {
     let bare = |e: EntryRef| format!("t_{{{}{}}}", e.row + 1, e.col + 1);
     let hyp = format!("\\sqrt{{{}^2 + {}^2}}", bare(s3), bare(c3));
     let mid = entry(d.middle);
-    v.push(match d.middle_kind {
-        MiddleKind::SineLike => {
+    v.push(match d.middle_trig {
+        MiddleTrig::SineLike => {
             format!("{n2} = \\operatorname{{atan2}}\\left({mid}, {hyp}\\right)")
         }
-        MiddleKind::CosineLike => {
+        MiddleTrig::CosineLike => {
             format!("{n2} = \\operatorname{{atan2}}\\left({hyp}, {mid}\\right)")
         }
     });
@@ -141,7 +141,7 @@ pub fn equations(d: &Derivation, style: Style, names: &Names) -> Vec<String> {
     for l in &d.locks {
         v.push(format!(
             "{n2} = {}: \\quad {} = {}, \\quad {} = \\operatorname{{atan2}}\\left({}, {}\\right)",
-            value(l.middle),
+            value(l.at),
             product(d, names).split(" = ").next().unwrap_or("T"),
             matrix(&l.reduced, style, names),
             arg(&l.combination, names),

@@ -1,5 +1,7 @@
-//! Angle symbols and the integer linear combinations of them that appear as
-//! arguments of sin and cos (`phi`, `phi + psi`, `phi - psi`).
+//! Angle symbols and their integer linear combinations, the arguments of sin and cos.
+//!
+//! An argument is one angle (`phi`) or a sum or difference at gimbal lock
+//! (`phi + psi`, `phi - psi`).
 
 use std::fmt;
 
@@ -82,14 +84,6 @@ impl Arg {
         (Arg { terms }, negated)
     }
 
-    /// Numeric value at the given angles (radians).
-    pub fn eval(&self, angles: &[f64; 3]) -> f64 {
-        self.terms
-            .iter()
-            .map(|&(a, k)| f64::from(k) * angles[a.index()])
-            .sum()
-    }
-
     /// Writes the argument with the given angle names, e.g. `phi - psi`.
     pub fn write_with(
         &self,
@@ -136,9 +130,8 @@ mod tests {
     }
 
     #[test]
-    fn eval_and_write() {
+    fn write_with_names() {
         let (d, _) = Arg::angle(Angle::A1).combine(&Arg::angle(Angle::A3), -1);
-        assert_eq!(d.eval(&[0.5, 9.0, 0.25]), 0.25);
         let mut s = String::new();
         d.write_with(&mut s, &["phi", "theta", "psi"], " + ", " - ")
             .unwrap();

@@ -1,4 +1,6 @@
-//! Pass: the angle-sum identities, read right to left:
+//! Pass: fold sums of products back into sin and cos of angle sums and differences.
+//!
+//! The angle-sum identities, read right to left:
 //!
 //! - sin a cos b + cos a sin b = sin(a + b), sin a cos b - cos a sin b = sin(a - b)
 //! - cos a cos b - sin a sin b = cos(a + b), cos a cos b + sin a sin b = cos(a - b)

@@ -1,8 +1,10 @@
-//! Factors (sin or cos of an argument, or a matrix entry t_ij), monomials
-//! (products of powers of factors) and terms (an integer times a monomial).
+//! Factors, monomials and terms: the building blocks of a polynomial.
+//!
+//! A factor is sin or cos of an argument, or a matrix entry t_ij; a
+//! monomial is a product of powers of factors; a term is an integer times a
+//! monomial.
 
 use super::angle::{Angle, Arg};
-use super::poly::Env;
 use std::cmp::Ordering;
 use std::collections::BTreeMap;
 
@@ -34,15 +36,6 @@ impl Factor {
         match self {
             Factor::Sin(a) | Factor::Cos(a) => Some(a),
             Factor::Entry(..) => None,
-        }
-    }
-
-    /// Numeric value.
-    pub fn eval(&self, env: &Env) -> f64 {
-        match self {
-            Factor::Sin(a) => a.eval(&env.angles).sin(),
-            Factor::Cos(a) => a.eval(&env.angles).cos(),
-            Factor::Entry(r, c) => env.entries[usize::from(*r)][usize::from(*c)],
         }
     }
 
@@ -141,14 +134,6 @@ impl Monomial {
             .keys()
             .any(|f| f.arg().is_some_and(|a| a.mentions(angle)))
     }
-
-    /// Numeric value.
-    pub fn eval(&self, env: &Env) -> f64 {
-        self.powers
-            .iter()
-            .map(|(f, p)| f.eval(env).powi(*p as i32))
-            .product()
-    }
 }
 
 /// An integer coefficient times a monomial.
@@ -164,11 +149,6 @@ impl Term {
     /// `coef * mono`.
     pub fn new(coef: i64, mono: Monomial) -> Term {
         Term { coef, mono }
-    }
-
-    /// Numeric value.
-    pub fn eval(&self, env: &Env) -> f64 {
-        self.coef as f64 * self.mono.eval(env)
     }
 }
 
@@ -206,7 +186,5 @@ mod tests {
         assert_eq!(m.degree(), 2);
         assert_eq!(m.without(&s, 2), Some(Monomial::one()));
         assert_eq!(m.without(&s, 3), None);
-        let env = Env::angles([0.3, 0.0, 0.0]);
-        assert!((m.eval(&env) - 0.3f64.sin().powi(2)).abs() < 1e-15);
     }
 }

@@ -1,5 +1,8 @@
-//! Simplification passes, each a small rewrite with its own tests, chained
-//! here. Every pass returns a collected (canonical) polynomial.
+//! Simplification passes over polynomials, each a small rewrite with its own tests.
+//!
+//! They are chained here; every pass returns a collected (canonical)
+//! polynomial. The passes sit above the types they rewrite
+//! ([`super::poly`], [`super::term`]), which never import them.
 
 pub mod angle_sum;
 pub mod collect;

@@ -1,6 +1,8 @@
-//! Pass: sin^2(x) + cos^2(x) = 1. Finds two terms with the same coefficient
-//! whose monomials are `rest * sin^2(x)` and `rest * cos^2(x)` and replaces
-//! them by `coef * rest`; repeats until no pair is left.
+//! Pass: sin^2(x) + cos^2(x) = 1.
+//!
+//! Finds two terms with the same coefficient whose monomials are
+//! `rest * sin^2(x)` and `rest * cos^2(x)` and replaces them by
+//! `coef * rest`; repeats until no pair is left.
 
 use super::collect;
 use crate::symbolic::poly::Poly;

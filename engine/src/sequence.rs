@@ -1,6 +1,8 @@
-//! The checked model of a rotation sequence (three axes, no two neighbours
-//! equal), the four matrix forms of CONVENTIONS.md, and the elementary
-//! rotations they are products of.
+//! The checked model of a rotation sequence, its four matrix forms, and the elementary rotations.
+//!
+//! A [`Sequence`] is three axes with no two neighbours equal; its
+//! [`Form`]s are the four products of CONVENTIONS.md, each of three
+//! [`Elementary`] rotations (eqs. 1.6-1.8 of the reference notes).
 
 use crate::symbolic::{Angle, Mat3, Poly};
 use std::fmt;
@@ -41,9 +43,11 @@ impl Axis {
     }
 }
 
-/// Cardan (three different axes) or Euler (first axis repeated).
+/// The family of a sequence: Cardan (three different axes) or proper Euler
+/// (first axis repeated). It decides the range of the middle angle and
+/// where the sequence locks.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
-pub enum Kind {
+pub enum Family {
     /// Cardan (Tait-Bryan): three different axes.
     Cardan,
     /// Proper Euler: the first axis is repeated last.
@@ -68,19 +72,23 @@ pub enum SequenceError {
     Repeated(usize, Axis),
 }
 
-/// The accepted form, quoted in every error message.
-pub const ACCEPTED: &str = "expected three axes like `ZXY` or `YXY`; neighbouring axes must differ";
+/// The rule for the axes and the accepted form, quoted in every error
+/// message about a sequence: by [`SequenceError`], by the `sequence!`
+/// macro's parser, and (the same words, checked by a test in the `tests`
+/// crate) by `rotseq::ParseSequenceError`.
+pub const AXIS_RULE: &str =
+    "expected three axes like `ZXY` or `YXY`; neighbouring axes must differ";
 
 impl fmt::Display for SequenceError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            SequenceError::Length(n) => write!(f, "a sequence has 3 axes, found {n}: {ACCEPTED}"),
+            SequenceError::Length(n) => write!(f, "a sequence has 3 axes, found {n}: {AXIS_RULE}"),
             SequenceError::Letter(_, c) => {
-                write!(f, "unknown axis `{c}`, axes are X, Y and Z: {ACCEPTED}")
+                write!(f, "unknown axis `{c}`, axes are X, Y and Z: {AXIS_RULE}")
             }
             SequenceError::Repeated(_, a) => write!(
                 f,
-                "axis {} follows itself, which is one rotation, not two: {ACCEPTED}",
+                "axis {} follows itself, which is one rotation, not two: {AXIS_RULE}",
                 a.letter()
             ),
         }
@@ -99,9 +107,9 @@ impl Sequence {
             for b in Axis::ALL {
                 for c in Axis::ALL {
                     if let Ok(s) = Sequence::new([a, b, c]) {
-                        match s.kind() {
-                            Kind::Cardan => cardan.push(s),
-                            Kind::Euler => euler.push(s),
+                        match s.family() {
+                            Family::Cardan => cardan.push(s),
+                            Family::Euler => euler.push(s),
                         }
                     }
                 }
@@ -142,11 +150,11 @@ impl Sequence {
     }
 
     /// Cardan or Euler.
-    pub fn kind(self) -> Kind {
+    pub fn family(self) -> Family {
         if self.axes[0] == self.axes[2] {
-            Kind::Euler
+            Family::Euler
         } else {
-            Kind::Cardan
+            Family::Cardan
         }
     }
 
@@ -179,7 +187,8 @@ pub enum Rotating {
     Vector,
 }
 
-/// One of the four matrix forms of a sequence (CONVENTIONS.md).
+/// One of the four matrix forms of a sequence (CONVENTIONS.md); the same
+/// four, in the same order, as `rotseq::Form`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
 pub enum Form {
     /// T = R3(a3) R2(a2) R1(a1): the default; eq. 1.9 for XYZ.
@@ -323,7 +332,7 @@ mod tests {
             Sequence::parse("XYW")
                 .unwrap_err()
                 .to_string()
-                .contains(ACCEPTED)
+                .contains(AXIS_RULE)
         );
     }
 

@@ -1,14 +1,16 @@
-//! Rendering of a derivation: the plain-text contract ([`text`]), an aligned
-//! readable layout ([`pretty`]), LaTeX ([`latex`]) and Markdown
-//! ([`markdown`]), all with the angle names of the caller.
+//! Rendering of a derivation as text, an aligned layout, LaTeX and Markdown.
+//!
+//! The plain-text contract ([`text`]), an aligned readable layout
+//! ([`pretty`]), LaTeX ([`latex`]) and Markdown ([`markdown`]), all with the
+//! angle names of the caller ([`Names`]).
 
 pub mod latex;
 pub mod markdown;
 pub mod pretty;
 pub mod text;
 
+use crate::derive::Derivation;
 use crate::sequence::Rotating;
-use crate::solve::Derivation;
 use crate::symbolic::{Angle, Arg, Factor, Poly};
 
 /// How the three angles are called in output.
