@@ -250,10 +250,20 @@ fn run_formula(args: &FormulaArgs) -> Result<ExitCode, ExitCode> {
         (Format::Latex, LatexStyle::Shorthand) => FormulaFormat::LatexShorthand,
         (Format::Latex, LatexStyle::Trig) => FormulaFormat::LatexTrig,
     };
-    Ok(match &args.seq {
-        Some(seq) => print(formula::one(sequence(seq)?, args.form.form(), format)),
-        None => print(&formula::all(format)),
-    })
+    let formulas = match &args.seq {
+        Some(seq) => formula::one(sequence(seq)?, args.form.form(), format),
+        None => formula::all(format),
+    };
+    match formulas {
+        Ok(text) => Ok(print(&text)),
+        Err(e) => {
+            let _ = writeln!(
+                io::stderr(),
+                "error: internal error in rotseq (please report): {e}"
+            );
+            Err(ExitCode::FAILURE)
+        }
+    }
 }
 
 /// Runs a stream conversion on locked, buffered stdin and stdout.
