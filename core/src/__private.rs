@@ -6,9 +6,8 @@
 //! gimbal-lock policy in `decompose.rs`, their lane twin in
 //! `batch/decompose.rs`.
 
-// The scalar path. Generated code calls `__private::atan2` for a1; it is
-// the range-mapped atan2, re-exported under that older name.
-pub use crate::decompose::{Middle, atan2_in_range as atan2, middle};
+// The scalar path.
+pub use crate::decompose::{Middle, middle};
 
 // The lane (batch) path.
 pub use crate::batch::decompose::{LaneDecomposition, LaneMiddle, middle_lanes};

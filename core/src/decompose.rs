@@ -91,12 +91,15 @@ pub fn middle<T: Real, const SINE_LIKE: bool>(mid: T, es: T, ec: T) -> Middle<T>
 }
 
 impl<T: Real> Middle<T> {
-    /// Assembles the result; `combos` are the combinations the engine found
-    /// at the two singular values, in the order (pi/2, -pi/2) or (0, pi).
+    /// Assembles the result from the residual pair (y, x) that a1 is the
+    /// atan2 of (the same signature as the lane twin's `finish`, so the
+    /// generated scalar and lane code differ only in types); `combos` are
+    /// the combinations the engine found at the two singular values, in the
+    /// order (pi/2, -pi/2) or (0, pi).
     #[inline(always)]
-    pub fn finish(self, a1: T, combos: [Combination; 2]) -> Decomposition<T> {
+    pub fn finish(self, y: T, x: T, combos: [Combination; 2]) -> Decomposition<T> {
         apply_lock_policy(
-            a1,
+            atan2_in_range(y, x),
             self.a2,
             self.a3,
             self.h,

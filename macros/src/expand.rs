@@ -172,8 +172,8 @@ enum Path {
 /// that comes from the derivation (the signed entries of the middle angle
 /// and the a3 pair, the residual's y and x for a1, the lock combinations),
 /// built by the same token functions; they differ only in the signature
-/// and in the last step, which follows the `finish` of
-/// `rotseq::__private::Middle` (takes a1) or `LaneMiddle` (takes y and x).
+/// and types; the last step is `finish(y, x, combos)` of
+/// `rotseq::__private::Middle` or its lane twin `LaneMiddle`.
 /// The lane type is named `T` like the scalar one so that `poly_tokens`'
 /// `T::ZERO` and `T::from_f64` apply to both.
 fn decompose_fn(d: &Derivation, path: Path) -> Result<TokenStream, DeriveError> {
@@ -185,7 +185,7 @@ fn decompose_fn(d: &Derivation, path: Path) -> Result<TokenStream, DeriveError> 
     let sine_like = d.middle_trig == MiddleTrig::SineLike;
     let [l0, l1] = [lock_tokens(&d.locks[0]), lock_tokens(&d.locks[1])];
     let (form, label) = (d.form.snake(), d.form.label());
-    let (name, doc, inline, signature, middle, finish) = match path {
+    let (name, doc, inline, signature, middle) = match path {
         Path::Scalar => (
             format_ident!("decompose_{form}"),
             format!(
@@ -194,10 +194,6 @@ fn decompose_fn(d: &Derivation, path: Path) -> Result<TokenStream, DeriveError> 
             quote!(#[inline]),
             quote!(<T: ::rotseq::Real>(m: &[[T; 3]; 3]) -> ::rotseq::Decomposition<T>),
             quote!(::rotseq::__private::middle),
-            quote! {
-                let a1 = ::rotseq::__private::atan2(y, x);
-                middle.finish(a1, [#l0, #l1])
-            },
         ),
         // `inline(always)`: the body must land inside the caller's
         // `#[target_feature]` loop, where the lane intrinsics inline too.
@@ -213,7 +209,6 @@ fn decompose_fn(d: &Derivation, path: Path) -> Result<TokenStream, DeriveError> 
                 ) -> ::rotseq::__private::LaneDecomposition<T>
             },
             quote!(::rotseq::__private::middle_lanes),
-            quote!(middle.finish(y, x, [#l0, #l1])),
         ),
     };
     Ok(quote! {
@@ -227,7 +222,7 @@ fn decompose_fn(d: &Derivation, path: Path) -> Result<TokenStream, DeriveError> 
             let (sn3, cn3) = (middle.sin3, middle.cos3);
             let y = #y;
             let x = #x;
-            #finish
+            middle.finish(y, x, [#l0, #l1])
         }
     })
 }
