@@ -102,13 +102,15 @@ enum Command {
     /// Angles to matrices: three angles per stdin line, nine entries per output line.
     #[command(
         long_about = COMPOSE_ABOUT,
-        after_help = format!("{INPUT_FORMAT}\n\n{CONVENTIONS}")
+        after_help = format!("{INPUT_FORMAT}\n\n{CONVENTIONS}"),
+        mut_arg("degrees", |a| a.help("Input angles are in degrees (default radians)"))
     )]
-    Compose(ComposeArgs),
+    Compose(StreamArgs),
     /// Matrices to angles: nine row-major entries per stdin line, `a1,a2,a3,LOCK` out.
     #[command(
         long_about = DECOMPOSE_ABOUT,
-        after_help = format!("{INPUT_FORMAT}\n\n{CONVENTIONS}")
+        after_help = format!("{INPUT_FORMAT}\n\n{CONVENTIONS}"),
+        mut_arg("degrees", |a| a.help("Output angles in degrees (default radians)"))
     )]
     Decompose(DecomposeArgs),
     /// Joint angles from marker trajectories (C3D or CSV): CSV out, optional SVG plot.
@@ -177,15 +179,16 @@ struct FormulaArgs {
     latex_style: LatexStyle,
 }
 
-/// Arguments of `compose`.
+/// Arguments of `compose`, and the shared part of `decompose`'s. The help
+/// of `--degrees` says "input" or "output" per command (`mut_arg` above).
 #[derive(Debug, Args)]
-struct ComposeArgs {
+struct StreamArgs {
     /// Sequence: three axis letters in order of application, any case (XYZ, yxy, ...)
     #[arg(value_name = "SEQ")]
     seq: String,
     #[command(flatten)]
     form: FormFlags,
-    /// Input angles are in degrees (default radians)
+    /// Angles in degrees (default radians)
     #[arg(long)]
     degrees: bool,
     /// Report invalid lines and go on instead of stopping at the first
@@ -193,20 +196,24 @@ struct ComposeArgs {
     skip_invalid: bool,
 }
 
+impl StreamArgs {
+    /// The conversion and options these arguments select, or the SEQ error
+    /// (exit status 2).
+    fn conversion(&self) -> Result<(Conversion, Options), ExitCode> {
+        let conversion = Conversion {
+            kind: sequence(&self.seq)?,
+            form: self.form.form(),
+            degrees: self.degrees,
+        };
+        Ok((conversion, Options::new(self.skip_invalid)))
+    }
+}
+
 /// Arguments of `decompose`.
 #[derive(Debug, Args)]
 struct DecomposeArgs {
-    /// Sequence: three axis letters in order of application, any case (XYZ, yxy, ...)
-    #[arg(value_name = "SEQ")]
-    seq: String,
     #[command(flatten)]
-    form: FormFlags,
-    /// Output angles in degrees (default radians)
-    #[arg(long)]
-    degrees: bool,
-    /// Report invalid lines and go on instead of stopping at the first
-    #[arg(long)]
-    skip_invalid: bool,
+    stream: StreamArgs,
     /// Largest entry of |M M^T - I| accepted as a rotation
     #[arg(long, value_name = "X", default_value_t = stream::DEFAULT_TOLERANCE, value_parser = parse_tolerance)]
     tolerance: f64,
@@ -276,22 +283,10 @@ fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
         Command::Formula(args) => run_formula(&args),
-        Command::Compose(args) => sequence(&args.seq).map(|kind| {
-            let conversion = Conversion {
-                kind,
-                form: args.form.form(),
-                degrees: args.degrees,
-            };
-            let options = Options::new(args.skip_invalid);
+        Command::Compose(args) => args.conversion().map(|(conversion, options)| {
             run_stream(|i, o, e| stream::compose(conversion, i, o, e, options))
         }),
-        Command::Decompose(args) => sequence(&args.seq).map(|kind| {
-            let conversion = Conversion {
-                kind,
-                form: args.form.form(),
-                degrees: args.degrees,
-            };
-            let options = Options::new(args.skip_invalid);
+        Command::Decompose(args) => args.stream.conversion().map(|(conversion, options)| {
             run_stream(|i, o, e| stream::decompose(conversion, args.tolerance, i, o, e, options))
         }),
         Command::JointAngles(args) => Ok(joint_angles::run(&args)),
