@@ -1,13 +1,17 @@
-//! `rotseq joint-angles`: segment frames from marker trajectories (C3D or
-//! CSV), joint angles T_c = R_dist^T R_prox (eq. 1.15) for every frame, a
-//! CSV out and optionally an SVG plot.
+//! `rotseq joint-angles`: the command line over `rotseq_mocap` (arguments in, CSV and SVG out).
+//!
+//! Reading the trajectories, the segment frames and the joint angles
+//! T_c = R_dist^T R_prox (eq. 1.15) of every frame are `rotseq_mocap`'s;
+//! this module parses the arguments, writes the CSV, draws the plot and
+//! reports on stderr.
 
-use crate::markers::{self, Trial};
 use crate::plot;
 use clap::Args;
-use nalgebra::{Rotation3, Vector3};
-use rotseq::joint::{TrialFrame, trial_joint_angles};
-use rotseq::{Axis, Construction, Preset, SequenceKind, segment_frame};
+use rotseq::{Axis, SequenceKind};
+use rotseq_mocap::joint::TrialFrame;
+use rotseq_mocap::markers::{self, Trial};
+use rotseq_mocap::trial::{Segment, trial_angles_with_progress};
+use rotseq_mocap::{Construction, Preset};
 use std::fs::File;
 use std::io::{self, BufWriter, ErrorKind, IsTerminal, Write};
 use std::path::{Path, PathBuf};
@@ -122,15 +126,6 @@ fn failed(msg: String) -> Failure {
     Failure(msg, 1)
 }
 
-/// One segment on the command line: its markers and construction.
-#[derive(Debug, PartialEq)]
-pub struct SegmentSpec {
-    /// Marker labels in construction order.
-    pub markers: Vec<String>,
-    /// How the frame is built.
-    pub construction: Construction,
-}
-
 fn axis(s: &str) -> Option<Axis> {
     match s.trim() {
         "x" | "X" => Some(Axis::X),
@@ -141,7 +136,7 @@ fn axis(s: &str) -> Option<Axis> {
 }
 
 /// Parses `--proximal`/`--distal` with its `--...-axes`.
-pub fn segment_spec(which: &str, markers: &str, axes: Option<&str>) -> Result<SegmentSpec, String> {
+fn segment_spec(which: &str, markers: &str, axes: Option<&str>) -> Result<Segment, String> {
     let list: Vec<String> = markers.split(',').map(|m| m.trim().to_string()).collect();
     if list.iter().any(String::is_empty) {
         return Err(format!(
@@ -189,7 +184,7 @@ pub fn segment_spec(which: &str, markers: &str, axes: Option<&str>) -> Result<Se
             ));
         }
     };
-    Ok(SegmentSpec {
+    Ok(Segment {
         markers: list,
         construction,
     })
@@ -197,7 +192,7 @@ pub fn segment_spec(which: &str, markers: &str, axes: Option<&str>) -> Result<Se
 
 /// What the angles are called and how they are signed.
 #[derive(Clone, Debug)]
-pub struct Convention {
+struct Convention {
     /// The sequence.
     pub kind: SequenceKind,
     /// Column names of a1, a2, a3.
@@ -236,13 +231,6 @@ fn convention(args: &JointAnglesArgs) -> Result<Convention, Failure> {
     })
 }
 
-/// The joint angles of a trial, row by row.
-#[derive(Debug)]
-pub struct Angles {
-    /// The decomposition of each row, `None` where a marker is missing.
-    pub frames: Vec<TrialFrame>,
-}
-
 /// Progress on stderr, only when it is a terminal and the trial is long.
 struct Progress {
     total: usize,
@@ -279,65 +267,23 @@ impl Progress {
     }
 }
 
-/// The segment frame of `spec` in every row, `None` where one of its
-/// markers is missing. `offset` is the index of its first marker in
-/// `trial.points`.
-fn segment_frames(
-    trial: &Trial,
-    spec: &SegmentSpec,
-    offset: usize,
-    which: &str,
-    progress: &Progress,
-) -> Result<Vec<Option<Rotation3<f64>>>, Failure> {
-    let n = trial.frames.len();
-    let mut out = Vec::with_capacity(n);
-    let mut markers: Vec<Vector3<f64>> = Vec::with_capacity(spec.markers.len());
-    for row in 0..n {
-        progress.tick(row);
-        markers.clear();
-        for m in 0..spec.markers.len() {
-            match trial.points[offset + m][row] {
-                Some(p) => markers.push(p),
-                None => break,
-            }
-        }
-        if markers.len() < spec.markers.len() {
-            out.push(None);
-            continue;
-        }
-        let r = segment_frame(spec.construction, &markers).map_err(|e| {
-            failed(format!(
-                "frame {}: {which} segment ({}): {e}",
-                trial.frames[row],
-                spec.markers.join(",")
-            ))
-        })?;
-        out.push(Some(r));
-    }
-    Ok(out)
-}
-
-/// Builds both segments' frames and the joint angles of every row.
-pub fn compute(
+/// The joint angles of every row, with progress on a terminal.
+fn compute(
     trial: &Trial,
     kind: SequenceKind,
-    proximal: &SegmentSpec,
-    distal: &SegmentSpec,
-) -> Result<Angles, String> {
+    proximal: &Segment,
+    distal: &Segment,
+) -> Result<Vec<TrialFrame>, Failure> {
     let progress = Progress::new(trial.frames.len());
-    let run = || -> Result<Angles, Failure> {
-        let p = segment_frames(trial, proximal, 0, "proximal", &progress)?;
-        let d = segment_frames(trial, distal, proximal.markers.len(), "distal", &progress)?;
-        let frames = trial_joint_angles(kind, &p, &d).map_err(|e| failed(e.to_string()))?;
-        Ok(Angles { frames })
-    };
-    let result = run();
+    let result = trial_angles_with_progress(trial, kind, proximal, distal, |row| {
+        progress.tick(row);
+    });
     progress.finish();
-    result.map_err(|Failure(m, _)| m)
+    result.map_err(|e| failed(e.to_string()))
 }
 
 /// The reported angles of one row: signs applied, in the chosen unit.
-pub fn reported(frame: &TrialFrame, conv: &Convention, degrees: bool) -> Option<[f64; 3]> {
+fn reported(frame: &TrialFrame, conv: &Convention, degrees: bool) -> Option<[f64; 3]> {
     frame.as_ref().map(|d| {
         let raw = if degrees {
             d.angles.to_degrees()
@@ -349,7 +295,7 @@ pub fn reported(frame: &TrialFrame, conv: &Convention, degrees: bool) -> Option<
 }
 
 /// The lock column of one row.
-pub fn lock_label(frame: &TrialFrame) -> String {
+fn lock_label(frame: &TrialFrame) -> String {
     match frame {
         Some(d) => d.lock.label(),
         None => "missing".into(),
@@ -357,10 +303,10 @@ pub fn lock_label(frame: &TrialFrame) -> String {
 }
 
 /// Writes the CSV: header, then one row per frame.
-pub fn write_csv<W: Write>(
+fn write_csv<W: Write>(
     mut out: W,
     trial: &Trial,
-    angles: &Angles,
+    angles: &[TrialFrame],
     conv: &Convention,
     degrees: bool,
 ) -> io::Result<()> {
@@ -369,7 +315,7 @@ pub fn write_csv<W: Write>(
         "frame,time,{},{},{},lock",
         conv.names[0], conv.names[1], conv.names[2]
     )?;
-    for (row, frame) in angles.frames.iter().enumerate() {
+    for (row, frame) in angles.iter().enumerate() {
         write!(out, "{},", trial.frames[row])?;
         if let Some(t) = trial.times[row] {
             write!(out, "{t}")?;
@@ -386,7 +332,7 @@ pub fn write_csv<W: Write>(
 fn write_output(
     args: &JointAnglesArgs,
     trial: &Trial,
-    angles: &Angles,
+    angles: &[TrialFrame],
     conv: &Convention,
 ) -> Result<(), Failure> {
     let result = match &args.output {
@@ -422,7 +368,7 @@ fn write_output(
 
 /// A segment's name for the plot: its markers' common prefix (`PEL` for
 /// PELO,PELA,PELL,PELP), or the list when they share none.
-fn segment_name(spec: &SegmentSpec) -> String {
+fn segment_name(spec: &Segment) -> String {
     let first = &spec.markers[0];
     let mut n = first.len();
     for m in &spec.markers[1..] {
@@ -445,8 +391,8 @@ fn segment_name(spec: &SegmentSpec) -> String {
 fn title(
     args: &JointAnglesArgs,
     conv: &Convention,
-    proximal: &SegmentSpec,
-    distal: &SegmentSpec,
+    proximal: &Segment,
+    distal: &Segment,
 ) -> String {
     let file = args.file.file_name().map_or_else(
         || args.file.display().to_string(),
@@ -476,11 +422,10 @@ fn run_inner(args: &JointAnglesArgs) -> Result<(), Failure> {
         .cloned()
         .collect();
     let trial = markers::load(&args.file, &wanted, args.rate).map_err(|e| failed(e.to_string()))?;
-    let angles = compute(&trial, conv.kind, &proximal, &distal).map_err(failed)?;
+    let angles = compute(&trial, conv.kind, &proximal, &distal)?;
     write_output(args, &trial, &angles, &conv)?;
-    let missing = angles.frames.iter().filter(|f| f.is_none()).count();
+    let missing = angles.iter().filter(|f| f.is_none()).count();
     let locked = angles
-        .frames
         .iter()
         .filter(|f| f.is_some_and(|d| d.lock.is_locked()))
         .count();
@@ -489,7 +434,7 @@ fn run_inner(args: &JointAnglesArgs) -> Result<(), Failure> {
         let _ = writeln!(
             err,
             "{missing} of {} frame(s) missing a marker: written with empty angles and lock `missing`",
-            angles.frames.len()
+            angles.len()
         );
     }
     if locked > 0 {
@@ -515,12 +460,10 @@ fn run_inner(args: &JointAnglesArgs) -> Result<(), Failure> {
                 .collect(),
             x_is_time,
             angles: angles
-                .frames
                 .iter()
                 .map(|f| reported(f, &conv, args.degrees))
                 .collect(),
             locked: angles
-                .frames
                 .iter()
                 .map(|f| f.is_some_and(|d| d.lock.is_locked()))
                 .collect(),

@@ -3,7 +3,6 @@
 
 mod formula;
 mod joint_angles;
-mod markers;
 mod parse;
 mod plot;
 mod stream;

@@ -1,12 +1,12 @@
-//! Joint angles from real motion capture: rotseq against Vicon's Plug-in
-//! Gait on the c3d.org sample `gait-pig-nz.c3d` (tests/data), through the
-//! library and through `rotseq joint-angles`; and the command's behaviour on
-//! CSV input, missing markers, gimbal lock and bad labels.
+//! Joint angles from real motion capture: `rotseq joint-angles` against
+//! Vicon's Plug-in Gait on the c3d.org sample `gait-pig-nz.c3d` (tests/data;
+//! the library's own check is rotseq-mocap's tests/plug_in_gait.rs); and the
+//! command's behaviour on CSV input, missing markers, gimbal lock and bad
+//! labels.
 
 use c3dio::C3d;
-use nalgebra::{Rotation3, Vector3};
-use rotseq::joint::trial_joint_angles;
-use rotseq::{Construction, Preset, segment_frame};
+use nalgebra::Vector3;
+use rotseq_mocap::Preset;
 use std::path::PathBuf;
 use std::process::{Command, Output};
 
@@ -76,16 +76,6 @@ impl Sample {
             })
             .collect()
     }
-
-    fn segment(&self, prefix: &str) -> Vec<Option<Rotation3<f64>>> {
-        let markers = bone(prefix).map(|l| self.point(&l));
-        (0..self.c3d.points.rows())
-            .map(|r| {
-                let m: Option<Vec<Vector3<f64>>> = markers.iter().map(|m| m[r]).collect();
-                m.map(|m| segment_frame(Construction::AxisPoints, &m).expect("a segment frame"))
-            })
-            .collect()
-    }
 }
 
 /// The largest deviation, per angle, over the frames both sides have.
@@ -101,62 +91,6 @@ fn deviation(ours: &[Option<[f64; 3]>], vicon: &[Option<Vector3<f64>>]) -> ([f64
         }
     }
     (worst, compared)
-}
-
-#[test]
-fn library_matches_vicon_plug_in_gait_hips_and_knees() {
-    let s = Sample::load();
-    let frames = s.c3d.points.rows();
-    assert_eq!(frames, 301, "frames 300-600");
-    for (preset, prox, dist, vicon) in JOINTS {
-        let p = Preset::find(preset).unwrap();
-        let angles = trial_joint_angles(p.kind, &s.segment(prox), &s.segment(dist)).unwrap();
-        assert_eq!(angles.len(), frames);
-        let ours: Vec<Option<[f64; 3]>> = angles
-            .iter()
-            .map(|d| d.map(|d| p.apply_signs(d.angles.to_degrees())))
-            .collect();
-        let (worst, compared) = deviation(&ours, &s.point(vicon));
-        eprintln!("{vicon}: max deviation {worst:?} degrees over {compared} frames");
-        assert_eq!(
-            compared, frames,
-            "{vicon}: every frame is valid in this file"
-        );
-        assert!(
-            worst.iter().all(|&w| w <= TOLERANCE_DEG),
-            "{vicon}: max deviation {worst:?} degrees > {TOLERANCE_DEG}"
-        );
-        assert!(angles.iter().flatten().all(|d| !d.lock.is_locked()));
-    }
-}
-
-#[test]
-fn only_frame_intrinsic_with_the_stated_signs_reproduces_vicon() {
-    // The other three forms of the same sequence miss by degrees: the match
-    // above is not a coincidence of small angles.
-    use rotseq::Form;
-    let s = Sample::load();
-    let (preset, prox, dist, vicon) = JOINTS[0];
-    let p = Preset::find(preset).unwrap();
-    let (rp, rd) = (s.segment(prox), s.segment(dist));
-    for form in [
-        Form::FrameExtrinsic,
-        Form::VectorIntrinsic,
-        Form::VectorExtrinsic,
-    ] {
-        let ours: Vec<Option<[f64; 3]>> = rp
-            .iter()
-            .zip(&rd)
-            .map(|(a, b)| {
-                let (a, b) = (a.unwrap(), b.unwrap());
-                let t = rotseq::joint::joint_rotation(a.matrix(), b.matrix());
-                let d = p.kind.decompose(form, &t).unwrap();
-                Some(p.apply_signs(d.angles.to_degrees()))
-            })
-            .collect();
-        let (worst, _) = deviation(&ours, &s.point(vicon));
-        assert!(worst.iter().any(|&w| w > 1.0), "{form:?}: {worst:?}");
-    }
 }
 
 /// Parses the command's CSV: header and rows of fields.

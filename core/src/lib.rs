@@ -59,11 +59,8 @@ pub mod batch;
 pub mod check;
 pub mod form;
 mod formulas;
-pub mod joint;
 pub mod planar;
-pub mod presets;
 mod real;
-pub mod segment;
 mod sequence;
 #[cfg(feature = "serde")]
 mod serde_impls;
@@ -79,9 +76,7 @@ pub use form::{
     VectorIntrinsic,
 };
 pub use formulas::{FormulaFormat, Formulas};
-pub use presets::Preset;
 pub use real::Real;
-pub use segment::{Construction, SegmentError, segment_frame};
 pub use sequence::{Axis, ParseSequenceError, Sequence};
 
 /// Defines a named rotation sequence in your crate, with code and

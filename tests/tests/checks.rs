@@ -1,8 +1,8 @@
 //! The checked entry points refuse what is not a rotation, with a typed
-//! error; projection repairs measured matrices; joint angles per eq. 1.15.
+//! error; projection repairs measured matrices (joint angles per eq. 1.15 are
+//! rotseq-mocap's, tested in mocap/tests/joint.rs).
 
 use nalgebra::{Matrix3, Rotation3, Vector3};
-use rotseq::joint::{joint_angles, joint_rotation, vector_joint_rotation};
 use rotseq::{
     Angles, FrameIntrinsic, Real, RotationError, Sequence, VectorIntrinsic, Xyz, Zxy,
     nearest_rotation,
@@ -92,25 +92,4 @@ fn nearest_rotation_repairs_a_measured_matrix() {
     let refl = Matrix3::from_diagonal(&Vector3::new(1.0, 1.0, -1.0));
     assert!((nearest_rotation(&refl).unwrap().matrix().determinant() - 1.0).abs() < 1e-12);
     assert!(nearest_rotation(&Matrix3::zeros()).is_err());
-}
-
-#[test]
-fn joint_angles_follow_eq_1_15() {
-    // Proximal and distal segment axes as columns, in lab coordinates.
-    let r_prox = Rotation3::from_euler_angles(0.2, -0.1, 0.8).into_inner();
-    let joint = Angles::new(0.35, -0.2, 0.6);
-    // T_c = R_dist^T R_prox, so R_dist = R_prox T_c^T.
-    let t_c = Zxy::compose(FrameIntrinsic, joint);
-    let r_dist = r_prox * t_c.transpose();
-    assert!((joint_rotation(&r_prox, &r_dist) - t_c).abs().max() < 1e-15);
-    let d = joint_angles::<Zxy, f64>(&r_prox, &r_dist).unwrap();
-    assert!((d.angles.a1 - 0.35).abs() < 1e-14);
-    assert!((d.angles.a2 + 0.2).abs() < 1e-14);
-    assert!((d.angles.a3 - 0.6).abs() < 1e-14);
-    // T_v carries the proximal axes onto the distal ones.
-    let t_v = vector_joint_rotation(&r_prox, &r_dist);
-    assert!((t_v * r_prox - r_dist).abs().max() < 1e-15);
-    // The SciPy route: decompose R_prox^T R_dist in the vector/intrinsic form.
-    let alt = Zxy::decompose(VectorIntrinsic, &(r_prox.transpose() * r_dist)).unwrap();
-    assert!((alt.angles.a1 - d.angles.a1).abs() < 1e-14);
 }

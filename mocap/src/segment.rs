@@ -1,6 +1,6 @@
-//! Segment frames from marker positions: the matrices R_prox and R_dist of
-//! eqs. 1.10-1.15, built from what a motion-capture system records.
+//! Segment frames from marker positions: R_prox and R_dist of eqs. 1.10-1.15.
 //!
+//! The frames are built from what a motion-capture system records.
 //! A segment frame is a rotation matrix whose columns are the segment's
 //! unit axes i, j, k in lab (global) coordinates (eqs. 1.10, 1.11). Two
 //! constructions are offered ([`Construction`]):
@@ -30,10 +30,9 @@
 // `!(x > limit)` also refuses a NaN from overflowing coordinates.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
-use crate::check::RotationError;
-use crate::{Axis, nearest_rotation};
 use core::fmt;
 use nalgebra::{Matrix3, Rotation3, Vector3};
+use rotseq::{Axis, RotationError, nearest_rotation};
 
 /// How a segment's frame is built from its markers.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -178,8 +177,8 @@ fn unit(v: Vector3<f64>, scale: f64, marker: usize) -> Result<Vector3<f64>, Segm
 ///
 /// ```
 /// use nalgebra::Vector3;
-/// use rotseq::segment::{Construction, segment_frame};
 /// use rotseq::Axis;
+/// use rotseq_mocap::segment::{Construction, segment_frame};
 ///
 /// // A segment at (1, 2, 3) whose x axis points along the lab's y.
 /// let o = Vector3::new(1.0, 2.0, 3.0);
@@ -267,7 +266,7 @@ pub fn segment_frame(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::{Angles, FrameIntrinsic, Sequence, Zxy};
+    use rotseq::{Angles, FrameIntrinsic, Sequence, Zxy};
 
     fn rotation() -> Matrix3<f64> {
         // Columns: the segment's axes in lab coordinates.

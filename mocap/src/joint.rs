@@ -10,9 +10,11 @@
 //! sequence: vector, intrinsic), since the vector/intrinsic matrix of a
 //! sequence is the transpose of its frame/intrinsic one.
 
-use crate::check::RotationInput;
-use crate::{Decomposition, FrameIntrinsic, Real, RotationError, Sequence};
-use nalgebra::Matrix3;
+use nalgebra::{Matrix3, Rotation3};
+use rotseq::check::RotationInput;
+use rotseq::{
+    Decomposition, FrameIntrinsic, Real, RotationError, Sequence, SequenceKind, check_rotation,
+};
 
 /// T_c = R_dist^T R_prox (eq. 1.15): the frame rotation from the proximal
 /// to the distal segment axes.
@@ -37,7 +39,7 @@ pub fn vector_joint_rotation<T: Real>(r_prox: &Matrix3<T>, r_dist: &Matrix3<T>) 
 ///
 /// ```
 /// use nalgebra::Matrix3;
-/// use rotseq::joint::joint_angles;
+/// use rotseq_mocap::joint::joint_angles;
 /// use rotseq::Zxy;
 ///
 /// // Pelvis axes equal to the lab's; thigh flexed 30 degrees about z.
@@ -51,8 +53,8 @@ pub fn joint_angles<S: Sequence, T: Real>(
     r_prox: &Matrix3<T>,
     r_dist: &Matrix3<T>,
 ) -> Result<Decomposition<T>, RotationError> {
-    crate::check_rotation(&r_prox.to_rows(), T::DEFAULT_TOLERANCE)?;
-    crate::check_rotation(&r_dist.to_rows(), T::DEFAULT_TOLERANCE)?;
+    check_rotation(&r_prox.to_rows(), T::DEFAULT_TOLERANCE)?;
+    check_rotation(&r_dist.to_rows(), T::DEFAULT_TOLERANCE)?;
     S::decompose(FrameIntrinsic, &joint_rotation(r_prox, r_dist))
 }
 
@@ -109,7 +111,7 @@ impl std::error::Error for TrialError {}
 /// ```
 /// use nalgebra::Rotation3;
 /// use rotseq::SequenceKind;
-/// use rotseq::joint::trial_joint_angles;
+/// use rotseq_mocap::joint::trial_joint_angles;
 ///
 /// let pelvis = [Some(Rotation3::identity()), None, Some(Rotation3::identity())];
 /// let thigh = [
@@ -123,9 +125,9 @@ impl std::error::Error for TrialError {}
 /// assert!(hip[1].is_none());
 /// ```
 pub fn trial_joint_angles(
-    kind: crate::SequenceKind,
-    proximal: &[Option<nalgebra::Rotation3<f64>>],
-    distal: &[Option<nalgebra::Rotation3<f64>>],
+    kind: SequenceKind,
+    proximal: &[Option<Rotation3<f64>>],
+    distal: &[Option<Rotation3<f64>>],
 ) -> Result<Vec<TrialFrame>, TrialError> {
     if proximal.len() != distal.len() {
         return Err(TrialError::LengthMismatch {
@@ -141,8 +143,8 @@ pub fn trial_joint_angles(
             (Some(p), Some(d)) => {
                 let err = |error| TrialError::NotRotation { frame, error };
                 let (p, d) = (p.matrix(), d.matrix());
-                crate::check_rotation(&p.to_rows(), f64::DEFAULT_TOLERANCE).map_err(err)?;
-                crate::check_rotation(&d.to_rows(), f64::DEFAULT_TOLERANCE).map_err(err)?;
+                check_rotation(&p.to_rows(), f64::DEFAULT_TOLERANCE).map_err(err)?;
+                check_rotation(&d.to_rows(), f64::DEFAULT_TOLERANCE).map_err(err)?;
                 kind.decompose(FrameIntrinsic, &joint_rotation(p, d))
                     .map(Some)
                     .map_err(err)
