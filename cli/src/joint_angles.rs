@@ -12,6 +12,7 @@ use rotseq_mocap::joint::TrialFrame;
 use rotseq_mocap::markers::{self, Trial};
 use rotseq_mocap::trial::{Segment, trial_angles_with_progress};
 use rotseq_mocap::{Construction, Preset};
+use std::fmt::Write as _;
 use std::fs::File;
 use std::io::{self, BufWriter, ErrorKind, IsTerminal, Write};
 use std::path::{Path, PathBuf};
@@ -32,8 +33,8 @@ which a needed marker is missing (C3D: residual word negative; CSV: empty or
 NaN cell) keeps its row with empty angles and lock `missing`; the number of
 such frames is reported on stderr. Nothing is interpolated, nothing dropped.";
 
-/// The marker lists and presets, after the options.
-pub const AFTER_HELP: &str = "\
+/// The marker lists, after the options (the presets follow: [`after_help`]).
+const SEGMENTS_HELP: &str = "\
 Segments:
   Four markers O,X,Y,Z   the origin and a point on each positive axis; the
                          frame is the rotation nearest (polar decomposition)
@@ -47,18 +48,45 @@ Lock column: `none`; at gimbal lock the singular middle angle and the
 combination a1 then holds (`pi/2:sum`, `0:sum`, ...; a3 is set to 0);
 `missing` when a marker is.
 
-Presets (ISB: Wu et al. 2002, 2005; Plug-in Gait: Vicon's sign conventions):
-  hip knee ankle spine elbow wrist   Z-X-Y
-  thoracohumeral glenohumeral        Y-X-Y (gimbal lock with the arm at rest)
-  clavicle scapula                   Y-X-Z
-  pig-right-hip pig-left-hip pig-right-knee pig-left-knee
-                                     Y-X-Z with Plug-in Gait's clinical signs
+";
 
+/// The example, after the presets.
+const EXAMPLE_HELP: &str = "\
 Example (the right hip of the c3d.org Plug-in Gait sample, equal to Vicon's
 RHipAngles):
   rotseq joint-angles tests/data/c3d-org-sample03/gait-pig-nz.c3d \\
     --preset pig-right-hip --proximal PELO,PELA,PELL,PELP \\
     --distal RFEO,RFEA,RFEL,RFEP --degrees --plot right-hip.svg";
+
+/// What `joint-angles --help` shows after the options: the segments, every
+/// preset of [`Preset::ALL`] (generated, so the list cannot fall behind the
+/// table), then the example.
+pub fn after_help() -> String {
+    let mut help = format!(
+        "{SEGMENTS_HELP}\
+         Presets (--preset NAME; ISB: Wu et al. 2002, 2005; pig-*: Vicon's Plug-in\n\
+         Gait, with its clinical signs):\n"
+    );
+    let width = Preset::ALL.iter().map(|p| p.name.len()).max().unwrap_or(0);
+    for p in Preset::ALL {
+        let _ = write!(help, "  {:width$}  {}  {}", p.name, p.kind, p.joint);
+        if p.kind.is_euler() {
+            // Euler sequences lock where sin a2 = 0.
+            let _ = write!(help, "; locks at {} = 0 or 180", p.angle_names[1]);
+        }
+        if p.signs != [1.0; 3] {
+            let signed = [0, 1, 2].map(|i| {
+                let sign = if p.signs[i] < 0.0 { "-" } else { "" };
+                format!("{sign}a{}", i + 1)
+            });
+            let _ = write!(help, "; reports {}", signed.join(", "));
+        }
+        help.push('\n');
+    }
+    help.push('\n');
+    help.push_str(EXAMPLE_HELP);
+    help
+}
 
 /// Arguments of `joint-angles`.
 #[derive(Debug, Args)]
@@ -518,6 +546,20 @@ mod tests {
         ] {
             assert!(segment_spec("distal", m, a).is_err(), "{m} {a:?}");
         }
+    }
+
+    #[test]
+    fn help_lists_every_preset() {
+        let help = after_help();
+        for p in Preset::ALL {
+            let row = format!("  {:14}  {}  {}", p.name, p.kind, p.joint);
+            assert!(help.contains(&row), "{row}");
+        }
+        assert!(
+            help.contains(
+                "pig-left-hip    YXZ  left thigh relative to pelvis; reports -a1, -a2, -a3"
+            )
+        );
     }
 
     #[test]

@@ -115,7 +115,7 @@ enum Command {
     /// Joint angles from marker trajectories (C3D or CSV): CSV out, optional SVG plot.
     #[command(
         long_about = joint_angles::ABOUT,
-        after_help = joint_angles::AFTER_HELP
+        after_help = joint_angles::after_help()
     )]
     JointAngles(joint_angles::JointAnglesArgs),
 }
