@@ -1,13 +1,18 @@
-//! `rotseq joint-angles`: segment frames from marker trajectories (C3D or
-//! CSV), joint angles T_c = R_dist^T R_prox (eq. 1.15) for every frame, a
-//! CSV out and optionally an SVG plot.
+//! `rotseq joint-angles`: the command line over `rotseq_mocap` (arguments in, CSV and SVG out).
+//!
+//! Reading the trajectories, the segment frames and the joint angles
+//! T_c = R_dist^T R_prox (eq. 1.15) of every frame are `rotseq_mocap`'s;
+//! this module parses the arguments, writes the CSV, draws the plot and
+//! reports on stderr.
 
-use crate::markers::{self, Trial};
 use crate::plot;
 use clap::Args;
-use nalgebra::{Rotation3, Vector3};
-use rotseq::joint::{TrialFrame, trial_joint_angles};
-use rotseq::{Axis, Construction, Preset, SequenceKind, segment_frame};
+use rotseq::{Axis, SequenceKind};
+use rotseq_mocap::joint::TrialFrame;
+use rotseq_mocap::markers::{self, Trial};
+use rotseq_mocap::trial::{Segment, trial_angles_with_progress};
+use rotseq_mocap::{Construction, Preset};
+use std::fmt::Write as _;
 use std::fs::File;
 use std::io::{self, BufWriter, ErrorKind, IsTerminal, Write};
 use std::path::{Path, PathBuf};
@@ -28,8 +33,8 @@ which a needed marker is missing (C3D: residual word negative; CSV: empty or
 NaN cell) keeps its row with empty angles and lock `missing`; the number of
 such frames is reported on stderr. Nothing is interpolated, nothing dropped.";
 
-/// The marker lists and presets, after the options.
-pub const AFTER_HELP: &str = "\
+/// The marker lists, after the options (the presets follow: [`after_help`]).
+const SEGMENTS_HELP: &str = "\
 Segments:
   Four markers O,X,Y,Z   the origin and a point on each positive axis; the
                          frame is the rotation nearest (polar decomposition)
@@ -43,18 +48,45 @@ Lock column: `none`; at gimbal lock the singular middle angle and the
 combination a1 then holds (`pi/2:sum`, `0:sum`, ...; a3 is set to 0);
 `missing` when a marker is.
 
-Presets (ISB: Wu et al. 2002, 2005; Plug-in Gait: Vicon's sign conventions):
-  hip knee ankle spine elbow wrist   Z-X-Y
-  thoracohumeral glenohumeral        Y-X-Y (gimbal lock with the arm at rest)
-  clavicle scapula                   Y-X-Z
-  pig-right-hip pig-left-hip pig-right-knee pig-left-knee
-                                     Y-X-Z with Plug-in Gait's clinical signs
+";
 
+/// The example, after the presets.
+const EXAMPLE_HELP: &str = "\
 Example (the right hip of the c3d.org Plug-in Gait sample, equal to Vicon's
 RHipAngles):
   rotseq joint-angles tests/data/c3d-org-sample03/gait-pig-nz.c3d \\
     --preset pig-right-hip --proximal PELO,PELA,PELL,PELP \\
     --distal RFEO,RFEA,RFEL,RFEP --degrees --plot right-hip.svg";
+
+/// What `joint-angles --help` shows after the options: the segments, every
+/// preset of [`Preset::ALL`] (generated, so the list cannot fall behind the
+/// table), then the example.
+pub fn after_help() -> String {
+    let mut help = format!(
+        "{SEGMENTS_HELP}\
+         Presets (--preset NAME; ISB: Wu et al. 2002, 2005; pig-*: Vicon's Plug-in\n\
+         Gait, with its clinical signs):\n"
+    );
+    let width = Preset::ALL.iter().map(|p| p.name.len()).max().unwrap_or(0);
+    for p in Preset::ALL {
+        let _ = write!(help, "  {:width$}  {}  {}", p.name, p.kind, p.joint);
+        if p.kind.is_euler() {
+            // Euler sequences lock where sin a2 = 0.
+            let _ = write!(help, "; locks at {} = 0 or 180", p.angle_names[1]);
+        }
+        if p.signs != [1.0; 3] {
+            let signed = [0, 1, 2].map(|i| {
+                let sign = if p.signs[i] < 0.0 { "-" } else { "" };
+                format!("{sign}a{}", i + 1)
+            });
+            let _ = write!(help, "; reports {}", signed.join(", "));
+        }
+        help.push('\n');
+    }
+    help.push('\n');
+    help.push_str(EXAMPLE_HELP);
+    help
+}
 
 /// Arguments of `joint-angles`.
 #[derive(Debug, Args)]
@@ -122,15 +154,6 @@ fn failed(msg: String) -> Failure {
     Failure(msg, 1)
 }
 
-/// One segment on the command line: its markers and construction.
-#[derive(Debug, PartialEq)]
-pub struct SegmentSpec {
-    /// Marker labels in construction order.
-    pub markers: Vec<String>,
-    /// How the frame is built.
-    pub construction: Construction,
-}
-
 fn axis(s: &str) -> Option<Axis> {
     match s.trim() {
         "x" | "X" => Some(Axis::X),
@@ -141,7 +164,7 @@ fn axis(s: &str) -> Option<Axis> {
 }
 
 /// Parses `--proximal`/`--distal` with its `--...-axes`.
-pub fn segment_spec(which: &str, markers: &str, axes: Option<&str>) -> Result<SegmentSpec, String> {
+fn segment_spec(which: &str, markers: &str, axes: Option<&str>) -> Result<Segment, String> {
     let list: Vec<String> = markers.split(',').map(|m| m.trim().to_string()).collect();
     if list.iter().any(String::is_empty) {
         return Err(format!(
@@ -189,7 +212,7 @@ pub fn segment_spec(which: &str, markers: &str, axes: Option<&str>) -> Result<Se
             ));
         }
     };
-    Ok(SegmentSpec {
+    Ok(Segment {
         markers: list,
         construction,
     })
@@ -197,7 +220,7 @@ pub fn segment_spec(which: &str, markers: &str, axes: Option<&str>) -> Result<Se
 
 /// What the angles are called and how they are signed.
 #[derive(Clone, Debug)]
-pub struct Convention {
+struct Convention {
     /// The sequence.
     pub kind: SequenceKind,
     /// Column names of a1, a2, a3.
@@ -236,13 +259,6 @@ fn convention(args: &JointAnglesArgs) -> Result<Convention, Failure> {
     })
 }
 
-/// The joint angles of a trial, row by row.
-#[derive(Debug)]
-pub struct Angles {
-    /// The decomposition of each row, `None` where a marker is missing.
-    pub frames: Vec<TrialFrame>,
-}
-
 /// Progress on stderr, only when it is a terminal and the trial is long.
 struct Progress {
     total: usize,
@@ -279,65 +295,23 @@ impl Progress {
     }
 }
 
-/// The segment frame of `spec` in every row, `None` where one of its
-/// markers is missing. `offset` is the index of its first marker in
-/// `trial.points`.
-fn segment_frames(
-    trial: &Trial,
-    spec: &SegmentSpec,
-    offset: usize,
-    which: &str,
-    progress: &Progress,
-) -> Result<Vec<Option<Rotation3<f64>>>, Failure> {
-    let n = trial.frames.len();
-    let mut out = Vec::with_capacity(n);
-    let mut markers: Vec<Vector3<f64>> = Vec::with_capacity(spec.markers.len());
-    for row in 0..n {
-        progress.tick(row);
-        markers.clear();
-        for m in 0..spec.markers.len() {
-            match trial.points[offset + m][row] {
-                Some(p) => markers.push(p),
-                None => break,
-            }
-        }
-        if markers.len() < spec.markers.len() {
-            out.push(None);
-            continue;
-        }
-        let r = segment_frame(spec.construction, &markers).map_err(|e| {
-            failed(format!(
-                "frame {}: {which} segment ({}): {e}",
-                trial.frames[row],
-                spec.markers.join(",")
-            ))
-        })?;
-        out.push(Some(r));
-    }
-    Ok(out)
-}
-
-/// Builds both segments' frames and the joint angles of every row.
-pub fn compute(
+/// The joint angles of every row, with progress on a terminal.
+fn compute(
     trial: &Trial,
     kind: SequenceKind,
-    proximal: &SegmentSpec,
-    distal: &SegmentSpec,
-) -> Result<Angles, String> {
+    proximal: &Segment,
+    distal: &Segment,
+) -> Result<Vec<TrialFrame>, Failure> {
     let progress = Progress::new(trial.frames.len());
-    let run = || -> Result<Angles, Failure> {
-        let p = segment_frames(trial, proximal, 0, "proximal", &progress)?;
-        let d = segment_frames(trial, distal, proximal.markers.len(), "distal", &progress)?;
-        let frames = trial_joint_angles(kind, &p, &d).map_err(|e| failed(e.to_string()))?;
-        Ok(Angles { frames })
-    };
-    let result = run();
+    let result = trial_angles_with_progress(trial, kind, proximal, distal, |row| {
+        progress.tick(row);
+    });
     progress.finish();
-    result.map_err(|Failure(m, _)| m)
+    result.map_err(|e| failed(e.to_string()))
 }
 
 /// The reported angles of one row: signs applied, in the chosen unit.
-pub fn reported(frame: &TrialFrame, conv: &Convention, degrees: bool) -> Option<[f64; 3]> {
+fn reported(frame: &TrialFrame, conv: &Convention, degrees: bool) -> Option<[f64; 3]> {
     frame.as_ref().map(|d| {
         let raw = if degrees {
             d.angles.to_degrees()
@@ -349,7 +323,7 @@ pub fn reported(frame: &TrialFrame, conv: &Convention, degrees: bool) -> Option<
 }
 
 /// The lock column of one row.
-pub fn lock_label(frame: &TrialFrame) -> String {
+fn lock_label(frame: &TrialFrame) -> String {
     match frame {
         Some(d) => d.lock.label(),
         None => "missing".into(),
@@ -357,10 +331,10 @@ pub fn lock_label(frame: &TrialFrame) -> String {
 }
 
 /// Writes the CSV: header, then one row per frame.
-pub fn write_csv<W: Write>(
+fn write_csv<W: Write>(
     mut out: W,
     trial: &Trial,
-    angles: &Angles,
+    angles: &[TrialFrame],
     conv: &Convention,
     degrees: bool,
 ) -> io::Result<()> {
@@ -369,7 +343,7 @@ pub fn write_csv<W: Write>(
         "frame,time,{},{},{},lock",
         conv.names[0], conv.names[1], conv.names[2]
     )?;
-    for (row, frame) in angles.frames.iter().enumerate() {
+    for (row, frame) in angles.iter().enumerate() {
         write!(out, "{},", trial.frames[row])?;
         if let Some(t) = trial.times[row] {
             write!(out, "{t}")?;
@@ -386,7 +360,7 @@ pub fn write_csv<W: Write>(
 fn write_output(
     args: &JointAnglesArgs,
     trial: &Trial,
-    angles: &Angles,
+    angles: &[TrialFrame],
     conv: &Convention,
 ) -> Result<(), Failure> {
     let result = match &args.output {
@@ -422,7 +396,7 @@ fn write_output(
 
 /// A segment's name for the plot: its markers' common prefix (`PEL` for
 /// PELO,PELA,PELL,PELP), or the list when they share none.
-fn segment_name(spec: &SegmentSpec) -> String {
+fn segment_name(spec: &Segment) -> String {
     let first = &spec.markers[0];
     let mut n = first.len();
     for m in &spec.markers[1..] {
@@ -445,8 +419,8 @@ fn segment_name(spec: &SegmentSpec) -> String {
 fn title(
     args: &JointAnglesArgs,
     conv: &Convention,
-    proximal: &SegmentSpec,
-    distal: &SegmentSpec,
+    proximal: &Segment,
+    distal: &Segment,
 ) -> String {
     let file = args.file.file_name().map_or_else(
         || args.file.display().to_string(),
@@ -476,11 +450,10 @@ fn run_inner(args: &JointAnglesArgs) -> Result<(), Failure> {
         .cloned()
         .collect();
     let trial = markers::load(&args.file, &wanted, args.rate).map_err(|e| failed(e.to_string()))?;
-    let angles = compute(&trial, conv.kind, &proximal, &distal).map_err(failed)?;
+    let angles = compute(&trial, conv.kind, &proximal, &distal)?;
     write_output(args, &trial, &angles, &conv)?;
-    let missing = angles.frames.iter().filter(|f| f.is_none()).count();
+    let missing = angles.iter().filter(|f| f.is_none()).count();
     let locked = angles
-        .frames
         .iter()
         .filter(|f| f.is_some_and(|d| d.lock.is_locked()))
         .count();
@@ -489,7 +462,7 @@ fn run_inner(args: &JointAnglesArgs) -> Result<(), Failure> {
         let _ = writeln!(
             err,
             "{missing} of {} frame(s) missing a marker: written with empty angles and lock `missing`",
-            angles.frames.len()
+            angles.len()
         );
     }
     if locked > 0 {
@@ -515,12 +488,10 @@ fn run_inner(args: &JointAnglesArgs) -> Result<(), Failure> {
                 .collect(),
             x_is_time,
             angles: angles
-                .frames
                 .iter()
                 .map(|f| reported(f, &conv, args.degrees))
                 .collect(),
             locked: angles
-                .frames
                 .iter()
                 .map(|f| f.is_some_and(|d| d.lock.is_locked()))
                 .collect(),
@@ -575,6 +546,20 @@ mod tests {
         ] {
             assert!(segment_spec("distal", m, a).is_err(), "{m} {a:?}");
         }
+    }
+
+    #[test]
+    fn help_lists_every_preset() {
+        let help = after_help();
+        for p in Preset::ALL {
+            let row = format!("  {:14}  {}  {}", p.name, p.kind, p.joint);
+            assert!(help.contains(&row), "{row}");
+        }
+        assert!(
+            help.contains(
+                "pig-left-hip    YXZ  left thigh relative to pelvis; reports -a1, -a2, -a3"
+            )
+        );
     }
 
     #[test]
