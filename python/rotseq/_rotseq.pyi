@@ -1,0 +1,32 @@
+"""Type stubs of the native module rotseq._rotseq (Rust, PyO3). The public,
+documented API is in rotseq/__init__.py; these are its building blocks."""
+
+from typing import List, Tuple
+
+import numpy as np
+from numpy.typing import NDArray
+
+_Floats = NDArray[np.float64] | NDArray[np.float32]
+
+SEQUENCES: List[str]
+FORMS: List[str]
+DEFAULT_TOLERANCE_F64: float
+DEFAULT_TOLERANCE_F32: float
+LOCK_THRESHOLD_F64: float
+LOCK_THRESHOLD_F32: float
+PARALLEL_MIN: int
+
+class RotationError(ValueError):
+    """A matrix is not a rotation (NaN or infinite entry, reflection, or not
+    orthonormal to within the tolerance); the message names its index."""
+
+def decompose(
+    m: _Floats, seq: str, form: str, degrees: bool, strategy: str = "auto"
+) -> Tuple[_Floats, NDArray[np.bool_], _Floats]: ...
+def compose(angles: _Floats, seq: str, form: str, degrees: bool) -> _Floats: ...
+def joint_angles(
+    proximal: _Floats, distal: _Floats, seq: str, form: str, degrees: bool
+) -> Tuple[_Floats, NDArray[np.bool_], _Floats]: ...
+def nearest_rotation(m: _Floats) -> _Floats: ...
+def formula(seq: str, form: str, format: str) -> str: ...
+def simd_level() -> str: ...

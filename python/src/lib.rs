@@ -1,0 +1,343 @@
+//! `rotseq._rotseq`, the native module of the Python package: NumPy
+//! arrays of any batch shape in and out, the GIL released while the work
+//! runs. The Python layer (`rotseq/__init__.py`) adds defaults, dtype
+//! conversion, SciPy's string conventions and the result type.
+//!
+//! Layout: `arrays` (NumPy in and out), `pipeline` (the work on slices,
+//! no Python), this file (one `#[pyfunction]` per entry point). Bindings of
+//! the mocap crate (`segment_frames`, `read_c3d`) belong in a `mocap.rs`
+//! next to these, exported from the module below.
+
+mod arrays;
+mod pipeline;
+
+use arrays::{Dtype, Flat, batch_shape, dtype, fresh_slice, position, readonly, zeros};
+use numpy::PyUntypedArrayMethods;
+use pipeline::{Float, Matrix, Outputs, Refused, Segment, Strategy};
+use pyo3::exceptions::PyValueError;
+use pyo3::prelude::*;
+use rotseq::{Form, FormulaFormat, SequenceKind};
+
+pyo3::create_exception!(
+    rotseq,
+    RotationError,
+    PyValueError,
+    "A matrix is not a rotation: a NaN or infinite entry, a reflection, or rows orthonormal only beyond the tolerance. A ValueError; the message names the matrix by its index in the batch."
+);
+
+fn parse_sequence(seq: &str) -> PyResult<SequenceKind> {
+    seq.parse()
+        .map_err(|e: rotseq::ParseSequenceError| PyValueError::new_err(e.to_string()))
+}
+
+fn parse_form(form: &str) -> PyResult<Form> {
+    form.parse()
+        .map_err(|e: rotseq::ParseFormError| PyValueError::new_err(e.to_string()))
+}
+
+/// The error for a refused matrix: `matrix (3, 1): not a rotation: ...`.
+fn refused(name: &str, r: Refused, batch: &[usize]) -> PyErr {
+    let why = r
+        .error
+        .to_string()
+        .replace("rotseq::nearest_rotation", "rotseq.nearest_rotation");
+    RotationError::new_err(format!("{name}{}: {why}", position(r.index, batch)))
+}
+
+type Decomposed<'py> = (Bound<'py, PyAny>, Bound<'py, PyAny>, Bound<'py, PyAny>);
+
+/// Decomposes `input` (already converted to matrices) into fresh arrays of
+/// batch shape `batch`; `tolerance` None skips the check.
+#[allow(clippy::too_many_arguments)]
+fn decompose_into<'py, T: Float>(
+    py: Python<'py>,
+    input: Flat<'_, T>,
+    batch: &[usize],
+    kind: SequenceKind,
+    form: Form,
+    tolerance: Option<T>,
+    degrees: bool,
+    strategy: Strategy,
+) -> PyResult<Decomposed<'py>> {
+    let mut angle_shape = batch.to_vec();
+    angle_shape.push(3);
+    let angles = zeros::<T>(py, &angle_shape);
+    let locked = zeros::<bool>(py, batch);
+    let distance = zeros::<T>(py, batch);
+    // SAFETY: the three arrays were just made; nothing else refers to them.
+    let out = unsafe {
+        Outputs {
+            angles: fresh_slice(&angles)?,
+            locked: fresh_slice(&locked)?,
+            distance: fresh_slice(&distance)?,
+        }
+    };
+    py.detach(move || {
+        input.with_items(|ms: &[Matrix<T>]| {
+            pipeline::decompose(ms, kind, form, tolerance, degrees, strategy, out)
+        })
+    })
+    .map_err(|r| refused("matrix", r, batch))?;
+    Ok((angles.into_any(), locked.into_any(), distance.into_any()))
+}
+
+fn decompose_typed<'py, T: Float>(
+    py: Python<'py>,
+    m: &Bound<'py, PyAny>,
+    kind: SequenceKind,
+    form: Form,
+    degrees: bool,
+    strategy: Strategy,
+) -> PyResult<Decomposed<'py>> {
+    let array = readonly::<T>(m)?;
+    let batch = batch_shape(array.shape(), &[3, 3], "m")?;
+    let input = Flat::of(&array);
+    decompose_into(
+        py,
+        input,
+        &batch,
+        kind,
+        form,
+        Some(T::DEFAULT_TOLERANCE),
+        degrees,
+        strategy,
+    )
+}
+
+/// decompose(m, seq, form, degrees, strategy="auto")
+/// --
+///
+/// Checked decomposition of float64 or float32 matrices of shape
+/// (..., 3, 3): returns (angles (..., 3), locked (...), singularity
+/// distance (...)). `strategy` is for the benchmark only: "auto",
+/// "serial", "per-element" or "unchecked".
+#[pyfunction]
+#[pyo3(signature = (m, seq, form, degrees, strategy = "auto"))]
+fn decompose<'py>(
+    py: Python<'py>,
+    m: &Bound<'py, PyAny>,
+    seq: &str,
+    form: &str,
+    degrees: bool,
+    strategy: &str,
+) -> PyResult<Decomposed<'py>> {
+    let kind = parse_sequence(seq)?;
+    let form = parse_form(form)?;
+    let strategy = Strategy::parse(strategy).ok_or_else(|| {
+        PyValueError::new_err(format!(
+            "unknown strategy `{strategy}`: expected auto, serial, per-element or unchecked"
+        ))
+    })?;
+    match dtype(m, "m")? {
+        Dtype::F64 => decompose_typed::<f64>(py, m, kind, form, degrees, strategy),
+        Dtype::F32 => decompose_typed::<f32>(py, m, kind, form, degrees, strategy),
+    }
+}
+
+fn compose_typed<'py, T: Float>(
+    py: Python<'py>,
+    angles: &Bound<'py, PyAny>,
+    kind: SequenceKind,
+    form: Form,
+    degrees: bool,
+) -> PyResult<Bound<'py, PyAny>> {
+    let array = readonly::<T>(angles)?;
+    let batch = batch_shape(array.shape(), &[3], "angles")?;
+    let mut shape = batch.clone();
+    shape.extend([3, 3]);
+    let out = zeros::<T>(py, &shape);
+    // SAFETY: `out` was just made; nothing else refers to it.
+    let slice = unsafe { fresh_slice(&out)? };
+    let input = Flat::of(&array);
+    py.detach(move || {
+        input.with_items(|a: &[[T; 3]]| {
+            pipeline::compose(a, kind, form, degrees, arrays::Item::cast_mut(slice))
+        })
+    });
+    Ok(out.into_any())
+}
+
+/// compose(angles, seq, form, degrees)
+/// --
+///
+/// The matrices (..., 3, 3) of float64 or float32 angle triples (..., 3).
+#[pyfunction]
+fn compose<'py>(
+    py: Python<'py>,
+    angles: &Bound<'py, PyAny>,
+    seq: &str,
+    form: &str,
+    degrees: bool,
+) -> PyResult<Bound<'py, PyAny>> {
+    let kind = parse_sequence(seq)?;
+    let form = parse_form(form)?;
+    match dtype(angles, "angles")? {
+        Dtype::F64 => compose_typed::<f64>(py, angles, kind, form, degrees),
+        Dtype::F32 => compose_typed::<f32>(py, angles, kind, form, degrees),
+    }
+}
+
+fn joint_typed<'py, T: Float>(
+    py: Python<'py>,
+    proximal: &Bound<'py, PyAny>,
+    distal: &Bound<'py, PyAny>,
+    kind: SequenceKind,
+    form: Form,
+    degrees: bool,
+) -> PyResult<Decomposed<'py>> {
+    let p = readonly::<T>(proximal)?;
+    let d = readonly::<T>(distal)?;
+    let batch = batch_shape(p.shape(), &[3, 3], "proximal")?;
+    batch_shape(d.shape(), &[3, 3], "distal")?;
+    if p.shape() != d.shape() {
+        return Err(PyValueError::new_err(format!(
+            "proximal and distal differ in shape: {} and {}; give one distal rotation per proximal one",
+            arrays::py_tuple(p.shape()),
+            arrays::py_tuple(d.shape())
+        )));
+    }
+    let (fp, fd) = (Flat::of(&p), Flat::of(&d));
+    let joint = py
+        .detach(move || {
+            fp.with_items(|ps: &[Matrix<T>]| {
+                fd.with_items(|ds: &[Matrix<T>]| {
+                    pipeline::joint_rotations(ps, ds, T::DEFAULT_TOLERANCE)
+                })
+            })
+        })
+        .map_err(|(which, r)| match which {
+            Segment::Proximal => refused("proximal matrix", r, &batch),
+            Segment::Distal => refused("distal matrix", r, &batch),
+        })?;
+    let flat: &[T] = joint.as_flattened().as_flattened();
+    decompose_into(
+        py,
+        Flat::Contiguous(flat),
+        &batch,
+        kind,
+        form,
+        None,
+        degrees,
+        Strategy::Auto,
+    )
+}
+
+/// joint_angles(proximal, distal, seq, form, degrees)
+/// --
+///
+/// Decomposes T_c = R_dist^T R_prox frame by frame (both inputs checked).
+#[pyfunction]
+fn joint_angles<'py>(
+    py: Python<'py>,
+    proximal: &Bound<'py, PyAny>,
+    distal: &Bound<'py, PyAny>,
+    seq: &str,
+    form: &str,
+    degrees: bool,
+) -> PyResult<Decomposed<'py>> {
+    let kind = parse_sequence(seq)?;
+    let form = parse_form(form)?;
+    match (dtype(proximal, "proximal")?, dtype(distal, "distal")?) {
+        (Dtype::F64, Dtype::F64) => joint_typed::<f64>(py, proximal, distal, kind, form, degrees),
+        (Dtype::F32, Dtype::F32) => joint_typed::<f32>(py, proximal, distal, kind, form, degrees),
+        _ => Err(PyValueError::new_err(
+            "proximal and distal differ in dtype; give both as float64 or both as float32",
+        )),
+    }
+}
+
+fn nearest_typed<'py, T: Float>(
+    py: Python<'py>,
+    m: &Bound<'py, PyAny>,
+) -> PyResult<Bound<'py, PyAny>> {
+    let array = readonly::<T>(m)?;
+    let batch = batch_shape(array.shape(), &[3, 3], "m")?;
+    let out = zeros::<T>(py, array.shape());
+    // SAFETY: `out` was just made; nothing else refers to it.
+    let slice = unsafe { fresh_slice(&out)? };
+    let input = Flat::of(&array);
+    py.detach(move || {
+        input.with_items(|ms: &[Matrix<T>]| {
+            pipeline::nearest_rotations(ms, arrays::Item::cast_mut(slice))
+        })
+    })
+    .map_err(|r| refused("matrix", r, &batch))?;
+    Ok(out.into_any())
+}
+
+/// nearest_rotation(m)
+/// --
+///
+/// The rotation nearest to each matrix (polar decomposition by SVD).
+#[pyfunction]
+fn nearest_rotation<'py>(py: Python<'py>, m: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
+    match dtype(m, "m")? {
+        Dtype::F64 => nearest_typed::<f64>(py, m),
+        Dtype::F32 => nearest_typed::<f32>(py, m),
+    }
+}
+
+/// formula(seq, form, format)
+/// --
+///
+/// The derived formulas of one sequence and form: "text", "latex"
+/// (c(theta) shorthand), "latex-trig" (\cos\theta) or "markdown".
+#[pyfunction]
+fn formula(seq: &str, form: &str, format: &str) -> PyResult<&'static str> {
+    let kind = parse_sequence(seq)?;
+    let form = parse_form(form)?;
+    let format = match format.trim().to_ascii_lowercase().as_str() {
+        "text" => FormulaFormat::Text,
+        "latex" => FormulaFormat::LatexShorthand,
+        "latex-trig" => FormulaFormat::LatexTrig,
+        "markdown" => FormulaFormat::Markdown,
+        _ => {
+            return Err(PyValueError::new_err(format!(
+                "unknown format `{format}`: expected text, latex, latex-trig or markdown"
+            )));
+        }
+    };
+    Ok(kind.formulas().get(form, format))
+}
+
+/// simd_level()
+/// --
+///
+/// "avx2-fma" or "scalar": the code rotseq's batch path runs on this CPU.
+#[pyfunction]
+fn simd_level() -> &'static str {
+    match rotseq::batch::simd_level() {
+        rotseq::batch::SimdLevel::Avx2Fma => "avx2-fma",
+        rotseq::batch::SimdLevel::Scalar => "scalar",
+    }
+}
+
+#[pymodule]
+mod _rotseq {
+    use super::*;
+
+    #[pymodule_export]
+    use super::{compose, decompose, formula, joint_angles, nearest_rotation, simd_level};
+
+    #[pymodule_init]
+    fn init(m: &Bound<'_, PyModule>) -> PyResult<()> {
+        let py = m.py();
+        m.add("RotationError", py.get_type::<RotationError>())?;
+        let names: Vec<&str> = SequenceKind::ALL.iter().map(|k| k.name()).collect();
+        m.add("SEQUENCES", names)?;
+        let forms: Vec<&str> = Form::ALL.iter().map(|f| f.name()).collect();
+        m.add("FORMS", forms)?;
+        m.add(
+            "DEFAULT_TOLERANCE_F64",
+            <f64 as rotseq::Real>::DEFAULT_TOLERANCE,
+        )?;
+        m.add(
+            "DEFAULT_TOLERANCE_F32",
+            <f32 as rotseq::Real>::DEFAULT_TOLERANCE,
+        )?;
+        m.add("LOCK_THRESHOLD_F64", <f64 as rotseq::Real>::LOCK_THRESHOLD)?;
+        m.add("LOCK_THRESHOLD_F32", <f32 as rotseq::Real>::LOCK_THRESHOLD)?;
+        m.add("PARALLEL_MIN", pipeline::PARALLEL_MIN)?;
+        Ok(())
+    }
+}

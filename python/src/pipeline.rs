@@ -1,0 +1,345 @@
+//! The work on plain slices, run with the GIL released: checked
+//! decomposition in blocks on rotseq's SIMD batch path, composition, and
+//! the joint rotations T_c = R_dist^T R_prox; split over rayon's threads
+//! for large batches. Nothing here touches Python.
+
+use rayon::prelude::*;
+use rotseq::batch::{self, BatchReal};
+use rotseq::{Angles, Decomposition, Form, RotationError, SequenceKind, check_rotation};
+
+/// A row-major 3x3 matrix, as rotseq takes it.
+pub type Matrix<T> = [[T; 3]; 3];
+
+/// Matrices per block: rotseq's `batch::PAR_BLOCK` (about 30 us of work,
+/// 288 KiB of f64 input: the check, the batch decomposition and the
+/// scatter into the outputs run on a block while it is in L2).
+pub const BLOCK: usize = 4096;
+
+/// Batches at least this long are split over rayon's thread pool; shorter
+/// ones run on the calling thread (measured: two blocks is where two
+/// threads start to pay, see BENCHMARKS.md "Python").
+pub const PARALLEL_MIN: usize = 2 * BLOCK;
+
+/// The float types of the package: f64 and f32.
+pub trait Float: BatchReal + numpy::Element {
+    /// 180 / pi.
+    const DEG_PER_RAD: Self;
+    /// pi / 180.
+    const RAD_PER_DEG: Self;
+}
+
+impl Float for f64 {
+    const DEG_PER_RAD: f64 = 180.0 / core::f64::consts::PI;
+    const RAD_PER_DEG: f64 = core::f64::consts::PI / 180.0;
+}
+
+impl Float for f32 {
+    const DEG_PER_RAD: f32 = 180.0 / core::f32::consts::PI;
+    const RAD_PER_DEG: f32 = core::f32::consts::PI / 180.0;
+}
+
+/// How a decomposition runs. Only `Auto` is reachable from the public
+/// Python API; the others exist so the benchmark can measure the choices.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Strategy {
+    /// Check and batch-decompose block by block; threads from
+    /// [`PARALLEL_MIN`] matrices on.
+    Auto,
+    /// As `Auto`, on the calling thread only.
+    Serial,
+    /// `SequenceKind::decompose` (the scalar checked path) per matrix, on
+    /// the calling thread.
+    PerElement,
+    /// The batch path without the check, on the calling thread.
+    Unchecked,
+}
+
+impl Strategy {
+    pub fn parse(s: &str) -> Option<Strategy> {
+        match s {
+            "auto" => Some(Strategy::Auto),
+            "serial" => Some(Strategy::Serial),
+            "per-element" => Some(Strategy::PerElement),
+            "unchecked" => Some(Strategy::Unchecked),
+            _ => None,
+        }
+    }
+}
+
+/// A matrix the check refused: its position in the batch and why.
+#[derive(Clone, Copy, Debug)]
+pub struct Refused {
+    pub index: usize,
+    pub error: RotationError,
+}
+
+/// The output buffers of a decomposition of n matrices: 3n angles, n lock
+/// flags, n distances, C order.
+pub struct Outputs<'a, T> {
+    pub angles: &'a mut [T],
+    pub locked: &'a mut [bool],
+    pub distance: &'a mut [T],
+}
+
+/// One block of a decomposition: its number, input matrices and the
+/// matching parts of the three outputs.
+type Block<'a, T> = (
+    usize,
+    (
+        ((&'a [Matrix<T>], &'a mut [T]), &'a mut [bool]),
+        &'a mut [T],
+    ),
+);
+
+/// The first matrix of `ms` that is not a rotation to within `tolerance`,
+/// as `rotseq::check_rotation` decides and words it.
+fn first_refused<T: Float>(ms: &[Matrix<T>], tolerance: T) -> Result<(), Refused> {
+    if ms.iter().fold(true, |ok, m| ok & passes(m, tolerance)) {
+        return Ok(());
+    }
+    for (index, m) in ms.iter().enumerate() {
+        check_rotation(m, tolerance).map_err(|error| Refused { index, error })?;
+    }
+    Ok(())
+}
+
+/// Whether `check_rotation(m, tolerance)` accepts `m`, without branches:
+/// the same products, sums and comparisons in the same order, so the
+/// answer is the same bit for bit, and `check_rotation` itself only runs
+/// (for its error) on a block that holds a refused matrix. Measured: the
+/// early-return loops of `check_rotation` cost more than the batch
+/// decomposition itself (BENCHMARKS.md, "Python").
+///
+/// Non-finite entries need no test of their own: a NaN or infinite entry
+/// makes its row's squared norm NaN or infinite, which fails the
+/// orthonormality comparison just as `check_rotation` refuses it.
+// `!(det < 0)` keeps check_rotation's NaN behaviour, as it is written there.
+#[allow(clippy::neg_cmp_op_on_partial_ord)]
+#[inline(always)]
+fn passes<T: Float>(m: &Matrix<T>, tolerance: T) -> bool {
+    let dot = |i: usize, j: usize| m[i][0] * m[j][0] + m[i][1] * m[j][1] + m[i][2] * m[j][2];
+    let det = m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1])
+        - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0])
+        + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
+    // `<=` is false for NaN: a NaN deviation fails, as in check_rotation.
+    let within = |d: T| d.abs() <= tolerance;
+    within(dot(0, 0) - T::ONE)
+        & within(dot(1, 1) - T::ONE)
+        & within(dot(2, 2) - T::ONE)
+        & within(dot(0, 1))
+        & within(dot(0, 2))
+        & within(dot(1, 2))
+        & !(det < T::ZERO)
+}
+
+/// Copies decompositions into the output buffers, angles times `scale`.
+fn scatter<T: Float>(
+    decs: &[Decomposition<T>],
+    scale: T,
+    angles: &mut [T],
+    locked: &mut [bool],
+    distance: &mut [T],
+) {
+    for (((d, a), l), s) in decs
+        .iter()
+        .zip(angles.chunks_exact_mut(3))
+        .zip(locked.iter_mut())
+        .zip(distance.iter_mut())
+    {
+        a[0] = d.angles.a1 * scale;
+        a[1] = d.angles.a2 * scale;
+        a[2] = d.angles.a3 * scale;
+        *l = d.lock.is_locked();
+        *s = d.singularity_distance;
+    }
+}
+
+/// Decomposes every matrix of `input` in `form`, angles in degrees when
+/// `degrees`. With a `tolerance`, every matrix is first checked as
+/// `SequenceKind::decompose` checks it (finite, no reflection, M M^T = I
+/// to within the tolerance); the first refused one (lowest index) is the
+/// error, and the outputs are then unspecified.
+///
+/// The batch path of rotseq is unchecked, so the check runs here, block by
+/// block, right before the block's batch decomposition (the block is still
+/// in cache for the second pass).
+pub fn decompose<T: Float>(
+    input: &[Matrix<T>],
+    kind: SequenceKind,
+    form: Form,
+    tolerance: Option<T>,
+    degrees: bool,
+    strategy: Strategy,
+    out: Outputs<'_, T>,
+) -> Result<(), Refused> {
+    let n = input.len();
+    debug_assert_eq!(out.angles.len(), 3 * n);
+    debug_assert_eq!(out.locked.len(), n);
+    debug_assert_eq!(out.distance.len(), n);
+    let scale = if degrees { T::DEG_PER_RAD } else { T::ONE };
+
+    if strategy == Strategy::PerElement {
+        let mut decs = Vec::with_capacity(n);
+        for (index, m) in input.iter().enumerate() {
+            let d = match tolerance {
+                Some(tol) => kind
+                    .decompose_with_tolerance(form, m, tol)
+                    .map_err(|error| Refused { index, error })?,
+                None => kind.decompose_rows_unchecked(form, m),
+            };
+            decs.push(d);
+        }
+        scatter(&decs, scale, out.angles, out.locked, out.distance);
+        return Ok(());
+    }
+    let tolerance = if strategy == Strategy::Unchecked {
+        None
+    } else {
+        tolerance
+    };
+
+    let block = |buf: &mut Vec<Decomposition<T>>,
+                 (i, (((ms, a), l), s)): Block<'_, T>|
+     -> Result<(), Refused> {
+        if let Some(tol) = tolerance {
+            first_refused(ms, tol).map_err(|r| Refused {
+                index: i * BLOCK + r.index,
+                error: r.error,
+            })?;
+        }
+        let decs = &mut buf[..ms.len()];
+        // The lengths are equal by construction: the error cannot occur.
+        let _ = kind.decompose_batch(form, ms, decs);
+        scatter(decs, scale, a, l, s);
+        Ok(())
+    };
+
+    let result = if strategy == Strategy::Auto && n >= PARALLEL_MIN {
+        input
+            .par_chunks(BLOCK)
+            .zip(out.angles.par_chunks_mut(3 * BLOCK))
+            .zip(out.locked.par_chunks_mut(BLOCK))
+            .zip(out.distance.par_chunks_mut(BLOCK))
+            .enumerate()
+            .try_for_each_init(|| batch::buffer(BLOCK), block)
+    } else {
+        let mut buf = batch::buffer(BLOCK.min(n));
+        input
+            .chunks(BLOCK)
+            .zip(out.angles.chunks_mut(3 * BLOCK))
+            .zip(out.locked.chunks_mut(BLOCK))
+            .zip(out.distance.chunks_mut(BLOCK))
+            .enumerate()
+            .try_for_each(|item| block(&mut buf, item))
+    };
+    match (result, tolerance) {
+        // Threads may stop at any refused block: report the first one.
+        (Err(_), Some(tol)) => first_refused(input, tol),
+        (r, _) => r,
+    }
+}
+
+/// Composes every angle triple of `angles` (radians, or degrees when
+/// `degrees`) in `form` into `out`.
+pub fn compose<T: Float>(
+    angles: &[[T; 3]],
+    kind: SequenceKind,
+    form: Form,
+    degrees: bool,
+    out: &mut [Matrix<T>],
+) {
+    debug_assert_eq!(angles.len(), out.len());
+    let scale = if degrees { T::RAD_PER_DEG } else { T::ONE };
+    let block = |(a, o): (&[[T; 3]], &mut [Matrix<T>])| {
+        for (a, o) in a.iter().zip(o) {
+            *o = kind.compose_rows(form, Angles::new(a[0] * scale, a[1] * scale, a[2] * scale));
+        }
+    };
+    if angles.len() >= PARALLEL_MIN {
+        angles
+            .par_chunks(BLOCK)
+            .zip(out.par_chunks_mut(BLOCK))
+            .for_each(block);
+    } else {
+        block((angles, out));
+    }
+}
+
+/// Which input of [`joint_rotations`] was refused.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Segment {
+    Proximal,
+    Distal,
+}
+
+/// T_c = R_dist^T R_prox (CONVENTIONS eq. 1.15) frame by frame, after
+/// checking that both segment rotations are rotations to within
+/// `tolerance` (T_c itself is not checked again: its deviation from
+/// orthonormality is up to the sum of the two inputs', which would refuse
+/// inputs that pass).
+pub fn joint_rotations<T: Float>(
+    proximal: &[Matrix<T>],
+    distal: &[Matrix<T>],
+    tolerance: T,
+) -> Result<Vec<Matrix<T>>, (Segment, Refused)> {
+    debug_assert_eq!(proximal.len(), distal.len());
+    let check = |ms: &[Matrix<T>], which| -> Result<(), (Segment, Refused)> {
+        let run = |ms: &[Matrix<T>]| first_refused(ms, tolerance);
+        let r = if ms.len() >= PARALLEL_MIN {
+            ms.par_chunks(BLOCK).try_for_each(run)
+        } else {
+            run(ms)
+        };
+        r.or_else(|_| run(ms)).map_err(|r| (which, r))
+    };
+    check(proximal, Segment::Proximal)?;
+    check(distal, Segment::Distal)?;
+    let product = |(p, d): (&Matrix<T>, &Matrix<T>)| -> Matrix<T> {
+        core::array::from_fn(|i| {
+            core::array::from_fn(|j| d[0][i] * p[0][j] + d[1][i] * p[1][j] + d[2][i] * p[2][j])
+        })
+    };
+    Ok(if proximal.len() >= PARALLEL_MIN {
+        proximal.par_iter().zip(distal).map(product).collect()
+    } else {
+        proximal.iter().zip(distal).map(product).collect()
+    })
+}
+
+/// The rotation nearest to each matrix (rotseq::nearest_rotation, in f64).
+pub fn nearest_rotations<T: Float>(
+    input: &[Matrix<T>],
+    out: &mut [Matrix<T>],
+) -> Result<(), Refused> {
+    let one = |index: usize, m: &Matrix<T>, o: &mut Matrix<T>| -> Result<(), Refused> {
+        let m64 = nalgebra_matrix(m);
+        let r = rotseq::nearest_rotation(&m64).map_err(|error| Refused { index, error })?;
+        *o = core::array::from_fn(|i| core::array::from_fn(|j| T::from_f64(r[(i, j)])));
+        Ok(())
+    };
+    let result = if input.len() >= PARALLEL_MIN {
+        input
+            .par_iter()
+            .zip(out.par_iter_mut())
+            .enumerate()
+            .try_for_each(|(i, (m, o))| one(i, m, o))
+    } else {
+        input
+            .iter()
+            .zip(out.iter_mut())
+            .enumerate()
+            .try_for_each(|(i, (m, o))| one(i, m, o))
+    };
+    if result.is_err() {
+        // Report the first refused matrix, whichever thread stopped first.
+        let mut scratch = [[T::ZERO; 3]; 3];
+        for (i, m) in input.iter().enumerate() {
+            one(i, m, &mut scratch)?;
+        }
+    }
+    result
+}
+
+fn nalgebra_matrix<T: Float>(m: &Matrix<T>) -> nalgebra::Matrix3<f64> {
+    nalgebra::Matrix3::from_fn(|i, j| m[i][j].to_f64())
+}
