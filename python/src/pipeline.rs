@@ -16,9 +16,13 @@ pub type Matrix<T> = [[T; 3]; 3];
 pub const BLOCK: usize = 4096;
 
 /// Batches at least this long are split over rayon's thread pool; shorter
-/// ones run on the calling thread (measured: two blocks is where two
-/// threads start to pay, see BENCHMARKS.md "Python").
-pub const PARALLEL_MIN: usize = 2 * BLOCK;
+/// ones run on the calling thread. 16 blocks (about 0.5 ms of work per
+/// thread) keeps rayon's start-up and stealing small next to the work even
+/// when the cores are shared. Measured on the 2-core CI machine while
+/// other builds kept both cores busy (BENCHMARKS.md, "Python"): threads
+/// gave no measurable gain there and cost 50% at 16384 matrices, hence
+/// the margin; on idle cores the blocks are independent and scale.
+pub const PARALLEL_MIN: usize = 16 * BLOCK;
 
 /// The float types of the package: f64 and f32.
 pub trait Float: BatchReal + numpy::Element {
@@ -161,7 +165,7 @@ fn scatter<T: Float>(
 /// error, and the outputs are then unspecified.
 ///
 /// The batch path of rotseq is unchecked, so the check runs here, block by
-/// block, right before the block's batch decomposition (the block is still
+/// block, right after the block's batch decomposition (the block is still
 /// in cache for the second pass).
 pub fn decompose<T: Float>(
     input: &[Matrix<T>],
@@ -201,15 +205,22 @@ pub fn decompose<T: Float>(
     let block = |buf: &mut Vec<Decomposition<T>>,
                  (i, (((ms, a), l), s)): Block<'_, T>|
      -> Result<(), Refused> {
+        let decs = &mut buf[..ms.len()];
+        // The lengths are equal by construction: the error cannot occur.
+        let _ = kind.decompose_batch(form, ms, decs);
+        // Check after decomposing: the batch pass streams the block in
+        // from memory (prefetch overlapped with its arithmetic) and the
+        // check then reads it from L2. Checking first made the check the
+        // pass that waits for memory: 24 ns per matrix more at 10^6
+        // matrices instead of 5 (BENCHMARKS.md, "Python"). The unchecked
+        // batch path is defined for any input, so decomposing a matrix
+        // that is then refused is harmless; the outputs are discarded.
         if let Some(tol) = tolerance {
             first_refused(ms, tol).map_err(|r| Refused {
                 index: i * BLOCK + r.index,
                 error: r.error,
             })?;
         }
-        let decs = &mut buf[..ms.len()];
-        // The lengths are equal by construction: the error cannot occur.
-        let _ = kind.decompose_batch(form, ms, decs);
         scatter(decs, scale, a, l, s);
         Ok(())
     };
