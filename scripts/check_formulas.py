@@ -3,7 +3,7 @@
 an independent computer-algebra system (SymPy).
 
 For each form it builds the matrix from the elementary rotations of
-CONVENTIONS.md, typed in here, and asserts that every `tIJ = EXPR` line is
+docs/CONVENTIONS.md, typed in here, and asserts that every `tIJ = EXPR` line is
 symbolically equal to it; then it evaluates the inverse lines (in the order
 given) at random angles within the conventions' ranges and the `lock` lines
 at the singular middle angles, and asserts the angles come back.
@@ -36,7 +36,7 @@ def product(seq, vector, extrinsic):
     r = [frame(seq[i], ANGLES[i]) for i in range(3)]
     if vector:
         r = [m.T for m in r]
-    # CONVENTIONS.md: frame intrinsic R3 R2 R1, frame extrinsic R1 R2 R3,
+    # docs/CONVENTIONS.md: frame intrinsic R3 R2 R1, frame extrinsic R1 R2 R3,
     # vector intrinsic V1 V2 V3, vector extrinsic V3 V2 V1.
     if vector != extrinsic:
         return r[0] * r[1] * r[2]

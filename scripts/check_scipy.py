@@ -4,7 +4,7 @@ implementation, for all 12 sequences x 4 forms.
 
 - compose: rotseq's matrix equals SciPy's `from_euler(seq, angles)` (upper
   case = vector intrinsic, lower case = vector extrinsic; transposed for the
-  frame forms, CONVENTIONS.md "External cross-checks");
+  frame forms, docs/CONVENTIONS.md "The four forms");
 - decompose: away from gimbal lock, rotseq's angles equal SciPy's
   `as_euler`; at exact lock rotseq reports the lock, and its angles, fed to
   SciPy's `from_euler`, rebuild the input.

@@ -1,5 +1,5 @@
 //! Matrices built independently of rotseq's generated code: the
-//! elementary rotations of CONVENTIONS.md multiplied in the order of each
+//! elementary rotations of docs/CONVENTIONS.md multiplied in the order of each
 //! form, over any number type (f32, f64 or the high-precision reference),
 //! and the small matrix helpers the input classes need.
 

@@ -601,7 +601,7 @@ pub fn markdown(cfg: &Config, f64s: &Figures, f32s: &Figures) -> String {
          - Near lock: the middle angle at distance d (log-uniform in 1e-13..1e-7, \
            either singular value) given by its sine and cosine, outer angles \
            uniform; T composed in f64 as the product of the elementary rotations \
-           of CONVENTIONS.md (not rotseq's code), rounded; then M = A (A^T T) \
+           of docs/CONVENTIONS.md (not rotseq's code), rounded; then M = A (A^T T) \
            computed in the precision with A a random rotation, so every entry \
            carries rounding noise.\n\
          - Exact lock: the middle rotation's sine and cosine exactly (+-1, 0) or \

@@ -1,6 +1,6 @@
 //! Joint angles from real motion capture: `rotseq joint-angles` against
 //! Vicon's Plug-in Gait on the c3d.org sample `gait-pig-nz.c3d` (tests/data;
-//! the library's own check is rotseq-mocap's tests/plug_in_gait.rs); and the
+//! the library's own check is mocap/tests/plug_in_gait.rs); and the
 //! command's behaviour on CSV input, missing markers, gimbal lock and bad
 //! labels.
 

@@ -11,7 +11,8 @@
 //! # Conventions
 //!
 //! - Frame (passive) elementary rotations R, eqs. 1.6-1.8 of the reference
-//!   notes; vector (active) rotations V = R^T.
+//!   notes (named, with the whole contract, in `docs/CONVENTIONS.md` in
+//!   the repository); vector (active) rotations V = R^T.
 //! - Angles are named by order of application: a1 about the first axis, a2
 //!   about the second, a3 about the third; radians (degree helpers on
 //!   [`Angles`]).

@@ -1,4 +1,4 @@
-//! Planar rotations (eqs. 1.1-1.4 of the reference notes) and Winter's
+//! Planar rotations (eqs. 1.1-1.4 of the reference notes (docs/CONVENTIONS.md)) and Winter's
 //! local-to-global transform with an offset (appendix, eqs. A.1-A.5).
 //!
 //! In 2D the vector rotation by +theta is eq. 1.1, R_v = [c -s; s c]; the

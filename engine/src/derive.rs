@@ -395,7 +395,7 @@ impl Derivation {
     }
 
     /// Evaluates the derived formulas on a numeric matrix, with the lock
-    /// policy of CONVENTIONS.md: when the cofactor `h` (distance to the
+    /// policy of docs/CONVENTIONS.md: when the cofactor `h` (distance to the
     /// singularity) is at most `threshold`, a3 = 0 and a1 takes the
     /// combination. Returns (angles, h). This is the reference the
     /// generated code is tested against.

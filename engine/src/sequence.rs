@@ -1,8 +1,8 @@
 //! The checked model of a rotation sequence, its four matrix forms, and the elementary rotations.
 //!
 //! A [`Sequence`] is three axes with no two neighbours equal; its
-//! [`Form`]s are the four products of CONVENTIONS.md, each of three
-//! [`Elementary`] rotations (eqs. 1.6-1.8 of the reference notes).
+//! [`Form`]s are the four products of docs/CONVENTIONS.md, each of three
+//! [`Elementary`] rotations (eqs. 1.6-1.8 of the reference notes (docs/CONVENTIONS.md)).
 
 use crate::symbolic::{Angle, Mat3, Poly};
 use std::fmt;
@@ -187,7 +187,7 @@ pub enum Rotating {
     Vector,
 }
 
-/// One of the four matrix forms of a sequence (CONVENTIONS.md); the same
+/// One of the four matrix forms of a sequence (docs/CONVENTIONS.md); the same
 /// four, in the same order, as `rotseq::Form`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
 pub enum Form {
@@ -270,7 +270,7 @@ impl Form {
             rotating,
         };
         // Frame intrinsic and vector extrinsic apply the last rotation on
-        // the left; the other two on the right (CONVENTIONS.md table).
+        // the left; the other two on the right (docs/CONVENTIONS.md table).
         match self {
             Form::FrameIntrinsic | Form::VectorExtrinsic => [e(2), e(1), e(0)],
             Form::FrameExtrinsic | Form::VectorIntrinsic => [e(0), e(1), e(2)],
@@ -336,7 +336,7 @@ mod tests {
         );
     }
 
-    /// The elementary matrices typed in from CONVENTIONS.md, independently
+    /// The elementary matrices typed in from docs/CONVENTIONS.md, independently
     /// of the cyclic construction above.
     #[test]
     fn elementary_matrices_match_conventions() {

@@ -1,6 +1,6 @@
 //! Tests of the whole derivation against independent statements.
 //!
-//! Eq. 1.9 typed in by hand, the identities of CONVENTIONS.md, and
+//! Eq. 1.9 typed in by hand, the identities of docs/CONVENTIONS.md, and
 //! evaluation of every derived formula at many random angles, singular ones
 //! included.
 
@@ -42,7 +42,7 @@ fn prod(fs: &[Poly]) -> Poly {
     fs.iter().fold(Poly::constant(1), |acc, f| acc.mul(f))
 }
 
-/// Eq. 1.9 of the reference notes, typed in term by term.
+/// Eq. 1.9 of the reference notes (docs/CONVENTIONS.md), typed in term by term.
 fn eq_1_9() -> Mat3 {
     let rows = [
         [

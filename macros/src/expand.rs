@@ -258,7 +258,7 @@ fn intro(seq: Sequence, names: &Names) -> String {
     format!(
         "The {a}-{b}-{c} {family} sequence: `{n1}` (a1) about {a}, then `{n2}` (a2) about {b}, then `{n3}` (a3) about {c}.\n\n\
          Decomposition returns `{n2}` in {range2} and `{n1}`, `{n3}` in (-pi, pi], in radians. \
-         Frame rotations are the passive matrices of eqs. 1.6-1.8 (R), vector rotations their \
+         Frame rotations are the passive matrices of eqs. 1.6-1.8 of the reference notes (R; see docs/CONVENTIONS.md), vector rotations their \
          transposes (V); the four forms are listed below, each with its closed-form matrix, the \
          inverse formulas in the order they are evaluated (`tIJ` is the entry in row I, column J \
          of the input) and the two gimbal-lock cases, where the decomposition sets `{n3}` = 0 \

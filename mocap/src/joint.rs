@@ -1,4 +1,4 @@
-//! Joint angles from segment axes (eqs. 1.10-1.15 of the reference notes).
+//! Joint angles from segment axes (eqs. 1.10-1.15 of the reference notes (docs/CONVENTIONS.md)).
 //!
 //! `R_prox` and `R_dist` hold a segment's unit axes i, j, k as columns, in
 //! lab (global) coordinates (eqs. 1.10, 1.11). The joint's frame rotation is

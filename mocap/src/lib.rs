@@ -1,7 +1,7 @@
 //! Joint angles from motion capture, on top of `rotseq`'s rotation sequences.
 //!
 //! The path from a motion-capture file to joint angles (eqs. 1.10-1.15 of
-//! the reference notes that `rotseq` follows):
+//! the reference notes (docs/CONVENTIONS.md) that `rotseq` follows):
 //!
 //! 1. [`markers`]: marker trajectories from C3D or CSV files, with missing
 //!    markers as `None`.

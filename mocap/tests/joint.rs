@@ -1,4 +1,4 @@
-//! Joint angles per eq. 1.15 of the reference notes: T_c = R_dist^T R_prox, its vector counterpart, and the SciPy route.
+//! Joint angles per eq. 1.15 of the reference notes (docs/CONVENTIONS.md): T_c = R_dist^T R_prox, its vector counterpart, and the SciPy route.
 
 use nalgebra::Rotation3;
 use rotseq::{Angles, FrameIntrinsic, Sequence, VectorIntrinsic, Zxy};

@@ -233,7 +233,7 @@ def joint_angles(
 
     ``proximal`` and ``distal`` (N, 3, 3) (or any equal batch shapes) hold
     each segment's axes i, j, k as columns, in lab coordinates. The joint's
-    frame rotation T_c = R_dist^T R_prox (eq. 1.15 of the reference notes)
+    frame rotation T_c = R_dist^T R_prox (eq. 1.15 of the reference notes (docs/CONVENTIONS.md))
     is decomposed in ``form`` (frame-intrinsic, what motion capture
     reports, by default); equivalently R_prox^T R_dist in vector-intrinsic,
     as SciPy-based tools do.

@@ -5,7 +5,7 @@
 //!
 //! Layout: `arrays` (NumPy in and out), `pipeline` (the work on slices,
 //! no Python), this file (one `#[pyfunction]` per entry point). Bindings of
-//! the mocap crate (`segment_frames`, `read_c3d`) belong in a `mocap.rs`
+//! the mocap crate (`segment_frames`, `read_c3d`) belong in a `mocap` module
 //! next to these, exported from the module below.
 
 mod arrays;

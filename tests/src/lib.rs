@@ -20,14 +20,14 @@ rotseq::sequence! {
 
 pub mod plain {
     //! Rotation matrices the plain way: the elementary matrices typed in
-    //! from CONVENTIONS.md and multiplied numerically. Independent of the
+    //! from docs/CONVENTIONS.md and multiplied numerically. Independent of the
     //! symbolic engine; the tests compare the generated code with this.
 
     /// Row-major 3x3.
     pub type M3 = [[f64; 3]; 3];
 
     /// The frame rotation about axis `axis` (0 = x, 1 = y, 2 = z), typed in
-    /// from CONVENTIONS.md (eqs. 1.6-1.8).
+    /// from docs/CONVENTIONS.md (eqs. 1.6-1.8).
     pub fn frame(axis: usize, a: f64) -> M3 {
         let (s, c) = a.sin_cos();
         match axis {
@@ -54,7 +54,7 @@ pub mod plain {
     }
 
     /// The matrix of a sequence (axis indices in order of application) in
-    /// a form, following the table of CONVENTIONS.md.
+    /// a form, following the table of docs/CONVENTIONS.md.
     pub fn compose(axes: [usize; 3], form: rotseq::Form, a: [f64; 3]) -> M3 {
         use rotseq::Form::*;
         let r = |i: usize| frame(axes[i], a[i]);

@@ -7,7 +7,7 @@
 //!
 //! each with a common cofactor. This is what turns the reduced matrix at
 //! gimbal lock into entries of phi + psi or phi - psi (the matrix after
-//! eq. 1.9 of the reference notes).
+//! eq. 1.9 of the reference notes (docs/CONVENTIONS.md)).
 
 use super::collect;
 use crate::symbolic::angle::Arg;
