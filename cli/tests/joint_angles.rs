@@ -4,8 +4,6 @@
 //! command's behaviour on CSV input, missing markers, gimbal lock and bad
 //! labels.
 
-use c3dio::C3d;
-use nalgebra::Vector3;
 use rotseq_mocap::Preset;
 use std::path::PathBuf;
 use std::process::{Command, Output};
@@ -13,8 +11,9 @@ use std::process::{Command, Output};
 /// The binary under test.
 const BIN: &str = env!("CARGO_BIN_EXE_rotseq");
 
-/// The tolerance of the validation, degrees.
-const TOLERANCE_DEG: f64 = 1e-3;
+#[path = "../../mocap/tests/common/vicon.rs"]
+mod vicon;
+use vicon::{JOINTS, Sample, TOLERANCE_DEG, bone, deviation, sample};
 
 fn data(name: &str) -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
@@ -22,75 +21,8 @@ fn data(name: &str) -> PathBuf {
         .join(name)
 }
 
-fn sample() -> PathBuf {
-    data("c3d-org-sample03/gait-pig-nz.c3d")
-}
-
 fn run(args: &[&str]) -> Output {
     Command::new(BIN).args(args).output().expect("run rotseq")
-}
-
-/// The four joints: preset, proximal and distal bone-marker prefixes, and
-/// Vicon's output.
-const JOINTS: [(&str, &str, &str, &str); 4] = [
-    ("pig-right-hip", "PEL", "RFE", "RHipAngles"),
-    ("pig-left-hip", "PEL", "LFE", "LHipAngles"),
-    ("pig-right-knee", "RFE", "RTI", "RKneeAngles"),
-    ("pig-left-knee", "LFE", "LTI", "LKneeAngles"),
-];
-
-/// The four bone markers of a segment in O,X,Y,Z order: Plug-in Gait's
-/// x = A - O (anterior), y = L - O (lateral), z = P - O (proximal).
-fn bone(prefix: &str) -> [String; 4] {
-    ["O", "A", "L", "P"].map(|s| format!("{prefix}{s}"))
-}
-
-struct Sample {
-    c3d: C3d,
-}
-
-impl Sample {
-    fn load() -> Sample {
-        let c3d = C3d::load_path(sample()).expect("tests/data/c3d-org-sample03/gait-pig-nz.c3d");
-        Sample { c3d }
-    }
-
-    fn column(&self, label: &str) -> usize {
-        self.c3d
-            .points
-            .labels
-            .iter()
-            .position(|l| l.trim() == label)
-            .unwrap_or_else(|| panic!("no {label}"))
-    }
-
-    /// The point in every frame, `None` where its residual word is -1.
-    fn point(&self, label: &str) -> Vec<Option<Vector3<f64>>> {
-        let c = self.column(label);
-        let p = &self.c3d.points;
-        (0..p.rows())
-            .map(|r| {
-                let m = &p[(r, c)];
-                let missing = m.residual < 0.0 && m.cameras.iter().all(|&b| b);
-                (!missing).then(|| Vector3::from(m.point.map(f64::from)))
-            })
-            .collect()
-    }
-}
-
-/// The largest deviation, per angle, over the frames both sides have.
-fn deviation(ours: &[Option<[f64; 3]>], vicon: &[Option<Vector3<f64>>]) -> ([f64; 3], usize) {
-    let mut worst = [0.0f64; 3];
-    let mut compared = 0;
-    for (a, v) in ours.iter().zip(vicon) {
-        if let (Some(a), Some(v)) = (a, v) {
-            compared += 1;
-            for k in 0..3 {
-                worst[k] = worst[k].max((a[k] - v[k]).abs());
-            }
-        }
-    }
-    (worst, compared)
 }
 
 /// Parses the command's CSV: header and rows of fields.
