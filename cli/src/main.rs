@@ -1,6 +1,7 @@
 //! `rotseq`: the derived formulas of the twelve rotation sequences, and
 //! streaming compose and decompose on the command line.
 
+mod emit;
 mod formula;
 mod joint_angles;
 mod parse;
@@ -118,6 +119,9 @@ enum Command {
         after_help = joint_angles::after_help()
     )]
     JointAngles(joint_angles::JointAnglesArgs),
+    /// Emit the derived compose and decompose as C, NumPy or MATLAB/Octave code.
+    #[command(long_about = emit::ABOUT, after_help = CONVENTIONS)]
+    Emit(emit::EmitArgs),
 }
 
 /// `--extrinsic` and `--vector`.
@@ -299,6 +303,7 @@ fn main() -> ExitCode {
             run_stream(|i, o, e| stream::decompose(conversion, args.tolerance, i, o, e, options))
         }),
         Command::JointAngles(args) => Ok(joint_angles::run(&args)),
+        Command::Emit(args) => emit::run(&args),
     };
     result.unwrap_or_else(|code| code)
 }

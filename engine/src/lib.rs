@@ -15,7 +15,9 @@
 //!   formulas and the two gimbal-lock cases), found by inspecting the
 //!   symbolic matrix, never tabulated per sequence;
 //! - [`render`]: the derivation as text (the SymPy-syntax contract), an
-//!   aligned layout, LaTeX and Markdown.
+//!   aligned layout, LaTeX and Markdown;
+//! - [`emit`]: the derivation as code for C, NumPy and MATLAB/Octave, from
+//!   one language-neutral plan of the decomposition's steps.
 //!
 //! ```
 //! use rotseq_engine::render::{Names, text};
@@ -30,6 +32,7 @@
 #![deny(missing_docs)]
 
 pub mod derive;
+pub mod emit;
 pub mod render;
 pub mod sequence;
 pub mod symbolic;

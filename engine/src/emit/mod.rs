@@ -1,0 +1,432 @@
+//! Code for other languages (C, NumPy, MATLAB/Octave), rendered from one language-neutral plan of each derivation.
+//!
+//! [`Plan::new`] reads a [`Derivation`] into the steps the generated Rust
+//! decomposition runs (the macros' `decompose_fn` and
+//! `rotseq::__private::middle` / `Middle::finish`): the signed entries of
+//! the middle angle and the a3 pair, h, a2, the lock test, the scaling of
+//! the pair when h > 1, a3, the residual's y and x, a1. The order and the
+//! arithmetic of each step are fixed here, once; [`c`], [`numpy`] and
+//! [`matlab`] only spell each [`Step`] in their language, so the emitted
+//! code computes what the Rust code computes, operation for operation.
+
+pub mod c;
+pub mod matlab;
+pub mod numpy;
+
+use crate::derive::{Derivation, DeriveError, EntryRef, LockAt, MiddleTrig};
+use crate::render::{Names, text};
+use crate::sequence::{Form, Sequence};
+use crate::symbolic::{Angle, Factor, Poly};
+
+/// One factor of a product in an emitted expression.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Atom {
+    /// The input entry `m[row][col]` (zero-based).
+    Entry(usize, usize),
+    /// `sn3`: h sin(a3) as the decomposition holds it (0 when locked).
+    Sn3,
+    /// `cn3`: h cos(a3) likewise (1 when locked).
+    Cn3,
+    /// `s1`, `s2`, `s3`: the sine of angle a(i+1) in compose.
+    Sin(usize),
+    /// `c1`, `c2`, `c3`: the cosine.
+    Cos(usize),
+}
+
+/// One signed product `coef * atom * atom ...` of an [`Expr`].
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Product {
+    /// Subtracted (or, first, negated).
+    pub negative: bool,
+    /// The magnitude of the integer coefficient.
+    pub coef: u64,
+    /// The factors, left to right, repeated for powers.
+    pub atoms: Vec<Atom>,
+}
+
+/// A sum of products, in the engine's term order: the Rust code evaluates
+/// the same terms in the same order (`poly_tokens` in rotseq-macros).
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub struct Expr(pub Vec<Product>);
+
+impl Expr {
+    fn from_poly(p: &Poly, atom: &dyn Fn(&Factor) -> Option<Atom>) -> Result<Expr, DeriveError> {
+        let mut out = Vec::new();
+        for t in &p.terms {
+            let mut atoms = Vec::new();
+            for (f, k) in t.mono.powers() {
+                let a = atom(f).ok_or_else(|| DeriveError(format!("no code for factor {f:?}")))?;
+                atoms.extend(std::iter::repeat_n(a, k as usize));
+            }
+            out.push(Product {
+                negative: t.coef < 0,
+                coef: t.coef.unsigned_abs(),
+                atoms,
+            });
+        }
+        Ok(Expr(out))
+    }
+
+    /// The expression in a language: `atom` spells one factor, `times` is
+    /// the product operator, `number` spells an integer constant. Built as
+    /// the Rust generator builds it: `-(first)` for a negative first term,
+    /// then ` - ` / ` + `, the factors left-associated.
+    pub fn render(
+        &self,
+        atom: &dyn Fn(Atom) -> String,
+        times: &str,
+        number: &dyn Fn(u64) -> String,
+    ) -> String {
+        if self.0.is_empty() {
+            return number(0);
+        }
+        let mut out = String::new();
+        for (i, p) in self.0.iter().enumerate() {
+            let mut parts: Vec<String> = Vec::new();
+            if p.coef != 1 || p.atoms.is_empty() {
+                parts.push(number(p.coef));
+            }
+            parts.extend(p.atoms.iter().map(|&a| atom(a)));
+            let body = parts.join(&format!(" {times} "));
+            match (i, p.negative) {
+                (0, true) => out.push_str(&format!("-({body})")),
+                (0, false) => out.push_str(&body),
+                (_, true) => out.push_str(&format!(" - {body}")),
+                (_, false) => out.push_str(&format!(" + {body}")),
+            }
+        }
+        out
+    }
+}
+
+/// A signed input entry `sign * m[row][col]`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Signed {
+    /// Zero-based row.
+    pub row: usize,
+    /// Zero-based column.
+    pub col: usize,
+    /// Negated.
+    pub negative: bool,
+}
+
+impl From<EntryRef> for Signed {
+    fn from(e: EntryRef) -> Signed {
+        Signed {
+            row: e.row,
+            col: e.col,
+            negative: e.sign < 0,
+        }
+    }
+}
+
+/// One step of the decomposition, in the order every language runs them.
+/// Variable names are fixed: `mid`, `es`, `ec`, `h`, `a2`, `locked`, `r`,
+/// `a3`, `sn3`, `cn3`, `y`, `x`, `a1`.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum Step {
+    /// `name = entry`: `mid` (sin a2 or cos a2), `es`, `ec` (h sin a3, h cos a3).
+    Load {
+        /// The variable.
+        name: &'static str,
+        /// The signed input entry.
+        entry: Signed,
+    },
+    /// `h = sqrt(es*es + ec*ec)`: the distance to the singularity.
+    Hypot,
+    /// `a2 = atan2(mid, h)` when `sine_like` (Cardan), else `atan2(h, mid)`.
+    Middle {
+        /// Whether `mid` is sin(a2).
+        sine_like: bool,
+    },
+    /// `locked = !(h > threshold)`: NaN counts as locked.
+    Lock,
+    /// `r = 1 / max(h, 1)`: the pair goes in unscaled for a rotation
+    /// (h <= 1, r = 1 exactly) and scaled to at most 1 otherwise.
+    Scale,
+    /// `a3 = atan2_in_range(es, ec)`, `sn3 = es*r`, `cn3 = ec*r`; when
+    /// locked `a3 = 0`, `sn3 = 0`, `cn3 = 1`.
+    Outer,
+    /// `y`, `x`: the residual entries a1 is the atan2 of.
+    Residual {
+        /// h sin(a1) (times the scale), linear in sn3, cn3.
+        y: Expr,
+        /// h cos(a1) likewise.
+        x: Expr,
+    },
+    /// `a1 = atan2_in_range(y, x)`: at lock (sn3, cn3 = 0, 1) the
+    /// combination a1 +- a3 with a3 = 0.
+    First,
+}
+
+/// What is known at lock, for comments.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct LockNote {
+    /// The singular middle value.
+    pub at: LockAt,
+    /// a1 + a3 (true) or a1 - a3.
+    pub sum: bool,
+}
+
+/// Everything emitted for one sequence in one form.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Plan {
+    /// The sequence.
+    pub sequence: Sequence,
+    /// The form.
+    pub form: Form,
+    /// `xyz_frame_intrinsic`: the name stem of every emitted function.
+    pub stem: String,
+    /// The decomposition's steps in order.
+    pub steps: Vec<Step>,
+    /// The compose matrix, row-major, in `s1..c3`.
+    pub compose: [[Expr; 3]; 3],
+    /// The two lock cases, in the order (pi/2, -pi/2) or (0, pi).
+    pub locks: [LockNote; 2],
+    /// The derivation in the text format (`tIJ = ...`, the three angle
+    /// lines, the two lock lines), for the comment blocks.
+    pub formulas: Vec<String>,
+}
+
+impl Plan {
+    /// Reads the plan from a derivation. Fails (an engine invariant) when
+    /// the residual is not linear in sin a3, cos a3, which the unscaled
+    /// pair relies on, as the Rust generator checks too.
+    pub fn new(d: &Derivation) -> Result<Plan, DeriveError> {
+        let (s, c) = (Factor::sin(Angle::A3), Factor::cos(Angle::A3));
+        for p in [&d.a1_sin, &d.a1_cos] {
+            if p.terms
+                .iter()
+                .any(|t| t.mono.power(&s) + t.mono.power(&c) != 1)
+            {
+                return Err(DeriveError(format!(
+                    "{} ({}): the residual entries for a1 are not linear in sin(a3), cos(a3)",
+                    d.sequence,
+                    d.form.label()
+                )));
+            }
+        }
+        let residual_atom = |f: &Factor| match f {
+            Factor::Entry(r, c) => Some(Atom::Entry(usize::from(*r), usize::from(*c))),
+            Factor::Sin(a) if a.single() == Some(Angle::A3) => Some(Atom::Sn3),
+            Factor::Cos(a) if a.single() == Some(Angle::A3) => Some(Atom::Cn3),
+            _ => None,
+        };
+        let compose_atom = |f: &Factor| match f {
+            Factor::Sin(a) => Some(Atom::Sin(a.single()?.index())),
+            Factor::Cos(a) => Some(Atom::Cos(a.single()?.index())),
+            Factor::Entry(..) => None,
+        };
+        let [s3, c3] = d.a3_pair;
+        let steps = vec![
+            Step::Load {
+                name: "mid",
+                entry: d.middle.into(),
+            },
+            Step::Load {
+                name: "es",
+                entry: s3.into(),
+            },
+            Step::Load {
+                name: "ec",
+                entry: c3.into(),
+            },
+            Step::Hypot,
+            Step::Middle {
+                sine_like: d.middle_trig == MiddleTrig::SineLike,
+            },
+            Step::Lock,
+            Step::Scale,
+            Step::Outer,
+            Step::Residual {
+                y: Expr::from_poly(&d.a1_sin, &residual_atom)?,
+                x: Expr::from_poly(&d.a1_cos, &residual_atom)?,
+            },
+            Step::First,
+        ];
+        let mut compose: [[Expr; 3]; 3] = Default::default();
+        for (i, row) in d.matrix.rows.iter().enumerate() {
+            for (j, p) in row.iter().enumerate() {
+                compose[i][j] = Expr::from_poly(p, &compose_atom)?;
+            }
+        }
+        let locks = d.locks.clone().map(|l| LockNote {
+            at: l.at,
+            sum: l.combination_sign() > 0,
+        });
+        let formulas = text::derivation(d, &Names::standard())
+            .lines()
+            .map(String::from)
+            .collect();
+        Ok(Plan {
+            sequence: d.sequence,
+            form: d.form,
+            stem: format!("{}_{}", d.sequence.name().to_lowercase(), d.form.snake()),
+            steps,
+            compose,
+            locks,
+            formulas,
+        })
+    }
+
+    /// The plans for `sequences` x `forms`, sequence-major.
+    pub fn select(sequences: &[Sequence], forms: &[Form]) -> Result<Vec<Plan>, DeriveError> {
+        let mut out = Vec::new();
+        for &s in sequences {
+            for &f in forms {
+                out.push(Plan::new(&Derivation::new(s, f)?)?);
+            }
+        }
+        Ok(out)
+    }
+
+    /// The comment lines every language puts above the decompose function.
+    pub fn decompose_doc(&self) -> Vec<String> {
+        let name = self.sequence.name();
+        let mut v = vec![
+            format!(
+                "{name}, {}: decomposes a row-major matrix (m[i][j] = t(i+1)(j+1)) into (a1, a2, a3) = (phi, theta, psi).",
+                self.form.label()
+            ),
+            "Formulas (hypot(p, q) evaluated as sqrt(p*p + q*q); psi's pair scaled by 1/h when h > 1):".into(),
+        ];
+        v.extend(self.formulas[9..].iter().map(|l| format!("  {l}")));
+        v.push(
+            "Locked when h = hypot(psi's pair) is not above 2 eps (NaN too): then psi = 0 and phi holds the combination."
+                .into(),
+        );
+        v
+    }
+
+    /// The comment lines above the compose function.
+    pub fn compose_doc(&self) -> Vec<String> {
+        let mut v = vec![format!(
+            "{}, {}: composes the matrix from (a1, a2, a3) = (phi, theta, psi), radians, row-major:",
+            self.sequence.name(),
+            self.form.label()
+        )];
+        v.extend(self.formulas[..9].iter().map(|l| format!("  {l}")));
+        v
+    }
+}
+
+/// The file header every language opens with: the version and the
+/// conventions of docs/CONVENTIONS.md that the emitted code follows.
+pub fn header_lines(version: &str, language: &str) -> Vec<String> {
+    vec![
+        format!("Generated by rotseq {version} (`rotseq emit {language}`) from its symbolic derivation; do not edit."),
+        "Conventions (docs/CONVENTIONS.md of rotseq):".into(),
+        "- matrices are row-major: m[i][j] = t_(i+1)(j+1), row i+1, column j+1;".into(),
+        "- angles a1, a2, a3 in radians, in order of application (a1 about the first axis);".into(),
+        "- forms: frame (passive) intrinsic T = R3(a3) R2(a2) R1(a1), frame extrinsic T = R1 R2 R3,".into(),
+        "  vector (active) rotations V = R^T: vector intrinsic A = V1 V2 V3, vector extrinsic A = V3 V2 V1;".into(),
+        "- ranges: a1, a3 in (-pi, pi] (-pi maps to pi); a2 in [-pi/2, pi/2] (Cardan) or [0, pi] (Euler);".into(),
+        "- gimbal lock: when h, the hypot of a3's pair of entries, is at most 2 machine epsilons".into(),
+        "  (2 DBL_EPSILON in double, 2 FLT_EPSILON in float) or NaN, a3 = 0 and a1 takes the combination".into(),
+        "  a1 + a3 or a1 - a3 the matrix determines; the decomposition reports it (locked = 1 / true).".into(),
+        "- accuracy: the angles rebuild the input to within 4 eps plus its own deviation from orthonormality.".into(),
+    ]
+}
+
+/// Which floating-point type a scalar rendering is for.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Precision {
+    /// IEEE double.
+    F64,
+    /// IEEE single.
+    F32,
+}
+
+impl Precision {
+    /// The lock threshold: `Real::LOCK_THRESHOLD` of rotseq, 2 eps.
+    pub fn threshold(self) -> String {
+        match self {
+            Precision::F64 => format!("{:e}", 2.0 * f64::EPSILON),
+            Precision::F32 => format!("{:e}", 2.0 * f32::EPSILON),
+        }
+    }
+
+    /// pi rounded to the type, spelled so that it parses back exactly.
+    pub fn pi(self) -> String {
+        match self {
+            Precision::F64 => format!("{:?}", std::f64::consts::PI),
+            Precision::F32 => format!("{:?}", std::f32::consts::PI),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn xyz_plan_reads_the_derivation() {
+        let d = Derivation::new(Sequence::parse("XYZ").unwrap(), Form::FrameIntrinsic).unwrap();
+        let p = Plan::new(&d).unwrap();
+        assert_eq!(p.stem, "xyz_frame_intrinsic");
+        // t31 = sin(theta): the middle entry, as the text format says.
+        assert_eq!(
+            p.steps[0],
+            Step::Load {
+                name: "mid",
+                entry: Signed {
+                    row: 2,
+                    col: 0,
+                    negative: false
+                }
+            }
+        );
+        let Step::Residual { y, .. } = &p.steps[8] else {
+            panic!("step 8 is the residual")
+        };
+        let spelled = y.render(&|a| format!("{a:?}"), "*", &|n| n.to_string());
+        assert!(
+            spelled.contains("Sn3") || spelled.contains("Cn3"),
+            "{spelled}"
+        );
+        assert_eq!(p.formulas.len(), 14);
+    }
+
+    #[test]
+    fn render_orders_signs_like_the_rust_generator() {
+        let e = Expr(vec![
+            Product {
+                negative: true,
+                coef: 1,
+                atoms: vec![Atom::Entry(0, 1), Atom::Sn3],
+            },
+            Product {
+                negative: false,
+                coef: 2,
+                atoms: vec![Atom::Cn3],
+            },
+            Product {
+                negative: true,
+                coef: 1,
+                atoms: vec![],
+            },
+        ]);
+        let s = e.render(&|a| format!("{a:?}"), "*", &|n| format!("{n}.0"));
+        assert_eq!(s, "-(Entry(0, 1) * Sn3) + 2.0 * Cn3 - 1.0");
+        assert_eq!(
+            Expr(vec![]).render(&|_| String::new(), "*", &|n| n.to_string()),
+            "0"
+        );
+    }
+
+    #[test]
+    fn thresholds_are_two_eps() {
+        assert_eq!(
+            Precision::F64.threshold().parse::<f64>().unwrap(),
+            2.0 * f64::EPSILON
+        );
+        assert_eq!(
+            Precision::F32.threshold().parse::<f32>().unwrap(),
+            2.0 * f32::EPSILON
+        );
+        assert_eq!(
+            Precision::F32.pi().parse::<f32>().unwrap(),
+            std::f32::consts::PI
+        );
+    }
+}
