@@ -2,6 +2,9 @@
 
 use super::{Atom, Expr, Plan, Signed, Step, header_lines};
 
+/// How MATLAB indexes tIJ.
+const INDEXING: &str = "m(i,j,k) = tij of matrix k, one-based";
+
 fn entry(e: Signed) -> String {
     format!(
         "{}m({},{},:)",
@@ -39,7 +42,7 @@ fn comment(out: &mut String, first: &str, lines: &[String]) {
 
 fn header(out: &mut String, version: &str) {
     out.push_str("%\n");
-    for l in header_lines(version, "matlab") {
+    for l in header_lines(version, "matlab", INDEXING) {
         out.push_str(&format!("% {l}\n"));
     }
 }
@@ -50,13 +53,18 @@ pub type File = (String, String);
 fn decompose(p: &Plan, version: &str) -> File {
     let name = format!("rotseq_{}_decompose", p.stem);
     let mut out = format!("function [angles, locked] = {name}(m)\n");
-    let mut doc = p.decompose_doc();
+    let mut doc = p.decompose_doc(INDEXING);
     doc.push(String::new());
     doc.push("m: 3x3xN (double or single); angles: Nx3 of its class, [a1 a2 a3] per row;".into());
     doc.push("locked: Nx1 logical.".into());
     comment(
         &mut out,
-        &format!(" {} {}", name.to_uppercase(), p.sequence.name()),
+        &format!(
+            " {} angles of {} ({}) from 3x3xN rotation matrices",
+            name.to_uppercase(),
+            p.sequence.name(),
+            p.form.label()
+        ),
         &doc,
     );
     header(&mut out, version);
@@ -112,7 +120,12 @@ fn compose(p: &Plan, version: &str) -> File {
     doc.push("angles: Nx3 (double or single), [a1 a2 a3] per row; m: 3x3xN of its class.".into());
     comment(
         &mut out,
-        &format!(" {} {}", name.to_uppercase(), p.sequence.name()),
+        &format!(
+            " {} 3x3xN rotation matrices of {} ({}) from Nx3 angles",
+            name.to_uppercase(),
+            p.sequence.name(),
+            p.form.label()
+        ),
         &doc,
     );
     header(&mut out, version);
