@@ -54,8 +54,9 @@ fn is_euler(k: SequenceKind) -> bool {
     a[0] == a[2]
 }
 
-/// The inputs of one form: random rotations, rotations near lock with
-/// entry noise, and exact-lock rotations (the a3 pair exactly zero).
+/// The inputs of one form: random rotations, multiples of rotations,
+/// rotations near lock with entry noise, and exact-lock rotations (the a3
+/// pair exactly zero).
 fn inputs(k: SequenceKind, f: Form, rng: &mut Rng) -> Vec<M> {
     use std::f64::consts::PI;
     let mut v = Vec::new();
@@ -67,6 +68,16 @@ fn inputs(k: SequenceKind, f: Form, rng: &mut Rng) -> Vec<M> {
             rng.unit() * PI / 2.0
         };
         v.push(compose([rng.unit() * PI, a2, rng.unit() * PI]));
+    }
+    // Not rotations: positive multiples, which the unchecked path reads as
+    // the rotation itself (the pair scaled by 1/h when h > 1), and tiny
+    // ones, which are below the lock threshold.
+    for scale in [3.0, 1e-20] {
+        for _ in 0..10 {
+            let a2 = if is_euler(k) { 1.0 } else { 0.5 };
+            let m = compose([rng.unit() * PI, a2 + rng.unit() * 0.5, rng.unit() * PI]);
+            v.push(m.map(|r| r.map(|x| x * scale)));
+        }
     }
     let locks: [f64; 2] = if is_euler(k) {
         [0.0, PI]
