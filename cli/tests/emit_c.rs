@@ -3,12 +3,12 @@
 //! `rotseq emit c` writes the full header (all 48 forms) into a temporary
 //! folder with a driver that reads matrices and angles on stdin and calls
 //! the emitted functions by index; the test compiles it as C99 and as
-//! C++11 with warnings as errors, feeds it random, near-lock-with-noise and
-//! exact-lock matrices, and compares each answer with
-//! `SequenceKind::decompose_rows_unchecked` / `compose_rows` on the same
-//! input, in f64 and in f32: the same lock flag, angles within 4 eps, and a
-//! recomposition error within the Rust guarantee (4 eps plus the input's
-//! deviation from orthonormality).
+//! C++11 with warnings as errors, feeds it random, near-lock-with-noise,
+//! exact-lock, scaled and non-finite matrices, and compares each answer
+//! with `SequenceKind::decompose_rows_unchecked` / `compose_rows` on the
+//! same input, in f64 and in f32: the same lock flag, angles within 4 eps,
+//! and a recomposition error within the Rust guarantee (4 eps plus the
+//! input's deviation from orthonormality).
 
 mod common;
 
@@ -55,8 +55,8 @@ fn is_euler(k: SequenceKind) -> bool {
 }
 
 /// The inputs of one form: random rotations, multiples of rotations,
-/// rotations near lock with entry noise, and exact-lock rotations (the a3
-/// pair exactly zero).
+/// matrices with a NaN or infinite entry, rotations near lock with entry
+/// noise, and exact-lock rotations (the a3 pair exactly zero).
 fn inputs(k: SequenceKind, f: Form, rng: &mut Rng) -> Vec<M> {
     use std::f64::consts::PI;
     let mut v = Vec::new();
@@ -77,6 +77,15 @@ fn inputs(k: SequenceKind, f: Form, rng: &mut Rng) -> Vec<M> {
             let a2 = if is_euler(k) { 1.0 } else { 0.5 };
             let m = compose([rng.unit() * PI, a2 + rng.unit() * 0.5, rng.unit() * PI]);
             v.push(m.map(|r| r.map(|x| x * scale)));
+        }
+    }
+    // Non-finite entries, one position at a time: the lock test is
+    // written so that NaN takes the locked path, in Rust and in C alike.
+    for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+        for pos in 0..9 {
+            let mut m = compose([rng.unit() * PI, 0.5, rng.unit() * PI]);
+            m[pos / 3][pos % 3] = bad;
+            v.push(m);
         }
     }
     let locks: [f64; 2] = if is_euler(k) {
@@ -235,6 +244,7 @@ struct Worst {
     compose_diff_eps: f64,
     locked: usize,
     n: usize,
+    non_finite: usize,
 }
 
 /// Compares the driver's answers in precision T with the Rust functions.
@@ -284,6 +294,20 @@ where
             w.locked += usize::from(c_locked);
             w.n += 1;
             let ra = [r.angles.a1, r.angles.a2, r.angles.a3];
+            if m.iter().flatten().any(|x| !x.is_finite()) {
+                // No guarantee beyond "no crash" and the same answer: NaN
+                // where Rust gives NaN, the same angle elsewhere.
+                w.non_finite += 1;
+                for j in 0..3 {
+                    let (x, y) = (c[j].to_f64(), ra[j].to_f64());
+                    assert!(
+                        (x.is_nan() && y.is_nan()) || angle_diff(x, y).abs() <= 4.0 * eps,
+                        "{k} {f:?}: angle {j} on non-finite {m:?}: C {c:?}, Rust {ra:?}"
+                    );
+                }
+                rust_angles.push(r.angles);
+                continue;
+            }
             for j in 0..3 {
                 let d = angle_diff(c[j].to_f64(), ra[j].to_f64()).abs() / eps;
                 w.angle_eps = w.angle_eps.max(d);
