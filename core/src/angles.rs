@@ -87,13 +87,16 @@ pub enum Lock<T> {
     /// Not locked: all three angles are determined by the matrix.
     Free,
     /// Locked: the matrix determines only `combination` of a1 and a3; by
-    /// policy a3 = 0 and a1 = `value`.
+    /// policy a3 = 0 and a1 = `value` (a continuous decomposition,
+    /// [`crate::continuity`], keeps the previous a3 instead and gives a1
+    /// the value of the combination with it).
     Locked {
         /// The singular middle angle.
         at: LockAt,
         /// a1 + a3 or a1 - a3.
         combination: Combination,
-        /// The value of that combination, radians (equal to a1).
+        /// The value of that combination, radians, in (-pi, pi] (equal to
+        /// a1 in the canonical decomposition).
         value: T,
     },
 }
@@ -137,4 +140,18 @@ pub struct Decomposition<T> {
     /// from it; the outer angles' sensitivity to noise in the matrix grows
     /// like 1 / distance.
     pub singularity_distance: T,
+    /// Whether the sequence is a proper Euler one (a2 in [0, pi]) rather
+    /// than Cardan: which of the two formulas [`Decomposition::alternative`]
+    /// applies. Set by every decomposition function.
+    #[cfg_attr(feature = "serde", serde(default))]
+    pub(crate) euler: bool,
+}
+
+impl<T> Decomposition<T> {
+    /// Whether this came from a proper Euler sequence (a2 in [0, pi], lock
+    /// at 0 and pi) rather than a Cardan one (a2 in [-pi/2, pi/2], lock at
+    /// +-pi/2).
+    pub fn is_euler(&self) -> bool {
+        self.euler
+    }
 }

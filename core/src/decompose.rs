@@ -167,5 +167,6 @@ fn apply_lock_policy<T: Real>(
         angles: Angles::new(a1, a2, a3),
         lock,
         singularity_distance: h,
+        euler: !sine_like,
     }
 }

@@ -57,6 +57,7 @@ extern crate self as rotseq;
 mod angles;
 pub mod batch;
 pub mod check;
+pub mod continuity;
 mod decompose;
 pub mod form;
 mod formulas;

@@ -86,6 +86,7 @@ pub fn buffer<T: BatchReal>(len: usize) -> Vec<Decomposition<T>> {
         angles: crate::Angles::new(T::ZERO, T::ZERO, T::ZERO),
         lock: crate::Lock::Free,
         singularity_distance: T::ONE,
+        euler: false,
     };
     vec![identity; len]
 }
