@@ -9,7 +9,8 @@ mod stream;
 
 use clap::{ArgGroup, Args, Parser, Subcommand, ValueEnum};
 use rotseq::{Form, FormulaFormat, SequenceKind};
-use std::io::{self, BufReader, BufWriter, ErrorKind, Write};
+use std::io::{self, BufWriter, ErrorKind, Write};
+use std::path::PathBuf;
 use std::process::ExitCode;
 use stream::{Conversion, Options};
 
@@ -25,14 +26,15 @@ sequence in every form; `--all --format markdown` is docs/FORMULAS.md.";
 
 /// `compose --help`.
 const COMPOSE_ABOUT: &str = "\
-Angles to matrices. Reads a1 a2 a3 per line on stdin (radians, or degrees
+Angles to matrices. Reads a1 a2 a3 per line from the FILEs (`-` or none:
+stdin) (radians, or degrees
 with --degrees) and writes the nine entries of the matrix per line, row-major,
 comma-separated, each in the shortest form that parses back to the same f64.";
 
 /// `decompose --help`.
 const DECOMPOSE_ABOUT: &str = "\
-Matrices to angles. Reads the nine entries of a matrix per line on stdin,
-row-major, checks that it is a rotation (finite entries, det M > 0 and
+Matrices to angles. Reads the nine entries of a matrix per line from the
+FILEs (`-` or none: stdin), row-major, checks that it is a rotation (finite entries, det M > 0 and
 M M^T = I to within --tolerance in every entry) and writes `a1,a2,a3,LOCK`
 per line:
 
@@ -42,7 +44,13 @@ per line:
             a1, a3 in (-pi, pi].
   LOCK      `none`, or at gimbal lock the singular middle angle and the
             combination a1 then holds: `pi/2:sum`, `-pi/2:difference`,
-            `0:sum`, `pi:difference`, ... (a3 is set to 0).";
+            `0:sum`, `pi:difference`, ... (a3 is set to 0).
+
+--continuous: the first line as above; every later line the solution
+nearest the previous line's angles (of the two solution sets and their
+2 pi shifts), so angles run on past +-pi and the middle angle past its
+range limit; at lock a3 keeps the previous line's value and a1 takes the
+combination the matrix determines with it (LOCK still says so).";
 
 /// The conventions, shown after every `--help`.
 const CONVENTIONS: &str = "\
@@ -61,7 +69,8 @@ Conventions:
 /// The input format and error handling, shown after the stream commands'
 /// `--help`.
 const INPUT_FORMAT: &str = "\
-Input: one record per line on stdin. Numbers are separated by commas
+Input: one record per line, from each FILE in turn (`-` is stdin; none:
+stdin); diagnostics name the FILE. Numbers are separated by commas
 and/or whitespace in any mix (\"1,0,0 0 1 0, 0,0,1\"); one trailing comma is
 tolerated, an empty field (leading comma, two commas in a row) is not.
 Blank lines and lines whose first non-blank character is '#' are skipped;
@@ -193,12 +202,15 @@ struct StreamArgs {
     /// Report invalid lines and go on instead of stopping at the first
     #[arg(long)]
     skip_invalid: bool,
+    /// Input files, read in turn; `-` is stdin (default: stdin)
+    #[arg(value_name = "FILE")]
+    files: Vec<PathBuf>,
 }
 
 impl StreamArgs {
     /// The conversion and options these arguments select, or the SEQ error
     /// (exit status 2).
-    fn conversion(&self) -> Result<(Conversion, Options), ExitCode> {
+    fn conversion(&self) -> Result<(Conversion, Options<'static>), ExitCode> {
         let conversion = Conversion {
             kind: sequence(&self.seq)?,
             form: self.form.form(),
@@ -216,6 +228,9 @@ struct DecomposeArgs {
     /// Largest entry of |M M^T - I| accepted as a rotation
     #[arg(long, value_name = "X", default_value_t = stream::DEFAULT_TOLERANCE, value_parser = parse_tolerance)]
     tolerance: f64,
+    /// Each line the solution nearest the previous line (angles continuous over a trial)
+    #[arg(long)]
+    continuous: bool,
 }
 
 /// A finite, non-negative tolerance.
@@ -272,17 +287,30 @@ fn run_formula(args: &FormulaArgs) -> Result<ExitCode, ExitCode> {
     }
 }
 
-/// Runs a stream conversion on locked, buffered stdin and stdout.
+/// Runs a stream conversion over the inputs `files` names (stdin by
+/// default) into locked, buffered stdout.
 fn run_stream(
-    f: impl FnOnce(
-        BufReader<io::StdinLock<'static>>,
-        BufWriter<io::StdoutLock<'static>>,
-        io::StderrLock<'static>,
+    files: &[PathBuf],
+    options: Options<'_>,
+    mut f: impl FnMut(
+        &mut dyn io::BufRead,
+        &mut BufWriter<io::StdoutLock<'static>>,
+        &mut io::StderrLock<'static>,
+        Options<'_>,
     ) -> stream::Outcome,
 ) -> ExitCode {
-    let input = BufReader::with_capacity(64 * 1024, io::stdin().lock());
-    let output = BufWriter::with_capacity(64 * 1024, io::stdout().lock());
-    ExitCode::from(f(input, output, io::stderr().lock()).exit_code())
+    let inputs = match stream::open_inputs(files) {
+        Ok(i) => i,
+        Err(e) => {
+            let _ = writeln!(io::stderr(), "error: {e}");
+            return ExitCode::FAILURE;
+        }
+    };
+    let mut output = BufWriter::with_capacity(64 * 1024, io::stdout().lock());
+    let outcome = stream::run_inputs(inputs, io::stderr().lock(), options, |i, e, o| {
+        f(i, &mut output, e, o)
+    });
+    ExitCode::from(outcome.exit_code())
 }
 
 /// Parses the command line, runs the subcommand and returns its status: 0
@@ -293,10 +321,15 @@ fn main() -> ExitCode {
     let result = match cli.command {
         Command::Formula(args) => run_formula(&args),
         Command::Compose(args) => args.conversion().map(|(conversion, options)| {
-            run_stream(|i, o, e| stream::compose(conversion, i, o, e, options))
+            run_stream(&args.files, options, |i, o, e, opt| {
+                stream::compose(conversion, i, o, e, opt)
+            })
         }),
         Command::Decompose(args) => args.stream.conversion().map(|(conversion, options)| {
-            run_stream(|i, o, e| stream::decompose(conversion, args.tolerance, i, o, e, options))
+            let mut d = stream::Decomposer::new(conversion, args.tolerance, args.continuous);
+            run_stream(&args.stream.files, options, |i, o, e, opt| {
+                d.run(i, o, e, opt)
+            })
         }),
         Command::JointAngles(args) => Ok(joint_angles::run(&args)),
     };

@@ -6,9 +6,12 @@
 //! skipped over without being stored.
 
 use crate::parse::{self, LineError};
+use rotseq::continuity::Continuous;
 use rotseq::{Angles, Form, Real, SequenceKind};
 use std::fmt::{self, Display};
-use std::io::{self, BufRead, ErrorKind, Write};
+use std::fs::File;
+use std::io::{self, BufRead, BufReader, ErrorKind, Write};
+use std::path::{Path, PathBuf};
 
 /// The longest line accepted, in bytes, without its line ending. A valid
 /// line of nine numbers needs a few hundred bytes; longer lines are
@@ -21,20 +24,36 @@ const KEEP_CAPACITY: usize = 64 * 1024;
 
 /// How the loop treats input.
 #[derive(Clone, Copy, Debug)]
-pub struct Options {
+pub struct Options<'a> {
     /// Report invalid lines as `skipped: line N: ...` and go on, rather
     /// than stopping at the first with `error: line N: ...`.
     pub skip_invalid: bool,
     /// The longest line accepted, in bytes ([`MAX_LINE_BYTES`] normally).
     pub max_line_bytes: usize,
+    /// The input file's name, put before the line number in diagnostics
+    /// (`error: FILE: line N: ...`); `None` for stdin.
+    pub source: Option<&'a str>,
 }
 
-impl Options {
-    /// The defaults with `skip_invalid` as given.
-    pub fn new(skip_invalid: bool) -> Options {
+impl Options<'_> {
+    /// The defaults with `skip_invalid` as given, reading stdin.
+    pub fn new(skip_invalid: bool) -> Options<'static> {
         Options {
             skip_invalid,
             max_line_bytes: MAX_LINE_BYTES,
+            source: None,
+        }
+    }
+}
+
+/// Where a diagnostic's line number is: `line N` or `FILE: line N`.
+struct At<'a>(Option<&'a str>, u64);
+
+impl Display for At<'_> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self.0 {
+            Some(file) => write!(f, "{file}: line {}", self.1),
+            None => write!(f, "line {}", self.1),
         }
     }
 }
@@ -166,7 +185,7 @@ pub fn run<const N: usize, R, W, D, F, E>(
     mut input: R,
     mut output: W,
     mut diagnostics: D,
-    options: Options,
+    options: Options<'_>,
     mut convert: F,
 ) -> Outcome
 where
@@ -189,7 +208,10 @@ where
                 }
                 diagnose(
                     &mut diagnostics,
-                    format_args!("error: reading input after line {line_no}: {e}\n"),
+                    format_args!(
+                        "error: reading input after {}: {e}\n",
+                        At(options.source, line_no)
+                    ),
                 );
                 return Outcome::Failed;
             }
@@ -233,7 +255,7 @@ where
                 skipped += 1;
                 diagnose(
                     &mut diagnostics,
-                    format_args!("skipped: line {line_no}: {e}\n"),
+                    format_args!("skipped: {}: {e}\n", At(options.source, line_no)),
                 );
             }
             Err(e) => {
@@ -242,7 +264,7 @@ where
                 }
                 diagnose(
                     &mut diagnostics,
-                    format_args!("error: line {line_no}: {e}\n"),
+                    format_args!("error: {}: {e}\n", At(options.source, line_no)),
                 );
                 return Outcome::Invalid;
             }
@@ -283,7 +305,7 @@ pub fn compose<R: BufRead, W: Write, D: Write>(
     input: R,
     output: W,
     diagnostics: D,
-    options: Options,
+    options: Options<'_>,
 ) -> Outcome {
     run::<3, _, _, _, _, _>(input, output, diagnostics, options, |[a1, a2, a3], out| {
         let angles = if degrees {
@@ -299,30 +321,135 @@ pub fn compose<R: BufRead, W: Write, D: Write>(
 
 /// `rotseq decompose`: nine entries per line (row-major) to
 /// `a1,a2,a3,LOCK` (radians, or degrees when `degrees`), refusing matrices
-/// that are not rotations to within `tolerance`.
-pub fn decompose<R: BufRead, W: Write, D: Write>(
-    Conversion {
-        kind,
-        form,
-        degrees,
-    }: Conversion,
+/// that are not rotations to within `tolerance`. Holds the state across its
+/// inputs: with `--continuous`
+/// the previous line's angles, which carry over from one input file to
+/// the next as if they were one stream.
+#[derive(Clone, Debug)]
+pub struct Decomposer {
+    conversion: Conversion,
     tolerance: f64,
-    input: R,
-    output: W,
-    diagnostics: D,
-    options: Options,
+    continuity: Option<Continuous<f64>>,
+}
+
+impl Decomposer {
+    /// Canonical angles on every line, or with `continuous` the first line
+    /// canonical and every later one the solution nearest the previous
+    /// line ([`rotseq::Decomposition::nearest_to`]: both solution sets and
+    /// their 2 pi shifts; at lock a3 keeps the previous value and a1 takes
+    /// the determined combination with it, LOCK still reported).
+    pub fn new(conversion: Conversion, tolerance: f64, continuous: bool) -> Decomposer {
+        Decomposer {
+            conversion,
+            tolerance,
+            continuity: continuous.then(Continuous::new),
+        }
+    }
+
+    /// Decomposes every line of `input`. A refused line does not become
+    /// the previous line of the next one.
+    pub fn run<R: BufRead, W: Write, D: Write>(
+        &mut self,
+        input: R,
+        output: W,
+        diagnostics: D,
+        options: Options<'_>,
+    ) -> Outcome {
+        let Conversion {
+            kind,
+            form,
+            degrees,
+        } = self.conversion;
+        let tolerance = self.tolerance;
+        let continuity = &mut self.continuity;
+        run::<9, _, _, _, _, _>(input, output, diagnostics, options, |v, out| {
+            let m = [[v[0], v[1], v[2]], [v[3], v[4], v[5]], [v[6], v[7], v[8]]];
+            let mut d = kind.decompose_with_tolerance(form, &m, tolerance)?;
+            if let Some(stream) = continuity.as_mut() {
+                d = stream.next(d);
+            }
+            let angles = if degrees {
+                d.angles.to_degrees()
+            } else {
+                d.angles.to_array()
+            };
+            write_record(out, &angles, Some(&d.lock.label()));
+            Ok::<(), rotseq::RotationError>(())
+        })
+    }
+}
+
+/// The inputs of a stream command: the files named, `-` for stdin, stdin
+/// when none is. Every file is opened before any line is read, so that a
+/// misspelt name writes no output at all.
+pub enum Input {
+    /// Standard input.
+    Stdin,
+    /// An opened file and its name as given.
+    File(BufReader<File>, String),
+}
+
+/// Opens `files` (see [`Input`]); the error is the one-line message.
+pub fn open_inputs(files: &[PathBuf]) -> Result<Vec<Input>, String> {
+    if files.is_empty() {
+        return Ok(vec![Input::Stdin]);
+    }
+    if files
+        .iter()
+        .filter(|f| f.as_path() == Path::new("-"))
+        .count()
+        > 1
+    {
+        return Err("`-` (stdin) is named more than once".into());
+    }
+    files
+        .iter()
+        .map(|f| {
+            if f.as_path() == Path::new("-") {
+                return Ok(Input::Stdin);
+            }
+            let name = f.display().to_string();
+            match File::open(f) {
+                // A directory opens on Unix but cannot be read: say so now.
+                Ok(file) if file.metadata().is_ok_and(|m| m.is_dir()) => {
+                    Err(format!("{name}: is a directory"))
+                }
+                Ok(file) => Ok(Input::File(BufReader::with_capacity(64 * 1024, file), name)),
+                Err(e) => Err(format!("opening {name}: {e}")),
+            }
+        })
+        .collect()
+}
+
+/// Runs `each` over the inputs in order, stopping at the first run that
+/// does not finish: stdin without a name in diagnostics, a file with its
+/// name.
+pub fn run_inputs<D: Write>(
+    inputs: Vec<Input>,
+    mut diagnostics: D,
+    options: Options<'_>,
+    mut each: impl FnMut(&mut dyn BufRead, &mut D, Options<'_>) -> Outcome,
 ) -> Outcome {
-    run::<9, _, _, _, _, _>(input, output, diagnostics, options, |v, out| {
-        let m = [[v[0], v[1], v[2]], [v[3], v[4], v[5]], [v[6], v[7], v[8]]];
-        let d = kind.decompose_with_tolerance(form, &m, tolerance)?;
-        let angles = if degrees {
-            d.angles.to_degrees()
-        } else {
-            d.angles.to_array()
+    for input in inputs {
+        let outcome = match input {
+            Input::Stdin => {
+                let mut stdin = io::stdin().lock();
+                each(&mut stdin, &mut diagnostics, options)
+            }
+            Input::File(mut reader, name) => each(
+                &mut reader,
+                &mut diagnostics,
+                Options {
+                    source: Some(&name),
+                    ..options
+                },
+            ),
         };
-        write_record(out, &angles, Some(&d.lock.label()));
-        Ok::<(), rotseq::RotationError>(())
-    })
+        if !matches!(outcome, Outcome::Finished) {
+            return outcome;
+        }
+    }
+    Outcome::Finished
 }
 
 /// The default `--tolerance` of decompose.
@@ -336,6 +463,10 @@ fn write_record(out: &mut Vec<u8>, values: &[f64], label: Option<&str>) {
         if i > 0 {
             out.push(b',');
         }
+        // -0.0 (from the rounding of a product, or an input -0) prints as
+        // 0: adding +0.0 turns -0.0 into +0.0 and leaves every other value,
+        // NaN aside, as it is.
+        let v = *v + 0.0;
         // Writing into a Vec cannot fail.
         let _ = write!(out, "{v}");
     }
@@ -377,19 +508,19 @@ mod tests {
     fn run_decompose(input: &[u8], skip: bool, max: usize) -> (Outcome, String, String) {
         let mut out = Vec::new();
         let mut err = Vec::new();
-        let o = decompose(
-            Conversion {
-                kind: SequenceKind::Zyz,
-                form: Form::VectorExtrinsic,
-                degrees: false,
-            },
-            DEFAULT_TOLERANCE,
+        let conversion = Conversion {
+            kind: SequenceKind::Zyz,
+            form: Form::VectorExtrinsic,
+            degrees: false,
+        };
+        let o = Decomposer::new(conversion, DEFAULT_TOLERANCE, false).run(
             Cursor::new(input.to_vec()),
             &mut out,
             &mut err,
             Options {
                 skip_invalid: skip,
                 max_line_bytes: max,
+                source: None,
             },
         );
         (
@@ -403,7 +534,7 @@ mod tests {
     fn compose_identity_and_skipping() {
         let (o, out, err) = run_compose("# header\n\n0 0 0\r\n  \n0,0,0", false);
         assert!(matches!(o, Outcome::Finished));
-        assert_eq!(out, "1,0,0,-0,1,0,0,-0,1\n".repeat(2));
+        assert_eq!(out, "1,0,0,0,1,0,0,0,1\n".repeat(2));
         assert_eq!(err, "");
     }
 
@@ -412,7 +543,7 @@ mod tests {
         let (o, out, err) = run_compose("0 0 0\n1 2\n0 0 0\n", false);
         assert!(matches!(o, Outcome::Invalid));
         assert_eq!(o.exit_code(), 1);
-        assert_eq!(out, "1,0,0,-0,1,0,0,-0,1\n");
+        assert_eq!(out, "1,0,0,0,1,0,0,0,1\n");
         assert_eq!(err, "error: line 2: found 2 fields, expected 3\n");
     }
 

@@ -15,7 +15,7 @@ fn text(b: &[u8]) -> String {
     String::from_utf8(b.to_vec()).unwrap()
 }
 
-const IDENTITY_OUT: &str = "0,0,-0,none\n";
+const IDENTITY_OUT: &str = "0,0,0,none\n";
 
 #[test]
 fn header_row_without_hash_is_an_error_or_skipped() {

@@ -226,7 +226,7 @@ fn compose_then_decompose_round_trips() {
 #[test]
 fn compose_output_is_exact_display() {
     let o = run(&["compose", "XYZ"], b"0 0 0\n");
-    assert_eq!(stdout(&o), "1,0,0,-0,1,0,0,-0,1\n");
+    assert_eq!(stdout(&o), "1,0,0,0,1,0,0,0,1\n");
     // Every printed number parses back to the library's f64.
     let o = run(&["compose", "ZXZ", "--vector"], b"0.1 0.2 0.3\n");
     let m =
@@ -304,7 +304,7 @@ fn malformed_lines_stop_with_line_number_and_exit_1() {
         let o = run(&["decompose", "XYZ"], input.as_bytes());
         assert_eq!(o.status.code(), Some(1), "{bad}");
         // The line before the error was written; the one after was not.
-        assert_eq!(stdout(&o), "0,0,-0,none\n", "{bad}");
+        assert_eq!(stdout(&o), "0,0,0,none\n", "{bad}");
         let err = stderr(&o);
         assert_eq!(err.lines().count(), 1, "{err}");
         assert!(err.starts_with(want), "{bad}: {err}");
@@ -333,7 +333,7 @@ fn skip_invalid_goes_on() {
     let input = b"0 0 0\n1 2\nnan 0 0\n0 0 0\nx y z\n0 0 0";
     let o = run(&["compose", "XYZ", "--skip-invalid"], input);
     assert!(o.status.success(), "{}", stderr(&o));
-    assert_eq!(stdout(&o), "1,0,0,-0,1,0,0,-0,1\n".repeat(3));
+    assert_eq!(stdout(&o), "1,0,0,0,1,0,0,0,1\n".repeat(3));
     let err = stderr(&o);
     let lines: Vec<&str> = err.lines().collect();
     assert_eq!(lines.len(), 4, "{err}");
@@ -353,14 +353,14 @@ fn skip_invalid_goes_on() {
         b"2 0 0 0 2 0 0 0 2\n1 0 0 0 1 0 0 0 1\n",
     );
     assert!(o.status.success());
-    assert_eq!(stdout(&o), "0,0,-0,none\n");
+    assert_eq!(stdout(&o), "0,0,0,none\n");
     assert!(stderr(&o).starts_with("skipped: line 1: not a rotation"));
     assert!(stderr(&o).ends_with("1 line(s) skipped\n"));
 }
 
 #[test]
 fn input_format_variants() {
-    let want = "1,0,0,-0,1,0,0,-0,1\n";
+    let want = "1,0,0,0,1,0,0,0,1\n";
     let cases: &[&[u8]] = &[
         b"0 0 0\n",
         b"0,0,0\n",
@@ -385,7 +385,7 @@ fn input_format_variants() {
         b"# t11,t12,t13,t21,t22,t23,t31,t32,t33\r\n1,0,0 0 1 0, 0,0,1\r\n1 0 0  0 1 0  0 0 1,\r\n";
     let o = run(&["decompose", "XYZ"], input);
     assert!(o.status.success(), "{}", stderr(&o));
-    assert_eq!(stdout(&o), "0,0,-0,none\n".repeat(2));
+    assert_eq!(stdout(&o), "0,0,0,none\n".repeat(2));
     // Line numbers count comment and blank lines.
     let o = run(&["compose", "XYZ"], b"# header\n\n0 0 0\r\n0 0\r\n");
     assert_eq!(o.status.code(), Some(1));
@@ -417,7 +417,7 @@ fn tolerance_option() {
     assert!(stderr(&o).contains("tolerance 1.0e-6"), "{}", stderr(&o));
     let o = run(&["decompose", "XYZ", "--tolerance", "1e-4"], m);
     assert!(o.status.success(), "{}", stderr(&o));
-    assert_eq!(stdout(&o), "0,0,-0,none\n");
+    assert_eq!(stdout(&o), "0,0,0,none\n");
     for bad in ["-1", "nan", "abc"] {
         let o = run(&["decompose", "XYZ", "--tolerance", bad], m);
         assert_eq!(o.status.code(), Some(2), "{bad}");
@@ -430,7 +430,7 @@ fn huge_line_is_malformed_not_fatal() {
     input.extend(b"\n0 0 0\n");
     let o = run(&["compose", "XYZ", "--skip-invalid"], &input);
     assert!(o.status.success(), "{}", stderr(&o));
-    assert_eq!(stdout(&o), "1,0,0,-0,1,0,0,-0,1\n");
+    assert_eq!(stdout(&o), "1,0,0,0,1,0,0,0,1\n");
     assert!(
         stderr(&o).starts_with("skipped: line 1: line is longer than"),
         "{}",
