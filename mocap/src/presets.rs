@@ -136,6 +136,17 @@ rotseq::sequence! {
     pub struct PigKnee = YXZ(flexion, varus, internal_rotation);
 }
 
+rotseq::sequence! {
+    /// Plug-in Gait pelvis angles (Vicon): the pelvis (bone markers PELO,
+    /// PELA, PELL, PELP: x = A - O, y = L - O, z = P - O) relative to the
+    /// walking direction ([`crate::frames::Reference::Progression`]),
+    /// Y-X-Z frame intrinsic: T_c = R_pelvis^T R_progression. The raw
+    /// angles; the clinical signs are in [`Preset::signs`] (tilt = +a1 on
+    /// both sides; right side -a2, +a3, left side +a2, -a3). Gimbal lock at
+    /// a2 = +-90 degrees (obliquity), outside the range of motion.
+    pub struct PigPelvis = YXZ(tilt, obliquity, rotation);
+}
+
 /// A joint-angle convention chosen at run time: the sequence, the names of
 /// the angles and the sign each is reported with.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -202,7 +213,7 @@ const fn pig<S: Sequence>(name: &'static str, joint: &'static str, signs: [f64; 
 
 impl Preset {
     /// Every preset, ISB first.
-    pub const ALL: [Preset; 14] = [
+    pub const ALL: [Preset; 16] = [
         isb::<IsbHip>("hip", "thigh relative to pelvis", WU_2002, CARDAN_LOCK),
         isb::<IsbKnee>(
             "knee",
@@ -262,6 +273,16 @@ impl Preset {
             "pig-left-knee",
             "left shank relative to thigh",
             [1.0, -1.0, -1.0],
+        ),
+        pig::<PigPelvis>(
+            "pig-right-pelvis",
+            "pelvis relative to the walking direction (--proximal progression), right side's signs",
+            [1.0, -1.0, 1.0],
+        ),
+        pig::<PigPelvis>(
+            "pig-left-pelvis",
+            "pelvis relative to the walking direction (--proximal progression), left side's signs",
+            [1.0, 1.0, -1.0],
         ),
     ];
 

@@ -104,7 +104,7 @@ impl From<TrialError> for TrialAnglesError {
 /// The segment frame of `segment` in every row of `trial`, `None` where one
 /// of its markers is missing; `progress` is called with each row's index
 /// before its frame is built.
-fn segment_frames(
+pub(crate) fn segment_frames(
     trial: &Trial,
     segment: &Segment,
     side: Side,
