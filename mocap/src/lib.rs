@@ -73,6 +73,7 @@ pub mod markers;
 pub mod presets;
 pub mod segment;
 pub mod trial;
+pub mod velocity;
 
 pub use markers::{MarkerError, Trial};
 pub use presets::Preset;
