@@ -67,6 +67,7 @@
 //! [`trial::trial_angles`] does the same for every frame of a C3D or CSV
 //! file, and [`Preset::find`] picks a convention by name at run time.
 
+pub mod compare;
 pub mod frames;
 pub mod joint;
 pub mod markers;
