@@ -5,6 +5,7 @@
 //! this module parses the arguments, writes the CSV, draws the plot and
 //! reports on stderr.
 
+use crate::joint_trials::{self, Proximal};
 use crate::plot;
 use clap::Args;
 use rotseq::{Axis, SequenceKind};
@@ -31,7 +32,16 @@ FILE is a C3D file (`.c3d`) or a CSV of trajectories with columns
 LABEL_x,LABEL_y,LABEL_z (and optionally `frame` and `time`). A frame in
 which a needed marker is missing (C3D: residual word negative; CSV: empty or
 NaN cell) keeps its row with empty angles and lock `missing`; the number of
-such frames is reported on stderr. Nothing is interpolated, nothing dropped.";
+such frames is reported on stderr. Nothing is interpolated, nothing dropped.
+
+Trials: --continuous gives each frame the solution nearest the previous
+frame (angles run on past +-180 and through gimbal lock, where a3 keeps
+its previous value); --velocity adds the joint angular velocity (central
+differences of R_prox^T R_dist) in distal and proximal coordinates;
+--proximal lab or progression measures the distal segment against the lab
+axes or the walking direction (Plug-in Gait's pelvis angles);
+--compare-sequences prints, instead of the CSV, the 12 sequences ranked by
+their closest approach to gimbal lock over the trial (a Markdown table).";
 
 /// The marker lists, after the options (the presets follow: [`after_help`]).
 const SEGMENTS_HELP: &str = "\
@@ -98,14 +108,14 @@ pub struct JointAnglesArgs {
     #[arg(
         long,
         value_name = "SEQ",
-        required_unless_present = "preset",
+        required_unless_present_any = ["preset", "compare_sequences"],
         conflicts_with = "preset"
     )]
     sequence: Option<String>,
     /// A preset that fixes the sequence, names and signs the angles (see below)
     #[arg(long, value_name = "NAME")]
     preset: Option<String>,
-    /// Proximal segment markers: O,X,Y,Z (four) or O,A,P (three, with --proximal-axes)
+    /// Proximal segment markers: O,X,Y,Z (four) or O,A,P (three, with --proximal-axes); or `lab`, or `progression` (the walking direction)
     #[arg(long, value_name = "MARKERS")]
     proximal: String,
     /// Distal segment markers: O,X,Y,Z (four) or O,A,P (three, with --distal-axes)
@@ -129,6 +139,18 @@ pub struct JointAnglesArgs {
     /// Frame rate in Hz for a CSV without a `time` column (C3D files carry theirs)
     #[arg(long, value_name = "HZ", value_parser = parse_rate)]
     rate: Option<f64>,
+    /// Each frame's angles nearest the previous frame's (continuous past +-180 and through lock)
+    #[arg(long)]
+    continuous: bool,
+    /// Add the joint angular velocity columns w_distal_{x,y,z}, w_proximal_{x,y,z} (rad/s, or deg/s with --degrees)
+    #[arg(long)]
+    velocity: bool,
+    /// Draw the angular velocity against time as an SVG (with --velocity)
+    #[arg(long, value_name = "FILE.svg", requires = "velocity")]
+    plot_velocity: Option<PathBuf>,
+    /// Rank the 12 sequences by closest approach to gimbal lock over the trial (Markdown table instead of the CSV)
+    #[arg(long, conflicts_with_all = ["velocity", "continuous"])]
+    compare_sequences: bool,
 }
 
 /// A finite, positive rate.
@@ -337,22 +359,32 @@ fn write_csv<W: Write>(
     angles: &[TrialFrame],
     conv: &Convention,
     degrees: bool,
+    velocity: Option<&[Option<joint_trials::JointVelocity>]>,
 ) -> io::Result<()> {
-    writeln!(
+    write!(
         out,
         "frame,time,{},{},{},lock",
         conv.names[0], conv.names[1], conv.names[2]
     )?;
+    if velocity.is_some() {
+        write!(out, ",{}", joint_trials::VELOCITY_COLUMNS.join(","))?;
+    }
+    writeln!(out)?;
     for (row, frame) in angles.iter().enumerate() {
         write!(out, "{},", trial.frames[row])?;
         if let Some(t) = trial.times[row] {
             write!(out, "{t}")?;
         }
         match reported(frame, conv, degrees) {
-            Some([a1, a2, a3]) => write!(out, ",{a1},{a2},{a3},")?,
+            // + 0.0: no -0 in the output.
+            Some([a1, a2, a3]) => write!(out, ",{},{},{},", a1 + 0.0, a2 + 0.0, a3 + 0.0)?,
             None => write!(out, ",,,,")?,
         }
-        writeln!(out, "{}", lock_label(frame))?;
+        write!(out, "{}", lock_label(frame))?;
+        if let Some(w) = velocity {
+            write!(out, "{}", joint_trials::velocity_cells(&w[row], degrees))?;
+        }
+        writeln!(out)?;
     }
     out.flush()
 }
@@ -362,6 +394,7 @@ fn write_output(
     trial: &Trial,
     angles: &[TrialFrame],
     conv: &Convention,
+    velocity: Option<&[Option<joint_trials::JointVelocity>]>,
 ) -> Result<(), Failure> {
     let result = match &args.output {
         Some(path) => {
@@ -373,6 +406,7 @@ fn write_output(
                 angles,
                 conv,
                 args.degrees,
+                velocity,
             )
             .map_err(|e| (e, Some(path.as_path())))
         }
@@ -382,6 +416,7 @@ fn write_output(
             angles,
             conv,
             args.degrees,
+            velocity,
         )
         .map_err(|e| (e, None)),
     };
@@ -419,7 +454,7 @@ fn segment_name(spec: &Segment) -> String {
 fn title(
     args: &JointAnglesArgs,
     conv: &Convention,
-    proximal: &Segment,
+    proximal: &Proximal,
     distal: &Segment,
 ) -> String {
     let file = args.file.file_name().map_or_else(
@@ -430,28 +465,56 @@ fn title(
         Some(p) => format!("{} ({}), {}", p.name, conv.kind, p.joint),
         None => format!("{} sequence", conv.kind),
     };
+    let proximal = match proximal {
+        Proximal::Segment(p) => segment_name(p),
+        Proximal::Reference(_) => proximal.name().unwrap_or_default().to_string(),
+    };
+    let continuous = if args.continuous { " (continuous)" } else { "" };
     format!(
-        "{what}: {} relative to {}, {file}",
+        "{what}: {} relative to {proximal}, {file}{continuous}",
         segment_name(distal),
-        segment_name(proximal)
     )
 }
 
 fn run_inner(args: &JointAnglesArgs) -> Result<(), Failure> {
-    let conv = convention(args)?;
-    let proximal =
-        segment_spec("proximal", &args.proximal, args.proximal_axes.as_deref()).map_err(usage)?;
+    let conv = match (args.compare_sequences, &args.preset, &args.sequence) {
+        // The comparison needs no sequence; one given is checked all the same.
+        (true, None, None) => None,
+        _ => Some(convention(args)?),
+    };
+    let proximal = proximal_spec(args)?;
     let distal =
         segment_spec("distal", &args.distal, args.distal_axes.as_deref()).map_err(usage)?;
     let wanted: Vec<String> = proximal
-        .markers
+        .markers()
         .iter()
         .chain(&distal.markers)
         .cloned()
         .collect();
     let trial = markers::load(&args.file, &wanted, args.rate).map_err(|e| failed(e.to_string()))?;
-    let angles = compute(&trial, conv.kind, &proximal, &distal)?;
-    write_output(args, &trial, &angles, &conv)?;
+    let Some(conv) = conv else {
+        return write_comparison(args, &trial, &proximal, &distal);
+    };
+    let mut angles = match &proximal {
+        Proximal::Segment(p) => compute(&trial, conv.kind, p, &distal)?,
+        Proximal::Reference(r) => rotseq_mocap::frames::trial_angles_in(
+            &trial,
+            conv.kind,
+            *r,
+            rotseq_mocap::frames::Up::default(),
+            &distal,
+        )
+        .map_err(|e| failed(e.to_string()))?,
+    };
+    if args.continuous {
+        rotseq::continuity::make_continuous_trial(&mut angles);
+    }
+    let velocity = if args.velocity {
+        Some(joint_trials::velocity(&trial, &proximal, &distal).map_err(failed)?)
+    } else {
+        None
+    };
+    write_output(args, &trial, &angles, &conv, velocity.as_deref())?;
     let missing = angles.iter().filter(|f| f.is_none()).count();
     let locked = angles
         .iter()
@@ -466,9 +529,14 @@ fn run_inner(args: &JointAnglesArgs) -> Result<(), Failure> {
         );
     }
     if locked > 0 {
+        let a3 = if args.continuous {
+            "a3 kept from the previous frame"
+        } else {
+            "a3 set to 0"
+        };
         let _ = writeln!(
             err,
-            "{locked} frame(s) at gimbal lock: a3 set to 0, a1 holds the combination in the lock column"
+            "{locked} frame(s) at gimbal lock: {a3}, a1 holds the combination in the lock column"
         );
     }
     if let Some(path) = &args.plot {
@@ -495,7 +563,118 @@ fn run_inner(args: &JointAnglesArgs) -> Result<(), Failure> {
                 .iter()
                 .map(|f| f.is_some_and(|d| d.lock.is_locked()))
                 .collect(),
+            continuous: args.continuous,
         })
+        .map_err(|e| failed(format!("drawing {}: {e}", path.display())))?;
+        write_file(path, svg.as_bytes())?;
+    }
+    if let (Some(path), Some(w)) = (&args.plot_velocity, &velocity) {
+        let svg = velocity_plot(args, &trial, &conv, &proximal, &distal, w)
+            .map_err(|e| failed(format!("drawing {}: {e}", path.display())))?;
+        write_file(path, svg.as_bytes())?;
+    }
+    Ok(())
+}
+
+/// `--proximal`: `lab`, `progression`, or a segment's markers.
+fn proximal_spec(args: &JointAnglesArgs) -> Result<Proximal, Failure> {
+    match Proximal::reference(&args.proximal) {
+        Some(_) if args.proximal_axes.is_some() => Err(usage(format!(
+            "--proximal-axes is for a three-marker segment; --proximal {} is a reference frame",
+            args.proximal.trim()
+        ))),
+        Some(r) => Ok(Proximal::Reference(r)),
+        None => segment_spec("proximal", &args.proximal, args.proximal_axes.as_deref())
+            .map(Proximal::Segment)
+            .map_err(usage),
+    }
+}
+
+/// The rows' x values for a plot: times when every row has one.
+fn plot_x(trial: &Trial) -> (Vec<f64>, bool) {
+    let x_is_time = trial.times.iter().all(Option::is_some);
+    let x = trial
+        .times
+        .iter()
+        .zip(&trial.frames)
+        .map(|(t, &f)| match t {
+            Some(t) if x_is_time => *t,
+            _ => f as f64,
+        })
+        .collect();
+    (x, x_is_time)
+}
+
+/// `--plot-velocity`: the three components in distal coordinates.
+fn velocity_plot(
+    args: &JointAnglesArgs,
+    trial: &Trial,
+    conv: &Convention,
+    proximal: &Proximal,
+    distal: &Segment,
+    w: &[Option<joint_trials::JointVelocity>],
+) -> Result<String, String> {
+    let (x, x_is_time) = plot_x(trial);
+    let k = if args.degrees {
+        180.0 / std::f64::consts::PI
+    } else {
+        1.0
+    };
+    plot::svg(&plot::Series {
+        title: format!(
+            "angular velocity, distal coordinates: {}",
+            title(args, conv, proximal, distal)
+        ),
+        names: ["w_distal_x", "w_distal_y", "w_distal_z"].map(String::from),
+        unit: if args.degrees { "deg/s" } else { "rad/s" },
+        x,
+        x_is_time,
+        angles: w
+            .iter()
+            .map(|w| w.map(|w| [0, 1, 2].map(|i| k * w.distal[i])))
+            .collect(),
+        locked: vec![false; w.len()],
+        continuous: false,
+    })
+}
+
+/// `--compare-sequences`: the ranking as a Markdown table (stdout or
+/// --output), and with --plot the summary figure.
+fn write_comparison(
+    args: &JointAnglesArgs,
+    trial: &Trial,
+    proximal: &Proximal,
+    distal: &Segment,
+) -> Result<(), Failure> {
+    let reports = joint_trials::compare(trial, proximal, distal).map_err(failed)?;
+    let table = rotseq_mocap::compare::markdown(&reports);
+    match &args.output {
+        Some(path) => write_file(path, table.as_bytes())?,
+        None => {
+            let mut out = io::stdout().lock();
+            match out.write_all(table.as_bytes()).and_then(|()| out.flush()) {
+                Ok(()) => {}
+                Err(e) if e.kind() == ErrorKind::BrokenPipe => {}
+                Err(e) => return Err(failed(format!("writing output: {e}"))),
+            }
+        }
+    }
+    if let Some(path) = &args.plot {
+        let file = args.file.file_name().map_or_else(
+            || args.file.display().to_string(),
+            |f| f.to_string_lossy().into_owned(),
+        );
+        let prox = match proximal {
+            Proximal::Segment(p) => segment_name(p),
+            Proximal::Reference(_) => proximal.name().unwrap_or_default().to_string(),
+        };
+        let svg = plot::compare_svg(
+            &format!(
+                "sequences compared: {} relative to {prox}, {file}",
+                segment_name(distal)
+            ),
+            &reports,
+        )
         .map_err(|e| failed(format!("drawing {}: {e}", path.display())))?;
         write_file(path, svg.as_bytes())?;
     }
@@ -552,14 +731,12 @@ mod tests {
     fn help_lists_every_preset() {
         let help = after_help();
         for p in Preset::ALL {
-            let row = format!("  {:14}  {}  {}", p.name, p.kind, p.joint);
+            let row = format!("  {:16}  {}  {}", p.name, p.kind, p.joint);
             assert!(help.contains(&row), "{row}");
         }
-        assert!(
-            help.contains(
-                "pig-left-hip    YXZ  left thigh relative to pelvis; reports -a1, -a2, -a3"
-            )
-        );
+        assert!(help.contains(
+            "pig-left-hip      YXZ  left thigh relative to pelvis; reports -a1, -a2, -a3"
+        ));
     }
 
     #[test]

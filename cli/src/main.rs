@@ -3,6 +3,7 @@
 
 mod formula;
 mod joint_angles;
+mod joint_trials;
 mod parse;
 mod plot;
 mod stream;

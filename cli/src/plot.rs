@@ -21,6 +21,9 @@ pub struct Series {
     pub angles: Vec<Option<[f64; 3]>>,
     /// Whether each row is at gimbal lock.
     pub locked: Vec<bool>,
+    /// Whether the angles are continuous (`--continuous`): at lock a3 then
+    /// keeps the previous frame's value instead of 0, as the legend says.
+    pub continuous: bool,
 }
 
 const COLOURS: [RGBColor; 3] = [
@@ -150,9 +153,95 @@ fn draw(s: &Series, out: &mut String) -> Result<(), Box<dyn std::error::Error>> 
                 .flat_map(|i| s.angles[i].map(|v| (i, v)))
                 .flat_map(|(i, v)| v.map(|y| Cross::new((s.x[i], y), 4, LOCK.stroke_width(2)))),
         )?
-        .label(format!("gimbal lock, a3 = 0 ({locked_frames} frames)"))
+        .label(if s.continuous {
+            format!("gimbal lock, a3 kept from the frame before ({locked_frames} frames)")
+        } else {
+            format!("gimbal lock, a3 = 0 ({locked_frames} frames)")
+        })
         .legend(|(x, y)| Cross::new((x + 9, y), 4, LOCK.stroke_width(2)));
 
+    chart
+        .configure_series_labels()
+        .position(SeriesLabelPosition::UpperRight)
+        .background_style(WHITE.mix(0.85))
+        .border_style(RGBColor(0x88, 0x88, 0x88))
+        .label_font(("sans-serif", 14))
+        .draw()?;
+    root.present()?;
+    Ok(())
+}
+
+/// `--compare-sequences --plot`: the summary figure, one bar per sequence
+/// in rank order, its height the closest approach to gimbal lock over the
+/// trial (degrees), with the 10 and 20 degree lines the table counts
+/// frames against.
+pub fn compare_svg(
+    title: &str,
+    reports: &[rotseq_mocap::compare::SequenceReport],
+) -> Result<String, String> {
+    let mut out = String::new();
+    draw_compare(title, reports, &mut out).map_err(|e| e.to_string())?;
+    Ok(out)
+}
+
+fn draw_compare(
+    title: &str,
+    reports: &[rotseq_mocap::compare::SequenceReport],
+    out: &mut String,
+) -> Result<(), Box<dyn std::error::Error>> {
+    let n = reports.len();
+    let root = SVGBackend::with_string(out, (1000, 560)).into_drawing_area();
+    root.fill(&WHITE)?;
+    let names: Vec<String> = reports.iter().map(|r| r.kind.to_string()).collect();
+    let mut chart = ChartBuilder::on(&root)
+        .caption(title, ("sans-serif", 20))
+        .margin(16)
+        .x_label_area_size(48)
+        .y_label_area_size(64)
+        .build_cartesian_2d(-0.5..n as f64 - 0.5, 0.0..95.0)?;
+    chart
+        .configure_mesh()
+        .x_labels(n.max(1))
+        .x_label_formatter(&|x| {
+            let i = x.round();
+            if (x - i).abs() < 1e-9 && i >= 0.0 && (i as usize) < names.len() {
+                names[i as usize].clone()
+            } else {
+                String::new()
+            }
+        })
+        .x_desc("sequence, best first")
+        .y_desc("closest approach to gimbal lock (degrees of the middle angle)")
+        .light_line_style(RGBColor(0xee, 0xee, 0xee))
+        .label_style(("sans-serif", 14))
+        .axis_desc_style(("sans-serif", 16))
+        .draw()?;
+    chart
+        .draw_series(reports.iter().enumerate().map(|(i, r)| {
+            let colour = if r.kind.is_euler() {
+                COLOURS[1]
+            } else {
+                COLOURS[0]
+            };
+            Rectangle::new(
+                [
+                    (i as f64 - 0.35, 0.0),
+                    (i as f64 + 0.35, r.min_lock_distance),
+                ],
+                colour.filled(),
+            )
+        }))?
+        .label("Cardan (blue) / Euler (orange)")
+        .legend(|(x, y)| Rectangle::new([(x, y - 6), (x + 18, y + 6)], COLOURS[0].filled()));
+    for (limit, label) in [(10.0, "10 degrees"), (20.0, "20 degrees")] {
+        chart
+            .draw_series(LineSeries::new(
+                [(-0.5, limit), (n as f64 - 0.5, limit)],
+                LOCK.stroke_width(1),
+            ))?
+            .label(label)
+            .legend(|(x, y)| PathElement::new([(x, y), (x + 18, y)], LOCK.stroke_width(1)));
+    }
     chart
         .configure_series_labels()
         .position(SeriesLabelPosition::UpperRight)
@@ -185,6 +274,7 @@ mod tests {
             x_is_time: true,
             angles: vec![Some([1.0, 2.0, 3.0]), None, Some([0.0, 0.0, 0.0]), None],
             locked: vec![false, false, true, false],
+            continuous: false,
         })
         .unwrap();
         assert!(svg.starts_with("<svg"));
@@ -200,6 +290,7 @@ mod tests {
             x_is_time: false,
             angles: vec![],
             locked: vec![],
+            continuous: true,
         };
         assert!(self::svg(&empty).is_ok());
     }

@@ -250,6 +250,50 @@ pub fn make_continuous_frames<T: Real>(frames: &mut [Option<Decomposition<T>>]) 
     }
 }
 
+/// [`make_continuous_frames`] for a whole trial known in advance, which
+/// may start at gimbal lock (the arm hanging at rest in Y-X-Y): the pass
+/// starts at the first present frame that is not locked, canonical there,
+/// and runs forward from it to the end and backward from it to the start.
+/// So the locked frames before it take its a3 (the matrix fixes only
+/// a1 + a3 or a1 - a3 there; any a3 rebuilds them) instead of a3 = 0,
+/// and the start of the trial is continuous with the rest. A trial with
+/// no free frame is made continuous forward from its first frame.
+///
+/// ```
+/// use rotseq::continuity::make_continuous_trial;
+/// use rotseq::{Angles, FrameIntrinsic, SequenceKind};
+///
+/// // Y-X-Y: elevation 0 (lock) in frame 0, then rising; plane of
+/// // elevation 40 and axial rotation 20 degrees throughout.
+/// let kind = SequenceKind::Yxy;
+/// let mut frames: Vec<_> = [0.0, 5.0, 10.0]
+///     .map(|e| {
+///         let m = kind.compose_rows(FrameIntrinsic, Angles::from_degrees(40.0, e, 20.0));
+///         Some(kind.decompose_unchecked(FrameIntrinsic, &m))
+///     })
+///     .to_vec();
+/// assert_eq!(frames[0].unwrap().angles.a3, 0.0); // canonical: a3 = 0
+/// make_continuous_trial(&mut frames);
+/// let first = frames[0].unwrap().angles.to_degrees();
+/// assert!((first[0] - 40.0).abs() < 1e-9 && (first[2] - 20.0).abs() < 1e-9);
+/// ```
+pub fn make_continuous_trial<T: Real>(frames: &mut [Option<Decomposition<T>>]) {
+    let start = frames
+        .iter()
+        .position(|d| d.is_some_and(|d| !d.lock.is_locked()))
+        .unwrap_or(0);
+    let (before, after) = frames.split_at_mut(start);
+    make_continuous_frames(after);
+    let mut stream = Continuous::new();
+    if let Some(first) = after.iter().flatten().next() {
+        // Already the canonical, first output of the forward pass.
+        stream.next(*first);
+    }
+    for d in before.iter_mut().rev().flatten() {
+        *d = stream.next(*d);
+    }
+}
+
 impl SequenceKind {
     /// Continuous decomposition of a slice of rotations: the canonical
     /// angles on the batch path ([`SequenceKind::decompose_batch`],
