@@ -564,6 +564,7 @@ fn run_inner(args: &JointAnglesArgs) -> Result<(), Failure> {
                 .map(|f| f.is_some_and(|d| d.lock.is_locked()))
                 .collect(),
             continuous: args.continuous,
+            velocity: false,
         })
         .map_err(|e| failed(format!("drawing {}: {e}", path.display())))?;
         write_file(path, svg.as_bytes())?;
@@ -621,10 +622,7 @@ fn velocity_plot(
         1.0
     };
     plot::svg(&plot::Series {
-        title: format!(
-            "angular velocity, distal coordinates: {}",
-            title(args, conv, proximal, distal)
-        ),
+        title: velocity_title(args, conv, proximal, distal),
         names: ["w_distal_x", "w_distal_y", "w_distal_z"].map(String::from),
         unit: if args.degrees { "deg/s" } else { "rad/s" },
         x,
@@ -635,7 +633,33 @@ fn velocity_plot(
             .collect(),
         locked: vec![false; w.len()],
         continuous: false,
+        velocity: true,
     })
+}
+
+/// The velocity plot's caption: what moves relative to what, in whose
+/// coordinates.
+fn velocity_title(
+    args: &JointAnglesArgs,
+    conv: &Convention,
+    proximal: &Proximal,
+    distal: &Segment,
+) -> String {
+    let file = args.file.file_name().map_or_else(
+        || args.file.display().to_string(),
+        |f| f.to_string_lossy().into_owned(),
+    );
+    let what = match conv.preset.and_then(Preset::find) {
+        Some(p) => p.joint.to_string(),
+        None => {
+            let prox = match proximal {
+                Proximal::Segment(p) => segment_name(p),
+                Proximal::Reference(_) => proximal.name().unwrap_or_default().to_string(),
+            };
+            format!("{} relative to {prox}", segment_name(distal))
+        }
+    };
+    format!("angular velocity, distal coordinates: {what}, {file}")
 }
 
 /// `--compare-sequences`: the ranking as a Markdown table (stdout or

@@ -24,6 +24,9 @@ pub struct Series {
     /// Whether the angles are continuous (`--continuous`): at lock a3 then
     /// keeps the previous frame's value instead of 0, as the legend says.
     pub continuous: bool,
+    /// Whether the three series are angular velocity components (no lock
+    /// marks, the names as they are) rather than angles.
+    pub velocity: bool,
 }
 
 const COLOURS: [RGBColor; 3] = [
@@ -102,7 +105,11 @@ fn draw(s: &Series, out: &mut String) -> Result<(), Box<dyn std::error::Error>> 
     chart
         .configure_mesh()
         .x_desc(if s.x_is_time { "time (s)" } else { "frame" })
-        .y_desc(format!("angle ({})", s.unit))
+        .y_desc(if s.velocity {
+            format!("angular velocity ({})", s.unit)
+        } else {
+            format!("angle ({})", s.unit)
+        })
         .light_line_style(RGBColor(0xee, 0xee, 0xee))
         .label_style(("sans-serif", 14))
         .axis_desc_style(("sans-serif", 16))
@@ -117,7 +124,11 @@ fn draw(s: &Series, out: &mut String) -> Result<(), Box<dyn std::error::Error>> 
                 MISSING.mix(0.45).filled(),
             )
         }))?
-        .label(format!("marker missing ({missing_frames} frames)"))
+        .label(if s.velocity {
+            format!("no central difference: an end or a missing marker ({missing_frames} frames)")
+        } else {
+            format!("marker missing ({missing_frames} frames)")
+        })
         .legend(|(x, y)| Rectangle::new([(x, y - 6), (x + 18, y + 6)], MISSING.mix(0.45).filled()));
 
     for k in 0..3 {
@@ -136,7 +147,11 @@ fn draw(s: &Series, out: &mut String) -> Result<(), Box<dyn std::error::Error>> 
             let drawn = chart.draw_series(LineSeries::new(points, style))?;
             if first {
                 drawn
-                    .label(format!("a{}: {}", k + 1, s.names[k]))
+                    .label(if s.velocity {
+                        s.names[k].clone()
+                    } else {
+                        format!("a{}: {}", k + 1, s.names[k])
+                    })
                     .legend(move |(x, y)| {
                         PathElement::new([(x, y), (x + 18, y)], colour.stroke_width(2))
                     });
@@ -146,19 +161,21 @@ fn draw(s: &Series, out: &mut String) -> Result<(), Box<dyn std::error::Error>> 
     }
 
     let locked_frames = s.locked.iter().filter(|&&l| l).count();
-    chart
-        .draw_series(
-            (0..n)
-                .filter(|&i| s.locked[i])
-                .flat_map(|i| s.angles[i].map(|v| (i, v)))
-                .flat_map(|(i, v)| v.map(|y| Cross::new((s.x[i], y), 4, LOCK.stroke_width(2)))),
-        )?
-        .label(if s.continuous {
-            format!("gimbal lock, a3 kept from the frame before ({locked_frames} frames)")
-        } else {
-            format!("gimbal lock, a3 = 0 ({locked_frames} frames)")
-        })
-        .legend(|(x, y)| Cross::new((x + 9, y), 4, LOCK.stroke_width(2)));
+    if !s.velocity {
+        chart
+            .draw_series(
+                (0..n)
+                    .filter(|&i| s.locked[i])
+                    .flat_map(|i| s.angles[i].map(|v| (i, v)))
+                    .flat_map(|(i, v)| v.map(|y| Cross::new((s.x[i], y), 4, LOCK.stroke_width(2)))),
+            )?
+            .label(if s.continuous {
+                format!("gimbal lock, a3 kept from the frame before ({locked_frames} frames)")
+            } else {
+                format!("gimbal lock, a3 = 0 ({locked_frames} frames)")
+            })
+            .legend(|(x, y)| Cross::new((x + 9, y), 4, LOCK.stroke_width(2)));
+    }
 
     chart
         .configure_series_labels()
@@ -275,6 +292,7 @@ mod tests {
             angles: vec![Some([1.0, 2.0, 3.0]), None, Some([0.0, 0.0, 0.0]), None],
             locked: vec![false, false, true, false],
             continuous: false,
+            velocity: false,
         })
         .unwrap();
         assert!(svg.starts_with("<svg"));
@@ -291,6 +309,7 @@ mod tests {
             angles: vec![],
             locked: vec![],
             continuous: true,
+            velocity: true,
         };
         assert!(self::svg(&empty).is_ok());
     }
