@@ -274,7 +274,7 @@ pub fn make_continuous_frames<T: Real>(frames: &mut [Option<Decomposition<T>>]) 
 ///     .to_vec();
 /// assert_eq!(frames[0].unwrap().angles.a3, 0.0); // canonical: a3 = 0
 /// make_continuous_trial(&mut frames);
-/// let first = frames[0].unwrap().angles.to_degrees();
+/// let first: [f64; 3] = frames[0].unwrap().angles.to_degrees();
 /// assert!((first[0] - 40.0).abs() < 1e-9 && (first[2] - 20.0).abs() < 1e-9);
 /// ```
 pub fn make_continuous_trial<T: Real>(frames: &mut [Option<Decomposition<T>>]) {
