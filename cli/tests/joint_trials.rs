@@ -388,3 +388,46 @@ fn compare_sequences_on_a_shoulder_abduction_to_90_degrees() {
     let text = std::fs::read_to_string(&svg).unwrap();
     assert!(text.starts_with("<svg") && text.contains("YXY"));
 }
+
+#[test]
+fn velocity_without_times_is_a_one_line_error() {
+    // The abduction CSV without its frame and time columns: rows have no
+    // time, and no --rate is given.
+    let text = std::fs::read_to_string(abduction_csv()).unwrap();
+    let stripped: String = text
+        .lines()
+        .map(|l| l.splitn(3, ',').nth(2).unwrap().to_string() + "\n")
+        .collect();
+    let path = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("abduction-no-time.csv");
+    std::fs::write(&path, stripped).unwrap();
+    let args = [
+        "joint-angles",
+        path.to_str().unwrap(),
+        "--sequence",
+        "xyz",
+        "--proximal",
+        "THXO,THXX,THXY,THXZ",
+        "--distal",
+        "HUMO,HUMX,HUMY,HUMZ",
+        "--velocity",
+    ];
+    let out = run(&args);
+    assert_eq!(out.status.code(), Some(1));
+    let err = String::from_utf8(out.stderr).unwrap();
+    assert_eq!(err.lines().count(), 1, "{err}");
+    assert!(
+        err.starts_with("error: --velocity needs the time of every frame"),
+        "{err}"
+    );
+    // With --rate it works: the abduction is 1 degree a frame about x, at
+    // 100 Hz 100 deg/s about the distal and proximal x.
+    let mut with = args.to_vec();
+    with.extend(["--rate", "100", "--degrees"]);
+    let (_, rows) = csv(&ok(&run(&with)));
+    for r in &rows[1..90] {
+        let w: Vec<f64> = r[6..].iter().map(|c| c.parse().unwrap()).collect();
+        for (k, want) in [100.0, 0.0, 0.0, 100.0, 0.0, 0.0].iter().enumerate() {
+            assert!((w[k] - want).abs() < 1e-9, "{r:?}");
+        }
+    }
+}
