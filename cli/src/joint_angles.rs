@@ -5,17 +5,17 @@
 //! this module parses the arguments, writes the CSV, draws the plot and
 //! reports on stderr.
 
+use crate::output::{Staged, check_distinct};
 use crate::plot;
 use clap::Args;
 use rotseq::{Axis, SequenceKind};
 use rotseq_mocap::joint::TrialFrame;
-use rotseq_mocap::markers::{self, Trial};
-use rotseq_mocap::trial::{Segment, trial_angles_with_progress};
+use rotseq_mocap::markers::{self, MarkerError, Trial};
+use rotseq_mocap::trial::{Refusal, Segment, TrialAngles, trial_angles_lenient};
 use rotseq_mocap::{Construction, Preset};
 use std::fmt::Write as _;
-use std::fs::File;
 use std::io::{self, BufWriter, ErrorKind, IsTerminal, Write};
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use std::process::ExitCode;
 
 /// `joint-angles --help`.
@@ -27,11 +27,19 @@ T_c = R_dist^T R_prox (eq. 1.15) and decomposes it, frame/intrinsic, in
 `frame,time,a1,a2,a3,lock` per frame (the angle columns are named after the
 preset when one is used).
 
-FILE is a C3D file (`.c3d`) or a CSV of trajectories with columns
-LABEL_x,LABEL_y,LABEL_z (and optionally `frame` and `time`). A frame in
-which a needed marker is missing (C3D: residual word negative; CSV: empty or
-NaN cell) keeps its row with empty angles and lock `missing`; the number of
-such frames is reported on stderr. Nothing is interpolated, nothing dropped.";
+FILE is a C3D file or a CSV of trajectories with columns
+LABEL_x,LABEL_y,LABEL_z (and optionally `frame` and `time`): a name ending
+`.c3d` is read as C3D, `.csv` or `.txt` as CSV; any other name as CSV if it
+starts with text, as C3D if it starts with a C3D header (see
+docs/JOINT_ANGLES.md). A frame in which a needed marker is missing (C3D:
+residual word negative; CSV: empty or NaN cell), or whose markers fix no
+segment frame (coincident, collinear), keeps its row with empty angles and
+lock `missing`; the numbers of such frames are reported on stderr (with
+--strict a refused frame is an error). Nothing is interpolated, nothing
+dropped. A C3D file with fewer frames than its header says is an error
+unless --allow-partial. --output and --plot are written to temporary files
+and renamed into place only when both are complete; an output that is the
+input or the other output is refused.";
 
 /// The marker lists, after the options (the presets follow: [`after_help`]).
 const SEGMENTS_HELP: &str = "\
@@ -129,6 +137,12 @@ pub struct JointAnglesArgs {
     /// Frame rate in Hz for a CSV without a `time` column (C3D files carry theirs)
     #[arg(long, value_name = "HZ", value_parser = parse_rate)]
     rate: Option<f64>,
+    /// Read a truncated C3D file (fewer frames than its header says): write the frames present, with a warning, and exit 0
+    #[arg(long)]
+    allow_partial: bool,
+    /// A frame whose markers fix no segment frame is an error (exit 1), not a `missing` row
+    #[arg(long)]
+    strict: bool,
 }
 
 /// A finite, positive rate.
@@ -301,9 +315,9 @@ fn compute(
     kind: SequenceKind,
     proximal: &Segment,
     distal: &Segment,
-) -> Result<Vec<TrialFrame>, Failure> {
+) -> Result<TrialAngles, Failure> {
     let progress = Progress::new(trial.frames.len());
-    let result = trial_angles_with_progress(trial, kind, proximal, distal, |row| {
+    let result = trial_angles_lenient(trial, kind, proximal, distal, |row| {
         progress.tick(row);
     });
     progress.finish();
@@ -357,41 +371,79 @@ fn write_csv<W: Write>(
     out.flush()
 }
 
-fn write_output(
-    args: &JointAnglesArgs,
+/// Writes the CSV to stdout (streamed; a closed stdout is not an error).
+fn write_stdout(
     trial: &Trial,
     angles: &[TrialFrame],
     conv: &Convention,
+    degrees: bool,
 ) -> Result<(), Failure> {
-    let result = match &args.output {
-        Some(path) => {
-            let f = File::create(path)
-                .map_err(|e| failed(format!("creating {}: {e}", path.display())))?;
-            write_csv(
-                BufWriter::with_capacity(64 * 1024, f),
-                trial,
-                angles,
-                conv,
-                args.degrees,
-            )
-            .map_err(|e| (e, Some(path.as_path())))
-        }
-        None => write_csv(
-            BufWriter::with_capacity(64 * 1024, io::stdout().lock()),
-            trial,
-            angles,
-            conv,
-            args.degrees,
-        )
-        .map_err(|e| (e, None)),
-    };
-    match result {
+    let out = BufWriter::with_capacity(64 * 1024, io::stdout().lock());
+    match write_csv(out, trial, angles, conv, degrees) {
         Ok(()) => Ok(()),
         // A closed stdout (`| head`) is not an error.
-        Err((e, None)) if e.kind() == ErrorKind::BrokenPipe => Ok(()),
-        Err((e, None)) => Err(failed(format!("writing output: {e}"))),
-        Err((e, Some(p))) => Err(failed(format!("writing {}: {e}", p.display()))),
+        Err(e) if e.kind() == ErrorKind::BrokenPipe => Ok(()),
+        Err(e) => Err(failed(format!("writing output: {e}"))),
     }
+}
+
+/// Reads the trial; a truncated C3D is an error, or with --allow-partial
+/// a warning and the frames present.
+fn load_trial(args: &JointAnglesArgs, wanted: &[String]) -> Result<Trial, Failure> {
+    match markers::load(&args.file, wanted, args.rate) {
+        Ok(t) => Ok(t),
+        Err(e @ MarkerError::Truncated { .. }) if args.allow_partial => {
+            let _ = writeln!(
+                io::stderr(),
+                "warning: {e}; --allow-partial: writing the frames present"
+            );
+            match e {
+                MarkerError::Truncated { partial, .. } => Ok(*partial),
+                _ => unreachable!("matched above"),
+            }
+        }
+        Err(e @ MarkerError::Truncated { .. }) => Err(failed(format!(
+            "{e}; nothing written (--allow-partial writes the frames present)"
+        ))),
+        Err(e) => Err(failed(e.to_string())),
+    }
+}
+
+/// The stderr summary of the refused frames: how many, and per segment and
+/// reason the count and the first such frame.
+fn refusal_summary(refused: &[Refusal], total: usize) -> String {
+    // Group by segment and kind of reason (the variant, not its numbers).
+    let mut groups: Vec<(String, usize, &Refusal)> = Vec::new();
+    for r in refused {
+        let debug = format!("{:?}", r.error);
+        let variant = debug
+            .split(|c: char| !c.is_alphanumeric())
+            .next()
+            .unwrap_or("");
+        let key = format!("{} {variant}", r.side);
+        match groups.iter_mut().find(|g| g.0 == key) {
+            Some(g) => g.1 += 1,
+            None => groups.push((key, 1, r)),
+        }
+    }
+    let shown: Vec<String> = groups
+        .iter()
+        .take(3)
+        .map(|(_, n, r)| {
+            format!(
+                "{n} {}, first frame {}: {}",
+                r.side,
+                r.frame,
+                markers::quote(&r.error.to_string(), 120)
+            )
+        })
+        .collect();
+    let more = if groups.len() > 3 { "; ..." } else { "" };
+    format!(
+        "{} of {total} frame(s) refused by the segment geometry: written with empty angles and lock `missing` ({}{more})",
+        refused.len(),
+        shown.join("; ")
+    )
 }
 
 /// A segment's name for the plot: its markers' common prefix (`PEL` for
@@ -449,10 +501,43 @@ fn run_inner(args: &JointAnglesArgs) -> Result<(), Failure> {
         .chain(&distal.markers)
         .cloned()
         .collect();
-    let trial = markers::load(&args.file, &wanted, args.rate).map_err(|e| failed(e.to_string()))?;
-    let angles = compute(&trial, conv.kind, &proximal, &distal)?;
-    write_output(args, &trial, &angles, &conv)?;
-    let missing = angles.iter().filter(|f| f.is_none()).count();
+    // Before anything is read or written: no output may be the input or
+    // the other output.
+    let outputs: Vec<(&str, &std::path::Path)> =
+        [("--output", &args.output), ("--plot", &args.plot)]
+            .into_iter()
+            .filter_map(|(flag, p)| p.as_deref().map(|p| (flag, p)))
+            .collect();
+    check_distinct(&args.file, &outputs).map_err(failed)?;
+    let trial = load_trial(args, &wanted)?;
+    let TrialAngles { angles, refused } = compute(&trial, conv.kind, &proximal, &distal)?;
+    if args.strict {
+        if let Some(r) = refused.first() {
+            let markers = match r.side {
+                rotseq_mocap::trial::Side::Proximal => &proximal.markers,
+                rotseq_mocap::trial::Side::Distal => &distal.markers,
+            };
+            return Err(failed(format!(
+                "frame {}: {} segment ({}): {} (--strict; {} of {} frame(s) refused, nothing written)",
+                r.frame,
+                r.side,
+                markers.join(","),
+                r.error,
+                refused.len(),
+                angles.len()
+            )));
+        }
+    }
+    let mut staged = Staged::default();
+    match &args.output {
+        Some(path) => staged
+            .stage("--output", path, |w| {
+                write_csv(w, &trial, &angles, &conv, args.degrees)
+            })
+            .map_err(failed)?,
+        None => write_stdout(&trial, &angles, &conv, args.degrees)?,
+    }
+    let missing = angles.iter().filter(|f| f.is_none()).count() - refused.len();
     let locked = angles
         .iter()
         .filter(|f| f.is_some_and(|d| d.lock.is_locked()))
@@ -464,6 +549,9 @@ fn run_inner(args: &JointAnglesArgs) -> Result<(), Failure> {
             "{missing} of {} frame(s) missing a marker: written with empty angles and lock `missing`",
             angles.len()
         );
+    }
+    if !refused.is_empty() {
+        let _ = writeln!(err, "{}", refusal_summary(&refused, angles.len()));
     }
     if locked > 0 {
         let _ = writeln!(
@@ -497,13 +585,12 @@ fn run_inner(args: &JointAnglesArgs) -> Result<(), Failure> {
                 .collect(),
         })
         .map_err(|e| failed(format!("drawing {}: {e}", path.display())))?;
-        write_file(path, svg.as_bytes())?;
+        staged
+            .stage("--plot", path, |w| w.write_all(svg.as_bytes()))
+            .map_err(failed)?;
     }
-    Ok(())
-}
-
-fn write_file(path: &Path, bytes: &[u8]) -> Result<(), Failure> {
-    std::fs::write(path, bytes).map_err(|e| failed(format!("writing {}: {e}", path.display())))
+    // Every output is complete: only now replace the old files.
+    staged.commit().map_err(failed)
 }
 
 /// `rotseq joint-angles`: 0 on success (and on a closed stdout), 1 for

@@ -3,6 +3,7 @@
 
 mod formula;
 mod joint_angles;
+mod output;
 mod parse;
 mod plot;
 mod stream;

@@ -55,38 +55,65 @@ fn runs(n: usize, pred: impl Fn(usize) -> bool) -> Vec<(usize, usize)> {
     out
 }
 
+/// The largest magnitude an axis end may have: a quarter of f64::MAX, so
+/// that the difference of two ends (which the chart's scaling takes) is
+/// finite for any data.
+const AXIS_LIMIT: f64 = f64::MAX / 4.0;
+
+/// The smallest and largest of `values` (finite ones only), or `None`.
+fn extent(values: impl Iterator<Item = f64>) -> Option<(f64, f64)> {
+    values
+        .filter(|v| v.is_finite())
+        .fold(None, |acc, v| match acc {
+            None => Some((v, v)),
+            Some((a, b)) => Some((a.min(v), b.max(v))),
+        })
+}
+
+/// An axis range around `[lo, hi]`: `below` and `above` times the span
+/// added on each side (`empty` on each side when the span is 0), computed
+/// without overflow for any finite ends and clamped to +-AXIS_LIMIT, so
+/// the result is finite with low < high.
+fn axis_range(lo: f64, hi: f64, below: f64, above: f64, empty: f64) -> (f64, f64) {
+    // Half the span, finite even for lo = -f64::MAX, hi = f64::MAX.
+    let half = hi / 2.0 - lo / 2.0;
+    let (lo, hi) = if half > 0.0 {
+        (lo - 2.0 * below * half, hi + 2.0 * above * half)
+    } else {
+        let c = lo.clamp(-AXIS_LIMIT, AXIS_LIMIT);
+        (c - empty * c.abs().max(1.0), c + empty * c.abs().max(1.0))
+    };
+    let (lo, hi) = (
+        lo.clamp(-AXIS_LIMIT, AXIS_LIMIT),
+        hi.clamp(-AXIS_LIMIT, AXIS_LIMIT),
+    );
+    if lo < hi {
+        (lo, hi)
+    } else {
+        // Both ends clamped to the same limit: open it downwards or up.
+        (lo.min(hi) - AXIS_LIMIT / 2.0, hi.max(lo) + AXIS_LIMIT / 2.0)
+    }
+}
+
 fn draw(s: &Series, out: &mut String) -> Result<(), Box<dyn std::error::Error>> {
     let n = s.x.len();
-    let (mut x0, mut x1) =
-        s.x.iter()
-            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &x| {
-                (a.min(x), b.max(x))
-            });
-    if x0.partial_cmp(&x1) != Some(std::cmp::Ordering::Less) {
-        let c = if x0.is_finite() { x0 } else { 0.0 };
-        (x0, x1) = (c - 0.5, c + 0.5);
-    }
-    // Half the typical spacing between rows: the width of a shaded frame.
-    let half = if n > 1 {
-        0.5 * (x1 - x0) / (n - 1) as f64
+    let (x0, x1) = extent(s.x.iter().copied()).unwrap_or((0.0, 0.0));
+    // Half the typical spacing between rows: the width of a shaded frame,
+    // as a fraction of the span.
+    let frac = if n > 1 { 0.5 / (n - 1) as f64 } else { 0.5 };
+    let (xlo, xhi) = axis_range(x0, x1, frac, frac, 0.5);
+    let half = if n > 1 && x1 > x0 {
+        (x1 / 2.0 - x0 / 2.0) / (n - 1) as f64
     } else {
-        0.5
+        (xhi / 2.0 - xlo / 2.0) / 2.0
     };
-    let (mut y0, mut y1) = s
-        .angles
-        .iter()
-        .flatten()
-        .flatten()
-        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &y| {
-            (a.min(y), b.max(y))
-        });
-    if y0.partial_cmp(&y1) != Some(std::cmp::Ordering::Less) {
-        let c = if y0.is_finite() { y0 } else { 0.0 };
-        (y0, y1) = (c - 1.0, c + 1.0);
-    }
-    let pad = 0.08 * (y1 - y0);
+    let (y0, y1) = extent(s.angles.iter().flatten().flatten().copied()).unwrap_or((0.0, 0.0));
     // Room at the top for the legend.
-    let (y0, y1) = (y0 - pad, y1 + 3.5 * pad);
+    let (y0, y1) = axis_range(y0, y1, 0.08, 0.28, 1.0);
+    // Every coordinate drawn is clamped into the axes: never an infinite
+    // pixel, whatever the data.
+    let cx = |x: f64| x.clamp(xlo, xhi);
+    let cy = |y: f64| y.clamp(y0, y1);
 
     let root = SVGBackend::with_string(out, (1000, 560)).into_drawing_area();
     root.fill(&WHITE)?;
@@ -95,7 +122,7 @@ fn draw(s: &Series, out: &mut String) -> Result<(), Box<dyn std::error::Error>> 
         .margin(16)
         .x_label_area_size(48)
         .y_label_area_size(64)
-        .build_cartesian_2d(x0 - half..x1 + half, y0..y1)?;
+        .build_cartesian_2d(xlo..xhi, y0..y1)?;
     chart
         .configure_mesh()
         .x_desc(if s.x_is_time { "time (s)" } else { "frame" })
@@ -110,7 +137,7 @@ fn draw(s: &Series, out: &mut String) -> Result<(), Box<dyn std::error::Error>> 
     chart
         .draw_series(missing.iter().map(|&(a, b)| {
             Rectangle::new(
-                [(s.x[a] - half, y0), (s.x[b] + half, y1)],
+                [(cx(s.x[a] - half), y0), (cx(s.x[b] + half), y1)],
                 MISSING.mix(0.45).filled(),
             )
         }))?
@@ -129,7 +156,7 @@ fn draw(s: &Series, out: &mut String) -> Result<(), Box<dyn std::error::Error>> 
             segments
         };
         for (a, b) in pieces {
-            let points = (a..=b).filter_map(|i| s.angles[i].map(|v| (s.x[i], v[k])));
+            let points = (a..=b).filter_map(|i| s.angles[i].map(|v| (cx(s.x[i]), cy(v[k]))));
             let drawn = chart.draw_series(LineSeries::new(points, style))?;
             if first {
                 drawn
@@ -148,7 +175,9 @@ fn draw(s: &Series, out: &mut String) -> Result<(), Box<dyn std::error::Error>> 
             (0..n)
                 .filter(|&i| s.locked[i])
                 .flat_map(|i| s.angles[i].map(|v| (i, v)))
-                .flat_map(|(i, v)| v.map(|y| Cross::new((s.x[i], y), 4, LOCK.stroke_width(2)))),
+                .flat_map(|(i, v)| {
+                    v.map(|y| Cross::new((cx(s.x[i]), cy(y)), 4, LOCK.stroke_width(2)))
+                }),
         )?
         .label(format!("gimbal lock, a3 = 0 ({locked_frames} frames)"))
         .legend(|(x, y)| Cross::new((x + 9, y), 4, LOCK.stroke_width(2)));
@@ -173,6 +202,43 @@ mod tests {
         assert_eq!(runs(5, |i| i != 2), [(0, 1), (3, 4)]);
         assert_eq!(runs(3, |_| false), []);
         assert_eq!(runs(0, |_| true), []);
+    }
+
+    #[test]
+    fn axis_ranges_are_finite_for_any_finite_values() {
+        for (lo, hi) in [
+            (0.0, 1.0),
+            (5.0, 5.0),
+            (-f64::MAX, f64::MAX),
+            (f64::MAX, f64::MAX),
+            (-f64::MAX, -f64::MAX),
+            (0.0, f64::MAX),
+            (1e-300, 2e-300),
+        ] {
+            let (a, b) = axis_range(lo, hi, 0.08, 0.28, 1.0);
+            assert!(
+                a.is_finite() && b.is_finite() && a < b,
+                "{lo} {hi}: {a} {b}"
+            );
+            assert!((b - a).is_finite());
+        }
+    }
+
+    #[test]
+    fn huge_times_draw_quickly() {
+        let start = std::time::Instant::now();
+        let svg = svg(&Series {
+            title: "t".into(),
+            names: ["p".into(), "q".into(), "r".into()],
+            unit: "degrees",
+            x: vec![0.0, 1.0, f64::MAX, -f64::MAX],
+            x_is_time: true,
+            angles: vec![Some([f64::MAX, -f64::MAX, 0.0]), None, Some([1.0; 3]), None],
+            locked: vec![true, false, false, false],
+        })
+        .unwrap();
+        assert!(svg.starts_with("<svg"));
+        assert!(start.elapsed().as_secs() < 5, "{:?}", start.elapsed());
     }
 
     #[test]
