@@ -260,6 +260,24 @@ impl Param<'_> {
     }
 }
 
+/// Whether a point is missing by its fourth (residual) word, as read:
+/// the word is 16 bits, camera mask in the high byte, residual in the low
+/// byte, and its top bit (a negative i16) marks a point no camera
+/// reconstructed. Floating-point files store the 16-bit word as a float,
+/// some writers as the unsigned value: the c3d.org sample has 32753.0
+/// (0x7ff1, cameras 0x7f, residual 241) for a valid point and 65535.0
+/// (0xffff) for an invalid one, others -1.0. So the float is rounded and
+/// its low 16 bits tested; a value outside the range of 16 bits (or NaN)
+/// is corrupt and the point missing. A point whose coordinates are not
+/// finite (a corrupt float) is missing too, never a NaN in the output.
+fn residual_missing(word: f64) -> bool {
+    let r = word.round();
+    if !(-32768.0..=65535.0).contains(&r) {
+        return true;
+    }
+    (r as i32 as u16) & 0x8000 != 0
+}
+
 /// Reads the whole of `buf` from `r` at `offset`.
 fn read_at<R: Read + Seek>(r: &mut R, offset: u64, buf: &mut [u8]) -> io::Result<()> {
     r.seek(SeekFrom::Start(offset))?;
@@ -493,10 +511,7 @@ pub(super) fn read<R: Read + Seek>(
                     f64::from(v(3)),
                 )
             };
-            // The residual word is negative for a point no camera saw; a
-            // coordinate that is not finite (a corrupt float) is missing
-            // too, never a NaN in the output.
-            let point = (residual >= 0.0 && xyz.iter().all(|x| x.is_finite()))
+            let point = (!residual_missing(residual) && xyz.iter().all(|x| x.is_finite()))
                 .then(|| Vector3::new(xyz[0], xyz[1], xyz[2]));
             trial.points[m].push(point);
         }
@@ -515,6 +530,17 @@ pub(super) fn read<R: Read + Seek>(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn residual_rule() {
+        assert!(!residual_missing(32753.0), "0x7ff1: valid, residual byte 241");
+        assert!(!residual_missing(0.0));
+        assert!(residual_missing(65535.0), "0xffff");
+        assert!(residual_missing(-1.0));
+        assert!(residual_missing(40000.0), "top bit set");
+        assert!(residual_missing(1e9));
+        assert!(residual_missing(f64::NAN));
+    }
 
     #[test]
     fn dec_and_mips_floats() {
