@@ -15,7 +15,8 @@ fn c3dio_missing(p: &c3dio::data::MarkerPoint, scale: f32) -> bool {
 
 #[test]
 fn same_points_as_c3dio_on_the_sample() {
-    let file = Path::new(env!("CARGO_MANIFEST_DIR")).join("../tests/data/c3d-org-sample03/gait-pig-nz.c3d");
+    let file = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../tests/data/c3d-org-sample03/gait-pig-nz.c3d");
     let c3d = c3dio::C3d::load(file.to_str().unwrap()).unwrap();
     let points = &c3d.points;
     let labels: Vec<String> = points.labels.iter().map(|l| l.trim().to_string()).collect();

@@ -55,7 +55,12 @@ impl Rng {
 const LIMIT: usize = 2 << 20;
 
 fn data(name: &str) -> Vec<u8> {
-    std::fs::read(Path::new(env!("CARGO_MANIFEST_DIR")).join("../tests/data").join(name)).unwrap()
+    std::fs::read(
+        Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("../tests/data")
+            .join(name),
+    )
+    .unwrap()
 }
 
 /// Reads one mutant; returns whether it was read (fully or truncated).
@@ -69,7 +74,10 @@ fn check(name: &str, bytes: &[u8], wanted: &[String], what: &str) -> bool {
         Ok(t) => {
             for p in &t.points {
                 assert_eq!(p.len(), t.frames.len(), "{what}");
-                assert!(p.iter().flatten().all(|v| v.iter().all(|x| x.is_finite())), "{what}");
+                assert!(
+                    p.iter().flatten().all(|v| v.iter().all(|x| x.is_finite())),
+                    "{what}"
+                );
             }
             true
         }
@@ -132,7 +140,12 @@ fn mutants_are_read_or_refused_within_the_memory_limit() {
         }
         // Half by extension, half by content.
         let name = if i % 2 == 0 { "m.c3d" } else { "m" };
-        if check(name, &m, &c3d_wanted, &format!("C3D mutant {i} (kind {kind})")) {
+        if check(
+            name,
+            &m,
+            &c3d_wanted,
+            &format!("C3D mutant {i} (kind {kind})"),
+        ) {
             read += 1;
         } else {
             refused += 1;

@@ -533,7 +533,10 @@ mod tests {
 
     #[test]
     fn residual_rule() {
-        assert!(!residual_missing(32753.0), "0x7ff1: valid, residual byte 241");
+        assert!(
+            !residual_missing(32753.0),
+            "0x7ff1: valid, residual byte 241"
+        );
         assert!(!residual_missing(0.0));
         assert!(residual_missing(65535.0), "0xffff");
         assert!(residual_missing(-1.0));
