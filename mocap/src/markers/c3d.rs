@@ -132,7 +132,7 @@ impl Processor {
 /// One parameter's record: its type, dimensions and data bytes (within
 /// the parameter section).
 struct Param<'a> {
-    group: i8,
+    group: u8,
     name: String,
     kind: i8,
     dims: Vec<usize>,
@@ -149,7 +149,8 @@ fn parameters(s: &[u8], base: u64, proc_: Processor) -> Result<Vec<(String, Para
         offset: base + at as u64,
         why,
     };
-    let mut groups: Vec<(i8, String)> = Vec::new();
+    // Group ids as magnitudes: -128 has no i8 negation (found by fuzzing).
+    let mut groups: Vec<(u8, String)> = Vec::new();
     let mut params: Vec<Param<'_>> = Vec::new();
     let mut p = 4;
     while p + 2 <= s.len() {
@@ -168,7 +169,7 @@ fn parameters(s: &[u8], base: u64, proc_: Processor) -> Result<Vec<(String, Para
             .ok_or_else(|| bad(p, "a record runs past the end of the section"))?;
         let next = usize::from(proc_.u16([off_bytes[0], off_bytes[1]]));
         if id < 0 {
-            groups.push((-id, name));
+            groups.push((id.unsigned_abs(), name));
         } else {
             let q = name_end + 2;
             let head = s
@@ -205,7 +206,7 @@ fn parameters(s: &[u8], base: u64, proc_: Processor) -> Result<Vec<(String, Para
                 .get(start..start + count)
                 .ok_or_else(|| bad(p, "a parameter's data runs past the end of the section"))?;
             params.push(Param {
-                group: id,
+                group: id.unsigned_abs(),
                 name,
                 kind,
                 dims,
@@ -570,5 +571,10 @@ mod tests {
             e.to_string(),
             "parameter section, byte 534: a parameter's data is larger than the section"
         );
+        // Group id -128 (byte 0x80): found by fuzzing, negating it overflowed.
+        s[5] = 0x80;
+        s[14..26].fill(0);
+        let p = parameters(&s, 512, Processor::Intel).unwrap();
+        assert!(p.is_empty());
     }
 }
