@@ -412,7 +412,25 @@ pub(super) fn read<R: Read + Seek>(
             b_value: last,
         }));
     }
-    let expected = (last - first + 1) as u64;
+    let mut expected = (last - first + 1) as u64;
+    // More than 65535 frames do not fit the header's 16-bit last frame:
+    // writers then set it to 65535 and give the count in POINT:FRAMES (a
+    // float, or a 16-bit word read unsigned).
+    if last == 65535 {
+        if let Some(p) = find("POINT", "FRAMES") {
+            let n = match p.kind {
+                4 if p.data.len() >= 4 => {
+                    let v = proc_.f32([p.data[0], p.data[1], p.data[2], p.data[3]]);
+                    (v.is_finite() && v >= 0.0 && v.fract() == 0.0).then_some(v as u64)
+                }
+                2 if p.data.len() >= 2 => Some(u64::from(proc_.u16([p.data[0], p.data[1]]))),
+                _ => None,
+            };
+            if let Some(n) = n.filter(|&n| n > expected) {
+                expected = n;
+            }
+        }
+    }
     let scale = float_word(7);
     if !scale.is_finite() || scale == 0.0 {
         return Err(c3d(C3dError::Field {
@@ -531,6 +549,150 @@ pub(super) fn read<R: Read + Seek>(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// A small C3D file: `labels` points, `frames` frames (point p of frame
+    /// f at (f, p, 1), its residual word `w(f, p)`), no analog data;
+    /// header last frame `last`, POINT:FRAMES `frames_param` if given.
+    fn build(
+        mips: bool,
+        float: bool,
+        labels: &[&str],
+        frames: usize,
+        last: u16,
+        frames_param: Option<f32>,
+        w: impl Fn(usize, usize) -> i16,
+    ) -> Vec<u8> {
+        let u16b = |v: u16| {
+            if mips {
+                v.to_be_bytes()
+            } else {
+                v.to_le_bytes()
+            }
+        };
+        let f32b = |v: f32| {
+            if mips {
+                v.to_be_bytes()
+            } else {
+                v.to_le_bytes()
+            }
+        };
+        let mut b = vec![0u8; 1024];
+        b[0] = 2;
+        b[1] = 0x50;
+        let mut word =
+            |i: usize, bytes: &[u8]| b[2 * i - 2..2 * i - 2 + bytes.len()].copy_from_slice(bytes);
+        word(2, &u16b(labels.len() as u16));
+        word(4, &u16b(1));
+        word(5, &u16b(last));
+        word(7, &f32b(if float { -0.1 } else { 0.5 }));
+        word(9, &u16b(3));
+        word(11, &f32b(100.0));
+        let mut p = vec![1u8, 0x50, 1, if mips { 86 } else { 84 }];
+        p.extend([5, 0xff]);
+        p.extend(b"POINT");
+        p.extend(u16b(3));
+        p.push(0);
+        p.extend([4, 1]);
+        p.extend(b"USED");
+        p.extend(u16b(7));
+        p.extend([2, 0]);
+        p.extend(u16b(labels.len() as u16));
+        p.push(0);
+        p.extend([6, 1]);
+        p.extend(b"LABELS");
+        p.extend(u16b(2 + 4 + 4 * labels.len() as u16 + 1));
+        p.extend([0xff, 2, 4, labels.len() as u8]);
+        for l in labels {
+            let mut l = l.as_bytes().to_vec();
+            l.resize(4, b' ');
+            p.extend(l);
+        }
+        p.push(0);
+        if let Some(n) = frames_param {
+            p.extend([6, 1]);
+            p.extend(b"FRAMES");
+            p.extend(u16b(0));
+            p.extend([4, 0]);
+            p.extend(f32b(n));
+            p.push(0);
+        }
+        b[512..512 + p.len()].copy_from_slice(&p);
+        for f in 0..frames {
+            for k in 0..labels.len() {
+                let v = [f as f32, k as f32, 1.0];
+                if float {
+                    for x in v {
+                        b.extend(f32b(x));
+                    }
+                    b.extend(f32b(f32::from(w(f, k))));
+                } else {
+                    for x in v {
+                        b.extend(u16b((x / 0.5) as i16 as u16));
+                    }
+                    b.extend(u16b(w(f, k) as u16));
+                }
+            }
+        }
+        b
+    }
+
+    fn read_all(b: &[u8], wanted: &[&str]) -> Result<Trial, MarkerError> {
+        let wanted: Vec<String> = wanted.iter().map(|s| s.to_string()).collect();
+        read(
+            Path::new("t.c3d"),
+            std::io::Cursor::new(b),
+            b.len() as u64,
+            &wanted,
+        )
+    }
+
+    #[test]
+    fn integer_big_endian_files() {
+        let b = build(true, false, &["A", "B"], 3, 3, None, |f, k| {
+            if f == 1 && k == 1 { -1 } else { 5 }
+        });
+        let t = read_all(&b, &["B", "A"]).unwrap();
+        assert_eq!(t.frames, [1, 2, 3]);
+        assert_eq!(t.times[2], Some(0.02));
+        assert_eq!(t.points[0][0], Some(Vector3::new(0.0, 1.0, 1.0)));
+        assert_eq!(t.points[0][1], None, "residual word -1");
+        assert_eq!(t.points[1][2], Some(Vector3::new(2.0, 0.0, 1.0)));
+        // One frame short: truncated, with the two frames present.
+        let cut = &b[..b.len() - 1];
+        match read_all(cut, &["A"]) {
+            Err(MarkerError::Truncated {
+                expected: 3,
+                present: 2,
+                partial,
+                ..
+            }) => {
+                assert_eq!(partial.frames, [1, 2]);
+            }
+            other => panic!("{other:?}"),
+        }
+    }
+
+    #[test]
+    fn more_than_65535_frames_from_point_frames() {
+        let n = 70_000;
+        let b = build(false, true, &["A"], n, 65535, Some(n as f32), |_, _| 0);
+        let t = read_all(&b, &["A"]).unwrap();
+        assert_eq!(t.frames.len(), n);
+        assert_eq!(
+            t.points[0][n - 1],
+            Some(Vector3::new((n - 1) as f64, 0.0, 1.0))
+        );
+        // POINT:FRAMES larger than the data: truncated, not an allocation.
+        let b = build(false, true, &["A"], 10, 65535, Some(1e9), |_, _| 0);
+        assert!(matches!(
+            read_all(&b, &["A"]),
+            Err(MarkerError::Truncated {
+                expected: 1_000_000_000,
+                present: 10,
+                ..
+            })
+        ));
+    }
 
     #[test]
     fn residual_rule() {
