@@ -390,22 +390,23 @@ fn write_stdout(
 /// Reads the trial; a truncated C3D is an error, or with --allow-partial
 /// a warning and the frames present.
 fn load_trial(args: &JointAnglesArgs, wanted: &[String]) -> Result<Trial, Failure> {
-    match markers::load(&args.file, wanted, args.rate) {
-        Ok(t) => Ok(t),
-        Err(e @ MarkerError::Truncated { .. }) if args.allow_partial => {
+    let e = match markers::load(&args.file, wanted, args.rate) {
+        Ok(t) => return Ok(t),
+        Err(e) => e,
+    };
+    let msg = e.to_string();
+    match e {
+        MarkerError::Truncated { partial, .. } if args.allow_partial => {
             let _ = writeln!(
                 io::stderr(),
-                "warning: {e}; --allow-partial: writing the frames present"
+                "warning: {msg}; --allow-partial: writing the frames present"
             );
-            match e {
-                MarkerError::Truncated { partial, .. } => Ok(*partial),
-                _ => unreachable!("matched above"),
-            }
+            Ok(*partial)
         }
-        Err(e @ MarkerError::Truncated { .. }) => Err(failed(format!(
-            "{e}; nothing written (--allow-partial writes the frames present)"
+        MarkerError::Truncated { .. } => Err(failed(format!(
+            "{msg}; nothing written (--allow-partial writes the frames present)"
         ))),
-        Err(e) => Err(failed(e.to_string())),
+        _ => Err(failed(msg)),
     }
 }
 

@@ -128,7 +128,7 @@ pub struct TrialAngles {
     pub refused: Vec<Refusal>,
 }
 
-/// The segment frame of `segment` in every row of `trial`, `None` where one
+/// The segment frame of `segment` in `rows` of `trial`, `None` where one
 /// of its markers is missing or the geometry refuses them (those rows are
 /// pushed to `refused`); `progress` is called with each row's index
 /// before its frame is built.
@@ -136,6 +136,7 @@ fn segment_frames(
     trial: &Trial,
     segment: &Segment,
     side: Side,
+    rows: std::ops::Range<usize>,
     progress: &mut impl FnMut(usize),
     refused: &mut Vec<Refusal>,
 ) -> Result<Vec<Option<Rotation3<f64>>>, TrialAnglesError> {
@@ -151,10 +152,9 @@ fn segment_frames(
                 })
         })
         .collect::<Result<Vec<_>, _>>()?;
-    let n = trial.frames.len();
-    let mut out = Vec::with_capacity(n);
+    let mut out = Vec::with_capacity(rows.len());
     let mut markers: Vec<Vector3<f64>> = Vec::with_capacity(tracks.len());
-    for row in 0..n {
+    for row in rows {
         progress(row);
         markers.clear();
         markers.extend(tracks.iter().map_while(|t| t[row]));
@@ -218,9 +218,13 @@ pub fn trial_angles(
     trial_angles_with_progress(trial, kind, proximal, distal, |_| {})
 }
 
+/// Rows per chunk of [`trial_angles_lenient`].
+const CHUNK: usize = 4096;
+
 /// [`trial_angles`], calling `progress` with the index of each row before
-/// its segment frame is built: 0 to n - 1 for the proximal segment, then
-/// again for the distal one. Strict: the first row the geometry refuses is
+/// its segment frame is built: for each chunk of 4096 rows, its rows for
+/// the proximal segment, then again for the distal one (0 to n - 1 twice
+/// for a trial of up to 4096 rows). Strict: the first row the geometry refuses is
 /// an error ([`TrialAnglesError::Segment`]); [`trial_angles_lenient`]
 /// keeps such rows as `None` instead.
 pub fn trial_angles_with_progress(
@@ -256,22 +260,55 @@ pub fn trial_angles_lenient(
     distal: &Segment,
     mut progress: impl FnMut(usize),
 ) -> Result<TrialAngles, TrialAnglesError> {
+    let n = trial.frames.len();
+    let mut angles = Vec::with_capacity(n);
     let mut refused = Vec::new();
-    let p = segment_frames(trial, proximal, Side::Proximal, &mut progress, &mut refused)?;
-    let mut distal_refused = Vec::new();
-    let d = segment_frames(
-        trial,
-        distal,
-        Side::Distal,
-        &mut progress,
-        &mut distal_refused,
-    )?;
-    // A row refused for both segments is reported once, for the proximal.
-    // A row refused for both segments is reported once, for the proximal
-    // one; a row with a proximal marker missing is a missing row.
-    refused.extend(distal_refused.into_iter().filter(|r| p[r.row].is_some()));
+    // In chunks of rows, so the segment frames in memory at once are a
+    // chunk's, not the trial's (160 bytes a row for the two of them).
+    let mut start = 0;
+    loop {
+        let rows = start..(start + CHUNK).min(n);
+        let mut prox_refused = Vec::new();
+        let p = segment_frames(
+            trial,
+            proximal,
+            Side::Proximal,
+            rows.clone(),
+            &mut progress,
+            &mut prox_refused,
+        )?;
+        let mut distal_refused = Vec::new();
+        let d = segment_frames(
+            trial,
+            distal,
+            Side::Distal,
+            rows.clone(),
+            &mut progress,
+            &mut distal_refused,
+        )?;
+        refused.extend(prox_refused);
+        // A row refused for both segments is reported once, for the
+        // proximal one; a row with a proximal marker missing is a missing
+        // row.
+        refused.extend(
+            distal_refused
+                .into_iter()
+                .filter(|r| p[r.row - start].is_some()),
+        );
+        let chunk = trial_joint_angles(kind, &p, &d).map_err(|e| match e {
+            TrialError::NotRotation { frame, error } => TrialError::NotRotation {
+                frame: frame + start,
+                error,
+            },
+            e => e,
+        })?;
+        angles.extend(chunk);
+        start = rows.end;
+        if start >= n {
+            break;
+        }
+    }
     refused.sort_by_key(|r| r.row);
-    let angles = trial_joint_angles(kind, &p, &d)?;
     Ok(TrialAngles { angles, refused })
 }
 

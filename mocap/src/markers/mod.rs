@@ -406,47 +406,43 @@ fn resolve(
         .collect()
 }
 
-/// Whether `prefix` (the first bytes of a file) reads as text: UTF-8 (an
-/// incomplete character at the very end allowed, where the prefix was cut)
-/// with no control characters other than tab, line feed, carriage return
-/// and form feed.
-fn is_text(prefix: &[u8], cut: bool) -> bool {
-    let valid = match std::str::from_utf8(prefix) {
-        Ok(s) => s,
-        Err(e) if cut && e.error_len().is_none() => {
-            // Safe: valid up to here.
-            std::str::from_utf8(&prefix[..e.valid_up_to()]).unwrap_or("")
-        }
-        Err(_) => return false,
-    };
-    !valid
-        .chars()
-        .any(|c| c.is_control() && !matches!(c, '\t' | '\n' | '\r' | '\x0c'))
+/// Whether byte `b` is a control byte that text does not hold (all but
+/// tab, line feed, carriage return and form feed).
+fn is_control(b: u8) -> bool {
+    (b < 0x20 && !matches!(b, b'\t' | b'\n' | b'\r' | 0x0c)) || b == 0x7f
+}
+
+/// Whether `prefix` (the first bytes of a file) reads as text: no control
+/// bytes but tab, LF, CR and FF. Bytes of 0x80 and above are allowed, so
+/// a CSV in Latin-1 or cut inside a UTF-8 character is still text; a C3D
+/// header (mostly 16-bit words, its unused words zero) always has some
+/// zero bytes.
+fn is_text(prefix: &[u8]) -> bool {
+    !prefix.iter().any(|&b| is_control(b))
 }
 
 /// How many first bytes of a file [`detect`] looks at.
 pub const SNIFF_BYTES: usize = 512;
 
 /// Which reader `path` goes to, from its extension and `prefix`, its first
-/// [`SNIFF_BYTES`] bytes (fewer if the file is shorter); `cut` says the
-/// file goes on after `prefix`. The rule:
+/// [`SNIFF_BYTES`] bytes (fewer if the file is shorter). The rule:
 ///
 /// - name ending `.c3d` (any case): C3D, if the second byte is the C3D
 ///   signature 0x50; else an error;
 /// - name ending `.csv` or `.txt`: CSV, if the first bytes are text; else
 ///   an error;
-/// - any other name: CSV if the first bytes are text (UTF-8 without
-///   control characters other than tab, CR, LF, FF: a C3D header always
-///   holds some), else C3D if the file has a 512-byte header whose second
-///   byte is 0x50, else neither (an error).
+/// - any other name: CSV if the first bytes are text (no control bytes
+///   other than tab, CR, LF, FF: a C3D header always holds some zero
+///   bytes), else C3D if the file has a 512-byte header whose second byte
+///   is 0x50, else neither (an error).
 ///
 /// So a CSV whose first column is `RPSI_x` (second byte `P`, 0x50) is a
 /// CSV, and a binary file is never handed to the CSV reader.
-pub fn detect(path: &Path, prefix: &[u8], cut: bool) -> Result<FileKind, MarkerError> {
+pub fn detect(path: &Path, prefix: &[u8]) -> Result<FileKind, MarkerError> {
     let ext = path
         .extension()
         .map(|e| e.to_string_lossy().to_ascii_lowercase());
-    let text = is_text(prefix, cut);
+    let text = is_text(prefix);
     let c3d_signature = prefix.len() >= 2 && prefix[1] == 0x50;
     let not = |why: String| MarkerError::NotTrajectory {
         path: path.to_path_buf(),
@@ -456,8 +452,7 @@ pub fn detect(path: &Path, prefix: &[u8], cut: bool) -> Result<FileKind, MarkerE
         let (i, b) = prefix
             .iter()
             .enumerate()
-            .find(|(_, b)| b.is_ascii_control() && !matches!(b, b'\t' | b'\n' | b'\r' | 0x0c))
-            .or_else(|| prefix.iter().enumerate().find(|(_, b)| **b >= 0x80))
+            .find(|(_, b)| is_control(**b))
             .map_or((0, 0), |(i, b)| (i, *b));
         format!("binary content (byte {} is 0x{b:02x})", i + 1)
     };
@@ -505,12 +500,7 @@ pub fn load(path: &Path, wanted: &[String], rate: Option<f64>) -> Result<Trial, 
         .take(SNIFF_BYTES as u64)
         .read_to_end(&mut prefix)
         .map_err(io_err)?;
-    let cut = if meta.is_file() {
-        meta.len() > prefix.len() as u64
-    } else {
-        prefix.len() == SNIFF_BYTES
-    };
-    match detect(path, &prefix, cut)? {
+    match detect(path, &prefix)? {
         FileKind::C3d => {
             if !meta.is_file() {
                 return Err(MarkerError::NotTrajectory {
@@ -534,7 +524,7 @@ pub fn load_bytes(
     rate: Option<f64>,
 ) -> Result<Trial, MarkerError> {
     let prefix = &bytes[..bytes.len().min(SNIFF_BYTES)];
-    match detect(path, prefix, bytes.len() > prefix.len())? {
+    match detect(path, prefix)? {
         FileKind::C3d => c3d::read(path, Cursor::new(bytes), bytes.len() as u64, wanted),
         FileKind::Csv => csv::read(path, bytes, wanted, rate),
     }
@@ -575,31 +565,23 @@ mod tests {
             h
         };
         let p = Path::new;
-        assert_eq!(detect(p("a"), &c3d_header, true).unwrap(), FileKind::C3d);
-        assert_eq!(
-            detect(p("a.C3D"), &c3d_header, true).unwrap(),
-            FileKind::C3d
-        );
-        assert!(detect(p("a.csv"), &c3d_header, true).is_err());
+        assert_eq!(detect(p("a"), &c3d_header).unwrap(), FileKind::C3d);
+        assert_eq!(detect(p("a.C3D"), &c3d_header).unwrap(), FileKind::C3d);
+        assert!(detect(p("a.csv"), &c3d_header).is_err());
         // Standard marker names whose second letter is P: always CSV.
         for first in ["RPSI_x,RPSI_y", "LPSI_x", "SPINE_x"] {
             let mut csv = first.as_bytes().to_vec();
             csv.resize(600, b'1');
-            assert_eq!(detect(p("t"), &csv[..512], true).unwrap(), FileKind::Csv);
-            assert_eq!(
-                detect(p("t.csv"), &csv[..512], true).unwrap(),
-                FileKind::Csv
-            );
+            assert_eq!(detect(p("t"), &csv[..512]).unwrap(), FileKind::Csv);
+            assert_eq!(detect(p("t.csv"), &csv[..512]).unwrap(), FileKind::Csv);
         }
-        let e = detect(p("zero"), &[0; 512], true).unwrap_err();
+        let e = detect(p("zero"), &[0; 512]).unwrap_err();
         assert!(e.to_string().contains("not a C3D or CSV"), "{e}");
-        assert!(detect(p("a.c3d"), b"frame,A_x\n", false).is_err());
-        // A multi-byte character cut by the prefix is still text.
-        assert!(is_text("ab\u{e9}".as_bytes().split_last().unwrap().1, true));
-        assert!(!is_text(
-            "ab\u{e9}".as_bytes().split_last().unwrap().1,
-            false
-        ));
+        assert!(detect(p("a.c3d"), b"frame,A_x\n").is_err());
+        // Latin-1, and a UTF-8 character cut by the prefix: still text.
+        assert!(is_text(b"Gen\xe8ve_x,Gen\xe8ve_y\r\n"));
+        assert!(is_text("ab\u{e9}".as_bytes().split_last().unwrap().1));
+        assert!(!is_text(b"a,b\x1b[0m"));
     }
 
     #[test]
