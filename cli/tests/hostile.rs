@@ -568,6 +568,54 @@ fn plot_with_time_at_f64_max_finishes() {
     assert!(fs::read_to_string(&svg).unwrap().starts_with("<svg"));
 }
 
+#[test]
+fn seeded_mutants_through_the_binary_under_a_memory_limit() {
+    // 40 mutants of S (the mocap mutation test runs 500 in-process with a
+    // counting allocator; these check the command's exit and stderr).
+    let s = sample();
+    let mut state: u64 = 16;
+    let mut next = move || {
+        state = state
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        (state >> 33) as usize
+    };
+    let (mut ok, mut refused_n) = (0, 0);
+    for i in 0..40 {
+        let mut m = s.clone();
+        match i % 4 {
+            0 => word(&mut m, 1 + next() % 12, next() as u16),
+            1 => m.truncate(next() % s.len()),
+            2 => {
+                let at = 512 + next() % (18944 - 512);
+                m[at] = next() as u8;
+            }
+            _ => {
+                let at = next() % 512;
+                m[at] = next() as u8;
+            }
+        }
+        let path = tmp(&format!("mutant-{i}.c3d"));
+        fs::write(&path, &m).unwrap();
+        let (o, t) = hip(&path, &["--allow-partial"]);
+        assert!(t < Duration::from_secs(10), "mutant {i}: {t:?}");
+        match o.status.code() {
+            Some(0) => ok += 1,
+            Some(1) => {
+                let e = stderr(&o);
+                assert_eq!(e.lines().count(), 1, "mutant {i}: {e}");
+                let line = e.trim_end();
+                assert!(line.starts_with("error: "), "mutant {i}: {line}");
+                assert!(line.chars().count() <= 400, "mutant {i}: {line}");
+                assert!(!line.chars().any(char::is_control), "mutant {i}: {line:?}");
+                refused_n += 1;
+            }
+            other => panic!("mutant {i}: exit {other:?}: {}", stderr(&o)),
+        }
+    }
+    assert!(ok > 0 && refused_n > 0, "{ok} read, {refused_n} refused");
+}
+
 /// Writes the bomb files, a 100k-column header and a 1M-frame CSV to
 /// `$ROTSEQ_BOMB_DIR` for scripts/measure_hostile.sh.
 #[test]
