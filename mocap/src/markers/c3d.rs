@@ -22,6 +22,7 @@
 
 use super::{MarkerError, Trial, resolve, trim_label};
 use nalgebra::Vector3;
+use std::collections::HashMap;
 use std::fmt;
 use std::io::{self, Read, Seek, SeekFrom};
 use std::path::Path;
@@ -222,12 +223,15 @@ fn parameters(s: &[u8], base: u64, proc_: Processor) -> Result<Vec<(String, Para
         }
         p = to;
     }
+    // Group names by id (the first record of an id wins), so naming the
+    // parameters is linear.
+    let mut names: Vec<Option<String>> = vec![None; 129];
+    for (id, name) in groups {
+        names[usize::from(id)].get_or_insert(name);
+    }
     Ok(params
         .into_iter()
-        .filter_map(|prm| {
-            let g = groups.iter().find(|(id, _)| *id == prm.group)?;
-            Some((g.1.clone(), prm))
-        })
+        .filter_map(|prm| Some((names[usize::from(prm.group)].clone()?, prm)))
         .collect())
 }
 
@@ -359,12 +363,13 @@ pub(super) fn read<R: Read + Seek>(
     let mut section = vec![0u8; section_len as usize];
     read_at(&mut r, base, &mut section).map_err(io_err)?;
     let params = parameters(&section, base, proc_).map_err(c3d)?;
-    let find = |group: &str, name: &str| {
-        params
-            .iter()
-            .find(|(g, p)| g == group && p.name == name)
-            .map(|(_, p)| p)
-    };
+    // One hash map (the first of duplicate names wins): lookups stay O(1)
+    // however many records a hostile section holds.
+    let mut index: HashMap<(&str, &str), &Param<'_>> = HashMap::new();
+    for (g, p) in &params {
+        index.entry((g.as_str(), p.name.as_str())).or_insert(p);
+    }
+    let find = |group: &str, name: &str| index.get(&(group, name)).copied();
 
     let word = |i: usize| proc_.u16([h[2 * i - 2], h[2 * i - 1]]);
     let float_word = |i: usize| proc_.f32([h[2 * i - 2], h[2 * i - 1], h[2 * i], h[2 * i + 1]]);
@@ -490,14 +495,15 @@ pub(super) fn read<R: Read + Seek>(
         } else {
             format!("LABELS{k}")
         };
-        let Some(p) = params
-            .iter()
-            .find(|(g, p)| g == "POINT" && p.name == name)
-            .map(|(_, p)| p)
-        else {
+        let Some(p) = find("POINT", &name) else {
             break;
         };
+        let before = labels.len();
         labels.extend(p.strings());
+        // An empty LABELSk ends the list: no run of empty records.
+        if labels.len() == before {
+            break;
+        }
         if labels.len() >= points as usize {
             break;
         }
@@ -692,6 +698,30 @@ mod tests {
                 ..
             })
         ));
+    }
+
+    #[test]
+    fn a_section_full_of_records_is_walked_in_linear_time() {
+        // 255 blocks of alternating one-letter groups and parameters
+        // (about 10 000 of each): naming them was groups x parameters.
+        let mut s = vec![0u8; 255 * 512];
+        s[3] = 84;
+        let mut p = 4;
+        let mut k = 0u8;
+        while p + 16 < s.len() {
+            let id = 1 + k % 127;
+            // Group: name `G`, offset 3, no description.
+            s[p..p + 6].copy_from_slice(&[1, (-(id as i8)) as u8, b'G', 3, 0, 0]);
+            p += 6;
+            // Parameter of that group: name `P`, byte type, no dimensions.
+            s[p..p + 9].copy_from_slice(&[1, id, b'P', 6, 0, 1, 0, 7, 0]);
+            p += 9;
+            k = k.wrapping_add(1);
+        }
+        let start = std::time::Instant::now();
+        let params = parameters(&s, 512, Processor::Intel).unwrap();
+        assert!(params.len() > 8000, "{}", params.len());
+        assert!(start.elapsed().as_secs_f64() < 2.0, "{:?}", start.elapsed());
     }
 
     #[test]
