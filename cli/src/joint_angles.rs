@@ -137,7 +137,7 @@ pub struct JointAnglesArgs {
     /// Frame rate in Hz for a CSV without a `time` column (C3D files carry theirs)
     #[arg(long, value_name = "HZ", value_parser = parse_rate)]
     rate: Option<f64>,
-    /// Read a truncated C3D file (fewer frames than its header says): write the frames present, with a warning, and exit 0
+    /// Read a truncated file (a C3D with fewer frames than its header says, a CSV cut inside its last row): write the whole frames present, with a warning, and exit 0
     #[arg(long)]
     allow_partial: bool,
     /// A frame whose markers fix no segment frame is an error (exit 1), not a `missing` row
@@ -396,14 +396,16 @@ fn load_trial(args: &JointAnglesArgs, wanted: &[String]) -> Result<Trial, Failur
     };
     let msg = e.to_string();
     match e {
-        MarkerError::Truncated { partial, .. } if args.allow_partial => {
+        MarkerError::Truncated { partial, .. } | MarkerError::CsvCut { partial, .. }
+            if args.allow_partial =>
+        {
             let _ = writeln!(
                 io::stderr(),
                 "warning: {msg}; --allow-partial: writing the frames present"
             );
             Ok(*partial)
         }
-        MarkerError::Truncated { .. } => Err(failed(format!(
+        MarkerError::Truncated { .. } | MarkerError::CsvCut { .. } => Err(failed(format!(
             "{msg}; nothing written (--allow-partial writes the frames present)"
         ))),
         _ => Err(failed(msg)),

@@ -215,6 +215,20 @@ fn truncation_is_an_error_or_with_allow_partial_a_warning() {
         "{}",
         stderr(&o)
     );
+    // A CSV cut inside its last row.
+    let mut text = csv(&SEG, 10);
+    text.truncate(text.len() - 4);
+    let cut_csv = tmp("cut.csv");
+    fs::write(&cut_csv, text).unwrap();
+    let (o, _) = angles(&cut_csv, &[]);
+    refused(
+        &o,
+        "truncated: the file ends inside the row of line 11, after 9 whole rows; nothing written",
+    );
+    let (o, _) = angles(&cut_csv, &["--allow-partial"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert_eq!(rows(&o), 9);
+    assert!(stderr(&o).starts_with("warning: "), "{}", stderr(&o));
     // A cut inside a frame: the partial frame is not read.
     let mid = tmp("cut-mid.c3d");
     fs::write(&mid, &s[..18944 + 150 * 2440 + 1000]).unwrap();

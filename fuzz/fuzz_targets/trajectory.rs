@@ -25,7 +25,8 @@ fuzz_target!(|data: &[u8]| {
     match load_bytes(Path::new(name), bytes, &wanted, Some(100.0)) {
         Ok(t) => check(&t),
         Err(e) => {
-            if let MarkerError::Truncated { partial, .. } = &e {
+            if let MarkerError::Truncated { partial, .. } | MarkerError::CsvCut { partial, .. } = &e
+            {
                 check(partial);
             }
             let msg = e.to_string();

@@ -90,7 +90,10 @@ fn check(name: &str, bytes: &[u8], wanted: &[String], what: &str) -> bool {
             );
             assert!(!msg.chars().any(char::is_control), "{what}: {msg:?}");
             assert!(!msg.contains("Error("), "{what}: a debug dump: {msg}");
-            matches!(e, MarkerError::Truncated { .. })
+            matches!(
+                e,
+                MarkerError::Truncated { .. } | MarkerError::CsvCut { .. }
+            )
         }
     }
 }

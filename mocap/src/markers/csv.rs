@@ -198,7 +198,19 @@ pub(super) fn read<R: Read>(
         match reader.read_byte_record(&mut record) {
             Ok(true) => {}
             Ok(false) => break,
-            Err(e) => return Err(csv_err(e, false, line + 1)),
+            Err(e) => {
+                // A short last row: the file was cut inside it.
+                if matches!(e.kind(), ::csv::ErrorKind::UnequalLengths { .. })
+                    && matches!(reader.read_byte_record(&mut record), Ok(false))
+                {
+                    return Err(MarkerError::CsvCut {
+                        path: path.to_path_buf(),
+                        line: e.position().map_or(line + 1, |p| p.line()),
+                        partial: Box::new(trial),
+                    });
+                }
+                return Err(csv_err(e, false, line + 1));
+            }
         }
         row += 1;
         line = record.position().map_or(line + 1, |p| p.line());
@@ -291,6 +303,21 @@ mod tests {
             "{e}"
         );
         assert!(matches!(e, MarkerError::NotANumber { line: 2, .. }));
+    }
+
+    #[test]
+    fn a_cut_last_row_keeps_the_whole_rows() {
+        match load("A_x,A_y,A_z\n1,2,3\n4,5,6\n7,8", &["A"]) {
+            Err(MarkerError::CsvCut {
+                line: 4, partial, ..
+            }) => {
+                assert_eq!(partial.frames, [1, 2]);
+            }
+            other => panic!("{other:?}"),
+        }
+        // A short row that is not the last is a malformed file.
+        let e = load("A_x,A_y,A_z\n1,2\n4,5,6\n", &["A"]).unwrap_err();
+        assert!(matches!(e, MarkerError::Csv { header: false, .. }), "{e}");
     }
 
     #[test]

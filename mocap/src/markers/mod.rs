@@ -126,6 +126,16 @@ pub enum MarkerError {
         /// The trajectories of the frames present.
         partial: Box<Trial>,
     },
+    /// The CSV file ends inside its last row (fewer cells than the header:
+    /// a cut file). The rows before it are in `partial`.
+    CsvCut {
+        /// The file.
+        path: PathBuf,
+        /// 1-based line of the cut row.
+        line: u64,
+        /// The trajectories of the whole rows.
+        partial: Box<Trial>,
+    },
     /// The CSV reader failed: a malformed header or row, or a line longer
     /// than [`MAX_LINE_BYTES`].
     Csv {
@@ -209,6 +219,16 @@ impl fmt::Display for MarkerError {
                 f,
                 "{}: truncated: the header says {expected} frames but the file holds {present} whole frames",
                 path.display()
+            ),
+            MarkerError::CsvCut {
+                path,
+                line,
+                partial,
+            } => write!(
+                f,
+                "{}: truncated: the file ends inside the row of line {line}, after {} whole rows",
+                path.display(),
+                partial.frames.len()
             ),
             MarkerError::Csv {
                 path,
@@ -477,7 +497,9 @@ pub fn detect(path: &Path, prefix: &[u8]) -> Result<FileKind, MarkerError> {
 /// Reads `wanted` from `path`: a C3D or a CSV by [`detect`]. `rate` (Hz)
 /// gives CSV rows a time when the file has no `time` column. A C3D file
 /// with fewer frames than its header says is a
-/// [`MarkerError::Truncated`] holding the frames that are there.
+/// [`MarkerError::Truncated`] holding the frames that are there; a CSV
+/// that ends inside its last row a [`MarkerError::CsvCut`] holding the
+/// whole rows.
 ///
 /// ```
 /// use rotseq_mocap::markers::load;
