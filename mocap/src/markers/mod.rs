@@ -298,7 +298,8 @@ impl Error for MarkerError {}
 
 /// `text` made safe to quote in a one-line message: control characters
 /// (newlines, NUL, escape sequences, ...) escaped as `\n`, `\u{0}`, ...,
-/// and cut after `max` characters with an ellipsis.
+/// and cut with an ellipsis where the escaped text would pass `max`
+/// characters.
 ///
 /// ```
 /// use rotseq_mocap::markers::quote;
@@ -307,16 +308,22 @@ impl Error for MarkerError {}
 /// ```
 pub fn quote(text: &str, max: usize) -> String {
     let mut out = String::new();
-    for (i, c) in text.chars().enumerate() {
-        if i == max {
+    // Counted after escaping, so a text of control characters cannot
+    // make a quote five times longer (found by fuzzing).
+    let mut n = 0;
+    for c in text.chars() {
+        let piece: String = if c.is_control() {
+            c.escape_default().collect()
+        } else {
+            c.into()
+        };
+        let len = piece.chars().count();
+        if n + len > max {
             out.push('…');
             break;
         }
-        if c.is_control() {
-            out.extend(c.escape_default());
-        } else {
-            out.push(c);
-        }
+        n += len;
+        out.push_str(&piece);
     }
     out
 }
@@ -611,6 +618,9 @@ mod tests {
         assert_eq!(quote("\x1b[31mred", 40), "\\u{1b}[31mred");
         assert_eq!(quote(&"x".repeat(1000), 5), "xxxxx…");
         assert_eq!(quote("", 5), "");
+        // The limit counts escapes: NUL bytes are five characters each.
+        assert_eq!(quote("\0\0\0", 12), "\\u{0}\\u{0}…");
+        assert!(quote(&"\u{1}".repeat(100), 40).chars().count() <= 41);
     }
 
     #[test]
