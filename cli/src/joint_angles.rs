@@ -36,8 +36,8 @@ residual word negative; CSV: empty or NaN cell), or whose markers fix no
 segment frame (coincident, collinear), keeps its row with empty angles and
 lock `missing`; the numbers of such frames are reported on stderr (with
 --strict a refused frame is an error). Nothing is interpolated, nothing
-dropped. A C3D file with fewer frames than its header says is an error
-unless --allow-partial. --output and --plot are written to temporary files
+dropped. A C3D file with fewer frames than its header says, or a CSV cut
+inside its last row, is an error unless --allow-partial. --output and --plot are written to temporary files
 and renamed into place only when both are complete; an output that is the
 input or the other output is refused.";
 
