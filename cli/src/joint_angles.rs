@@ -6,17 +6,17 @@
 //! reports on stderr.
 
 use crate::joint_trials::{self, Proximal};
+use crate::output::{Staged, check_distinct};
 use crate::plot;
 use clap::Args;
 use rotseq::{Axis, SequenceKind};
 use rotseq_mocap::joint::TrialFrame;
-use rotseq_mocap::markers::{self, Trial};
-use rotseq_mocap::trial::{Segment, trial_angles_with_progress};
+use rotseq_mocap::markers::{self, MarkerError, Trial};
+use rotseq_mocap::trial::{Refusal, Segment, TrialAngles, trial_angles_lenient};
 use rotseq_mocap::{Construction, Preset};
 use std::fmt::Write as _;
-use std::fs::File;
 use std::io::{self, BufWriter, ErrorKind, IsTerminal, Write};
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use std::process::ExitCode;
 
 /// `joint-angles --help`.
@@ -28,11 +28,20 @@ T_c = R_dist^T R_prox (eq. 1.15) and decomposes it, frame/intrinsic, in
 `frame,time,a1,a2,a3,lock` per frame (the angle columns are named after the
 preset when one is used).
 
-FILE is a C3D file (`.c3d`) or a CSV of trajectories with columns
-LABEL_x,LABEL_y,LABEL_z (and optionally `frame` and `time`). A frame in
-which a needed marker is missing (C3D: residual word negative; CSV: empty or
-NaN cell) keeps its row with empty angles and lock `missing`; the number of
-such frames is reported on stderr. Nothing is interpolated, nothing dropped.
+FILE is a C3D file or a CSV of trajectories with columns
+LABEL_x,LABEL_y,LABEL_z (and optionally `frame` and `time`): a name ending
+`.c3d` is read as C3D, `.csv` or `.txt` as CSV; any other name as CSV if it
+starts with text, as C3D if it starts with a C3D header (see
+docs/JOINT_ANGLES.md). A frame in which a needed marker is missing (C3D:
+residual word negative; CSV: empty or NaN cell), or whose markers fix no
+segment frame (coincident, collinear), keeps its row with empty angles and
+lock `missing`; the numbers of such frames are reported on stderr (with
+--strict a refused frame is an error). Nothing is interpolated, nothing
+dropped. A C3D file with fewer frames than its header says, or a CSV cut
+inside its last row, is an error unless --allow-partial. Every output
+(--output, --plot, --plot-velocity) is written to a temporary file and
+renamed into place only when all are complete; an output that is the input
+or another output is refused.
 
 Trials: --continuous gives each frame the solution nearest the previous
 frame (angles run on past +-180 and through gimbal lock, where a3 keeps
@@ -151,6 +160,12 @@ pub struct JointAnglesArgs {
     /// Rank the 12 sequences by closest approach to gimbal lock over the trial (Markdown table instead of the CSV)
     #[arg(long, conflicts_with_all = ["velocity", "continuous"])]
     compare_sequences: bool,
+    /// Read a truncated file (a C3D with fewer frames than its header says, a CSV cut inside its last row): write the whole frames present, with a warning, and exit 0
+    #[arg(long)]
+    allow_partial: bool,
+    /// A frame whose markers fix no segment frame is an error (exit 1), not a `missing` row
+    #[arg(long)]
+    strict: bool,
 }
 
 /// A finite, positive rate.
@@ -323,9 +338,9 @@ fn compute(
     kind: SequenceKind,
     proximal: &Segment,
     distal: &Segment,
-) -> Result<Vec<TrialFrame>, Failure> {
+) -> Result<TrialAngles, Failure> {
     let progress = Progress::new(trial.frames.len());
-    let result = trial_angles_with_progress(trial, kind, proximal, distal, |row| {
+    let result = trial_angles_lenient(trial, kind, proximal, distal, |row| {
         progress.tick(row);
     });
     progress.finish();
@@ -389,44 +404,83 @@ fn write_csv<W: Write>(
     out.flush()
 }
 
-fn write_output(
-    args: &JointAnglesArgs,
+/// Writes the CSV to stdout (streamed; a closed stdout is not an error).
+fn write_stdout(
     trial: &Trial,
     angles: &[TrialFrame],
     conv: &Convention,
+    degrees: bool,
     velocity: Option<&[Option<joint_trials::JointVelocity>]>,
 ) -> Result<(), Failure> {
-    let result = match &args.output {
-        Some(path) => {
-            let f = File::create(path)
-                .map_err(|e| failed(format!("creating {}: {e}", path.display())))?;
-            write_csv(
-                BufWriter::with_capacity(64 * 1024, f),
-                trial,
-                angles,
-                conv,
-                args.degrees,
-                velocity,
-            )
-            .map_err(|e| (e, Some(path.as_path())))
-        }
-        None => write_csv(
-            BufWriter::with_capacity(64 * 1024, io::stdout().lock()),
-            trial,
-            angles,
-            conv,
-            args.degrees,
-            velocity,
-        )
-        .map_err(|e| (e, None)),
-    };
-    match result {
+    let out = BufWriter::with_capacity(64 * 1024, io::stdout().lock());
+    match write_csv(out, trial, angles, conv, degrees, velocity) {
         Ok(()) => Ok(()),
         // A closed stdout (`| head`) is not an error.
-        Err((e, None)) if e.kind() == ErrorKind::BrokenPipe => Ok(()),
-        Err((e, None)) => Err(failed(format!("writing output: {e}"))),
-        Err((e, Some(p))) => Err(failed(format!("writing {}: {e}", p.display()))),
+        Err(e) if e.kind() == ErrorKind::BrokenPipe => Ok(()),
+        Err(e) => Err(failed(format!("writing output: {e}"))),
     }
+}
+
+/// Reads the trial; a truncated C3D is an error, or with --allow-partial
+/// a warning and the frames present.
+fn load_trial(args: &JointAnglesArgs, wanted: &[String]) -> Result<Trial, Failure> {
+    let e = match markers::load(&args.file, wanted, args.rate) {
+        Ok(t) => return Ok(t),
+        Err(e) => e,
+    };
+    let msg = e.to_string();
+    match e {
+        MarkerError::Truncated { partial, .. } | MarkerError::CsvCut { partial, .. }
+            if args.allow_partial =>
+        {
+            let _ = writeln!(
+                io::stderr(),
+                "warning: {msg}; --allow-partial: writing the frames present"
+            );
+            Ok(*partial)
+        }
+        MarkerError::Truncated { .. } | MarkerError::CsvCut { .. } => Err(failed(format!(
+            "{msg}; nothing written (--allow-partial writes the frames present)"
+        ))),
+        _ => Err(failed(msg)),
+    }
+}
+
+/// The stderr summary of the refused frames: how many, and per segment and
+/// reason the count and the first such frame.
+fn refusal_summary(refused: &[Refusal], total: usize) -> String {
+    // Group by segment and kind of reason (the variant, not its numbers).
+    let mut groups: Vec<(String, usize, &Refusal)> = Vec::new();
+    for r in refused {
+        let debug = format!("{:?}", r.error);
+        let variant = debug
+            .split(|c: char| !c.is_alphanumeric())
+            .next()
+            .unwrap_or("");
+        let key = format!("{} {variant}", r.side);
+        match groups.iter_mut().find(|g| g.0 == key) {
+            Some(g) => g.1 += 1,
+            None => groups.push((key, 1, r)),
+        }
+    }
+    let shown: Vec<String> = groups
+        .iter()
+        .take(3)
+        .map(|(_, n, r)| {
+            format!(
+                "{n} {}, first frame {}: {}",
+                r.side,
+                r.frame,
+                markers::quote(&r.error.to_string(), 120)
+            )
+        })
+        .collect();
+    let more = if groups.len() > 3 { "; ..." } else { "" };
+    format!(
+        "{} of {total} frame(s) refused by the segment geometry: written with empty angles and lock `missing` ({}{more})",
+        refused.len(),
+        shown.join("; ")
+    )
 }
 
 /// A segment's name for the plot: its markers' common prefix (`PEL` for
@@ -491,13 +545,27 @@ fn run_inner(args: &JointAnglesArgs) -> Result<(), Failure> {
         .chain(&distal.markers)
         .cloned()
         .collect();
-    let trial = markers::load(&args.file, &wanted, args.rate).map_err(|e| failed(e.to_string()))?;
+    // Before anything is read or written: no output may be the input or
+    // another output.
+    let outputs: Vec<(&str, &std::path::Path)> = [
+        ("--output", &args.output),
+        ("--plot", &args.plot),
+        ("--plot-velocity", &args.plot_velocity),
+    ]
+    .into_iter()
+    .filter_map(|(flag, p)| p.as_deref().map(|p| (flag, p)))
+    .collect();
+    check_distinct(&args.file, &outputs).map_err(failed)?;
+    let trial = load_trial(args, &wanted)?;
     let Some(conv) = conv else {
         return write_comparison(args, &trial, &proximal, &distal);
     };
-    let mut angles = match &proximal {
+    let TrialAngles {
+        mut angles,
+        refused,
+    } = match &proximal {
         Proximal::Segment(p) => compute(&trial, conv.kind, p, &distal)?,
-        Proximal::Reference(r) => rotseq_mocap::frames::trial_angles_in(
+        Proximal::Reference(r) => rotseq_mocap::frames::trial_angles_in_lenient(
             &trial,
             conv.kind,
             *r,
@@ -506,6 +574,23 @@ fn run_inner(args: &JointAnglesArgs) -> Result<(), Failure> {
         )
         .map_err(|e| failed(e.to_string()))?,
     };
+    if args.strict {
+        if let Some(r) = refused.first() {
+            let markers = match r.side {
+                rotseq_mocap::trial::Side::Proximal => proximal.markers(),
+                rotseq_mocap::trial::Side::Distal => &distal.markers,
+            };
+            return Err(failed(format!(
+                "frame {}: {} segment ({}): {} (--strict; {} of {} frame(s) refused, nothing written)",
+                r.frame,
+                r.side,
+                markers.join(","),
+                r.error,
+                refused.len(),
+                angles.len()
+            )));
+        }
+    }
     if args.continuous {
         rotseq::continuity::make_continuous_trial(&mut angles);
     }
@@ -514,8 +599,16 @@ fn run_inner(args: &JointAnglesArgs) -> Result<(), Failure> {
     } else {
         None
     };
-    write_output(args, &trial, &angles, &conv, velocity.as_deref())?;
-    let missing = angles.iter().filter(|f| f.is_none()).count();
+    let mut staged = Staged::default();
+    match &args.output {
+        Some(path) => staged
+            .stage("--output", path, |w| {
+                write_csv(w, &trial, &angles, &conv, args.degrees, velocity.as_deref())
+            })
+            .map_err(failed)?,
+        None => write_stdout(&trial, &angles, &conv, args.degrees, velocity.as_deref())?,
+    }
+    let missing = angles.iter().filter(|f| f.is_none()).count() - refused.len();
     let locked = angles
         .iter()
         .filter(|f| f.is_some_and(|d| d.lock.is_locked()))
@@ -527,6 +620,9 @@ fn run_inner(args: &JointAnglesArgs) -> Result<(), Failure> {
             "{missing} of {} frame(s) missing a marker: written with empty angles and lock `missing`",
             angles.len()
         );
+    }
+    if !refused.is_empty() {
+        let _ = writeln!(err, "{}", refusal_summary(&refused, angles.len()));
     }
     if locked > 0 {
         let a3 = if args.continuous {
@@ -567,14 +663,19 @@ fn run_inner(args: &JointAnglesArgs) -> Result<(), Failure> {
             velocity: false,
         })
         .map_err(|e| failed(format!("drawing {}: {e}", path.display())))?;
-        write_file(path, svg.as_bytes())?;
+        staged
+            .stage("--plot", path, |w| w.write_all(svg.as_bytes()))
+            .map_err(failed)?;
     }
     if let (Some(path), Some(w)) = (&args.plot_velocity, &velocity) {
         let svg = velocity_plot(args, &trial, &conv, &proximal, &distal, w)
             .map_err(|e| failed(format!("drawing {}: {e}", path.display())))?;
-        write_file(path, svg.as_bytes())?;
+        staged
+            .stage("--plot-velocity", path, |w| w.write_all(svg.as_bytes()))
+            .map_err(failed)?;
     }
-    Ok(())
+    // Every output is complete: only now replace the old files.
+    staged.commit().map_err(failed)
 }
 
 /// `--proximal`: `lab`, `progression`, or a segment's markers.
@@ -672,8 +773,11 @@ fn write_comparison(
 ) -> Result<(), Failure> {
     let reports = joint_trials::compare(trial, proximal, distal).map_err(failed)?;
     let table = rotseq_mocap::compare::markdown(&reports);
+    let mut staged = Staged::default();
     match &args.output {
-        Some(path) => write_file(path, table.as_bytes())?,
+        Some(path) => staged
+            .stage("--output", path, |w| w.write_all(table.as_bytes()))
+            .map_err(failed)?,
         None => {
             let mut out = io::stdout().lock();
             match out.write_all(table.as_bytes()).and_then(|()| out.flush()) {
@@ -700,13 +804,11 @@ fn write_comparison(
             &reports,
         )
         .map_err(|e| failed(format!("drawing {}: {e}", path.display())))?;
-        write_file(path, svg.as_bytes())?;
+        staged
+            .stage("--plot", path, |w| w.write_all(svg.as_bytes()))
+            .map_err(failed)?;
     }
-    Ok(())
-}
-
-fn write_file(path: &Path, bytes: &[u8]) -> Result<(), Failure> {
-    std::fs::write(path, bytes).map_err(|e| failed(format!("writing {}: {e}", path.display())))
+    staged.commit().map_err(failed)
 }
 
 /// `rotseq joint-angles`: 0 on success (and on a closed stdout), 1 for

@@ -52,7 +52,8 @@ impl Proximal {
 }
 
 /// The proximal and distal segment frames of every row (the proximal one
-/// repeated when it is a reference frame).
+/// repeated when it is a reference frame); rows the geometry refuses are
+/// `None`, like rows with a missing marker (the angles report them).
 #[allow(clippy::type_complexity)]
 pub fn segment_frames(
     trial: &Trial,
@@ -61,15 +62,23 @@ pub fn segment_frames(
 ) -> Result<(Vec<Option<Rotation3<f64>>>, Vec<Option<Rotation3<f64>>>), String> {
     match proximal {
         Proximal::Reference(r) => {
-            reference_and_segment(trial, *r, Up::default(), distal).map_err(|e| e.to_string())
+            reference_and_segment(trial, *r, Up::default(), distal, &mut Vec::new())
+                .map_err(|e| e.to_string())
         }
         Proximal::Segment(p) => {
             // The proximal segment's frames, as the distal segment of a
             // reference: the lab reference leaves them as they are.
-            let (_, p) = reference_and_segment(trial, Reference::Lab, Up::default(), p)
-                .map_err(|e| e.to_string().replace("distal segment", "proximal segment"))?;
-            let (_, d) = reference_and_segment(trial, Reference::Lab, Up::default(), distal)
-                .map_err(|e| e.to_string())?;
+            let (_, p) =
+                reference_and_segment(trial, Reference::Lab, Up::default(), p, &mut Vec::new())
+                    .map_err(|e| e.to_string().replace("distal segment", "proximal segment"))?;
+            let (_, d) = reference_and_segment(
+                trial,
+                Reference::Lab,
+                Up::default(),
+                distal,
+                &mut Vec::new(),
+            )
+            .map_err(|e| e.to_string())?;
             Ok((p, d))
         }
     }

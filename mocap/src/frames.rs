@@ -19,7 +19,7 @@
 
 use crate::joint::{TrialError, TrialFrame, trial_joint_angles};
 use crate::markers::Trial;
-use crate::trial::{Segment, Side, TrialAnglesError, segment_frames};
+use crate::trial::{Refusal, Segment, Side, TrialAngles, TrialAnglesError, segment_frames};
 use nalgebra::{Matrix3, Rotation3, Vector3};
 use rotseq::{Axis, SequenceKind};
 use std::fmt;
@@ -173,20 +173,54 @@ pub fn trial_angles_in(
     up: Up,
     segment: &Segment,
 ) -> Result<Vec<TrialFrame>, FrameAnglesError> {
-    let (reference, segment) = reference_and_segment(trial, reference, up, segment)?;
-    Ok(trial_joint_angles(kind, &reference, &segment)?)
+    let TrialAngles { angles, refused } =
+        trial_angles_in_lenient(trial, kind, reference, up, segment)?;
+    match refused.first() {
+        None => Ok(angles),
+        Some(r) => Err(FrameAnglesError::Trial(TrialAnglesError::Segment {
+            frame: r.frame,
+            side: r.side,
+            markers: segment.markers.clone(),
+            error: r.error,
+        })),
+    }
+}
+
+/// [`trial_angles_in`], with the rows whose markers the geometry refuses
+/// as `None` and listed in [`TrialAngles::refused`] (as
+/// [`crate::trial::trial_angles_lenient`] does for two segments).
+///
+/// # Errors
+/// A marker not in the trial, an undecomposable row, or no walking
+/// direction.
+pub fn trial_angles_in_lenient(
+    trial: &Trial,
+    kind: SequenceKind,
+    reference: Reference,
+    up: Up,
+    segment: &Segment,
+) -> Result<TrialAngles, FrameAnglesError> {
+    let mut refused = Vec::new();
+    let (reference, segment) = reference_and_segment(trial, reference, up, segment, &mut refused)?;
+    Ok(TrialAngles {
+        angles: trial_joint_angles(kind, &reference, &segment)?,
+        refused,
+    })
 }
 
 /// The reference frame repeated for every row (as the "proximal" segment),
-/// and the segment's frames.
+/// and the segment's frames (`None` where a marker is missing, or where the
+/// geometry refuses the markers: those rows are pushed to `refused`).
 #[allow(clippy::type_complexity)]
 pub fn reference_and_segment(
     trial: &Trial,
     reference: Reference,
     up: Up,
     segment: &Segment,
+    refused: &mut Vec<Refusal>,
 ) -> Result<(Vec<Option<Rotation3<f64>>>, Vec<Option<Rotation3<f64>>>), FrameAnglesError> {
-    let distal = segment_frames(trial, segment, Side::Distal, &mut |_| {})
+    let rows = 0..trial.frames.len();
+    let distal = segment_frames(trial, segment, Side::Distal, rows, &mut |_| {}, refused)
         .map_err(FrameAnglesError::Trial)?;
     let r = match reference {
         Reference::Lab => Rotation3::identity(),
