@@ -4,6 +4,7 @@
 //! singular cases: everything is found by inspecting the symbolic matrix;
 //! nothing is tabulated per sequence.
 
+use crate::rates::{self, Rates};
 use crate::sequence::{Form, Sequence};
 use crate::symbolic::pass;
 use crate::symbolic::{Angle, Arg, Env, Factor, Mat3, Poly};
@@ -153,6 +154,8 @@ pub struct Derivation {
     pub a1_cos: Poly,
     /// The two singular cases, in the order (pi/2, -pi/2) or (0, pi).
     pub locks: [LockCase; 2],
+    /// Angular velocity, angle rates and angular acceleration.
+    pub rates: Rates,
 }
 
 /// A structure the engine expected but did not find: a broken invariant of
@@ -189,7 +192,7 @@ fn scaled_outer(p: &Poly, f2: &Factor) -> Option<(i64, bool, Angle)> {
     match f {
         Factor::Sin(a) => Some((t.coef, true, a.single()?)),
         Factor::Cos(a) => Some((t.coef, false, a.single()?)),
-        Factor::Entry(..) => None,
+        Factor::Entry(..) | Factor::Sym(..) => None,
     }
 }
 
@@ -366,7 +369,12 @@ impl Derivation {
             lock_case(&matrix, values[1], &what)?,
         ];
 
+        // 5. The rates: det E must vanish exactly where the decomposition
+        // locks, at f2 = 0.
+        let rates = rates::derive(&matrix, form, f2.clone(), &what).map_err(DeriveError)?;
+
         Ok(Derivation {
+            rates,
             sequence,
             form,
             matrix,
@@ -415,8 +423,8 @@ impl Derivation {
         // The residual is linear in sin(a3), cos(a3): evaluate it at the
         // sine and cosine read from the pair, as the generated code does.
         let env = Env {
-            angles: [0.0, 0.0, a3],
             entries: *t,
+            ..Env::angles([0.0, 0.0, a3])
         };
         let sc = |p: &Poly| eval_with_a3(p, &env, sin3, cos3);
         let a1 = sc(&self.a1_sin).atan2(sc(&self.a1_cos));

@@ -13,7 +13,9 @@
 //!   [`Family`]) and its four matrix [`Form`]s;
 //! - [`derive`](mod@derive): the [`Derivation`] of one sequence in one form (inverse
 //!   formulas and the two gimbal-lock cases), found by inspecting the
-//!   symbolic matrix, never tabulated per sequence;
+//!   symbolic matrix, never tabulated per sequence; with it, the
+//!   [`rates`] of the form (angular velocity, angle rates with the singular
+//!   factor explicit, angular acceleration), from the matrix's time derivative;
 //! - [`render`]: the derivation as text (the SymPy-syntax contract), an
 //!   aligned layout, LaTeX and Markdown.
 //!
@@ -30,6 +32,7 @@
 #![deny(missing_docs)]
 
 pub mod derive;
+pub mod rates;
 pub mod render;
 pub mod sequence;
 pub mod symbolic;

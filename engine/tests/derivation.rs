@@ -130,6 +130,7 @@ fn swap_outer(p: &Poly) -> Poly {
             Factor::Sin(a) => Poly::sin(swap(a)),
             Factor::Cos(a) => Poly::cos(swap(a)),
             Factor::Entry(r, c) => Poly::entry(usize::from(*r), usize::from(*c)),
+            Factor::Sym(_) => panic!("no rate symbols in a composed matrix"),
         }
     };
     let mut out = Poly::zero();

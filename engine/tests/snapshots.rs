@@ -4,16 +4,17 @@
 //! `snapshots/derivation/`; the macro expansions are snapshotted by
 //! `rotseq-macros` under `snapshots/expand/`.
 
-use rotseq_engine::Derivation;
 use rotseq_engine::render::{Names, pretty};
+use rotseq_engine::{Derivation, Form, Sequence};
 
 const DIR: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../snapshots/derivation");
+const RATES_DIR: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../snapshots/rates");
 
 /// Snapshot files no test writes any more fail here, so the tree holds
 /// only reviewed, referenced snapshots (what `cargo insta test
 /// --unreferenced=reject` would check, without the extra tool).
-fn assert_no_orphans(expected: &[String]) {
-    let mut found: Vec<String> = std::fs::read_dir(DIR)
+fn assert_no_orphans(dir: &str, expected: &[String]) {
+    let mut found: Vec<String> = std::fs::read_dir(dir)
         .expect("snapshot folder")
         .map(|e| e.expect("entry").file_name().to_string_lossy().into_owned())
         .filter(|n| n.ends_with(".snap"))
@@ -21,10 +22,7 @@ fn assert_no_orphans(expected: &[String]) {
     found.sort();
     let mut want: Vec<String> = expected.iter().map(|n| format!("{n}.snap")).collect();
     want.sort();
-    assert_eq!(
-        found, want,
-        "snapshots/derivation holds files no test writes"
-    );
+    assert_eq!(found, want, "{dir} holds files no test writes");
 }
 
 #[test]
@@ -44,5 +42,33 @@ fn every_derivation() {
         .iter()
         .map(|d| format!("{}_{}", d.sequence, d.form.snake()))
         .collect();
-    assert_no_orphans(&names);
+    assert_no_orphans(DIR, &names);
+}
+
+/// The rate formulas of a few forms, one of each kind: Cardan and Euler,
+/// frame and vector, intrinsic and extrinsic.
+#[test]
+fn rates_of_a_few_forms() {
+    let names = Names::standard();
+    let mut settings = insta::Settings::clone_current();
+    settings.set_snapshot_path(RATES_DIR);
+    settings.set_prepend_module_to_snapshot(false);
+    let picks = [
+        ("XYZ", Form::FrameIntrinsic),
+        ("ZXY", Form::FrameIntrinsic),
+        ("YXY", Form::FrameIntrinsic),
+        ("ZYX", Form::VectorExtrinsic),
+        ("ZXZ", Form::VectorIntrinsic),
+        ("XZY", Form::FrameExtrinsic),
+    ];
+    let mut written = Vec::new();
+    settings.bind(|| {
+        for (s, f) in picks {
+            let d = Derivation::new(Sequence::parse(s).unwrap(), f).expect("derives");
+            let name = format!("{}_{}", d.sequence, d.form.snake());
+            insta::assert_snapshot!(name.clone(), pretty::rates(&d, &names));
+            written.push(name);
+        }
+    });
+    assert_no_orphans(RATES_DIR, &written);
 }

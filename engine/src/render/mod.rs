@@ -11,7 +11,7 @@ pub mod text;
 
 use crate::derive::Derivation;
 use crate::sequence::Rotating;
-use crate::symbolic::{Angle, Arg, Factor, Poly};
+use crate::symbolic::{Angle, Arg, Factor, Poly, Symbol, VelocityFrame};
 
 /// How the three angles are called in output.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -49,6 +49,29 @@ impl Names {
     fn text_refs(&self) -> [&str; 3] {
         [&self.text[0], &self.text[1], &self.text[2]]
     }
+}
+
+/// The name of a rate symbol in the text format: `dphi`, `ddphi`,
+/// `omega_moving_x`, `omega_fixed_z`.
+pub fn symbol_text(s: Symbol, names: &Names) -> String {
+    match s {
+        Symbol::Rate(a) => format!("d{}", names.text[a.index()]),
+        Symbol::Accel(a) => format!("dd{}", names.text[a.index()]),
+        Symbol::Omega(frame, i) => format!("omega_{}_{}", frame_word(frame), axis_letter(i)),
+    }
+}
+
+/// `moving` or `fixed`.
+pub fn frame_word(frame: VelocityFrame) -> &'static str {
+    match frame {
+        VelocityFrame::Moving => "moving",
+        VelocityFrame::Fixed => "fixed",
+    }
+}
+
+/// `x`, `y` or `z` for a component index.
+pub fn axis_letter(i: u8) -> char {
+    ['x', 'y', 'z'][usize::from(i)]
 }
 
 /// `phi + psi` with the given names.

@@ -4,9 +4,9 @@
 //! formulas. Snapshots and the Markdown pages
 //! use it; it reads without any script.
 
-use super::{Names, arg_text, poly_with, product_parts, text};
+use super::{Names, arg_text, axis_letter, frame_word, poly_with, product_parts, text};
 use crate::derive::{Derivation, MiddleTrig};
-use crate::symbolic::{Arg, Factor, Mat3, Poly};
+use crate::symbolic::{Arg, Factor, Mat3, Poly, Symbol};
 
 fn short_refs(names: &Names) -> [&str; 3] {
     [&names.short[0], &names.short[1], &names.short[2]]
@@ -20,6 +20,15 @@ fn trig(f: &str, a: &Arg, names: &Names) -> String {
     }
 }
 
+/// A rate symbol with short names: `dφ`, `ddφ`, `ω_mx`, `ω_fz`.
+pub fn symbol(s: Symbol, names: &Names) -> String {
+    match s {
+        Symbol::Rate(a) => format!("d{}", names.short[a.index()]),
+        Symbol::Accel(a) => format!("dd{}", names.short[a.index()]),
+        Symbol::Omega(frame, i) => format!("ω_{}{}", &frame_word(frame)[..1], axis_letter(i)),
+    }
+}
+
 /// A polynomial with short names: `-sφ·sθ·sψ + cφ·cψ`.
 pub fn poly(p: &Poly, names: &Names) -> String {
     poly_with(p, "·", |f, k| {
@@ -27,6 +36,7 @@ pub fn poly(p: &Poly, names: &Names) -> String {
             Factor::Sin(a) => trig("s", a, names),
             Factor::Cos(a) => trig("c", a, names),
             Factor::Entry(r, c) => format!("t{}{}", r + 1, c + 1),
+            Factor::Sym(s) => symbol(*s, names),
         };
         if k == 1 { base } else { format!("{base}^{k}") }
     })
@@ -120,5 +130,34 @@ pub fn derivation(d: &Derivation, names: &Names) -> String {
             arg_text(&l.combination, &names.text_refs())
         ));
     }
+    out
+}
+
+/// The rates of a derivation in the aligned layout: E_m and E_f with their
+/// determinants (the lock factor), then the `--rates` text lines.
+pub fn rates(d: &Derivation, names: &Names) -> String {
+    let r = &d.rates;
+    let [n1, n2, n3] = short_refs(names);
+    let lock = poly(&Poly::factor(r.lock_factor.clone()), names);
+    let det = |sign: i64| {
+        if sign < 0 {
+            format!("-{lock}")
+        } else {
+            lock.clone()
+        }
+    };
+    let mut out = format!(
+        "ω_m = E_m (d{n1}, d{n2}, d{n3}), det E_m = {}\n",
+        det(r.det_moving_sign)
+    );
+    out.push_str(&matrix(&r.e_moving, names));
+    out.push_str(&format!(
+        "ω_f = E_f (d{n1}, d{n2}, d{n3}), det E_f = {}\n",
+        det(r.det_fixed_sign)
+    ));
+    out.push_str(&matrix(&r.e_fixed, names));
+    out.push_str(&format!("dE_m/dt\n{}", matrix(&r.de_moving, names)));
+    out.push('\n');
+    out.push_str(&text::rates(d, names));
     out
 }

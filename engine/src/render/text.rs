@@ -6,9 +6,10 @@
 //!
 //! Nothing else may come before these fourteen lines.
 
-use super::{Names, arg_text, poly_with};
+use super::{Names, arg_text, axis_letter, frame_word, poly_with, symbol_text};
 use crate::derive::{Derivation, EntryRef, MiddleTrig};
-use crate::symbolic::{Factor, Poly};
+use crate::rates::Inverse;
+use crate::symbolic::{Factor, Poly, VelocityFrame};
 
 /// An expression in SymPy/Python syntax: `-sin(phi)*cos(theta)**2 + t12`.
 pub fn poly(p: &Poly, names: &Names) -> String {
@@ -18,6 +19,7 @@ pub fn poly(p: &Poly, names: &Names) -> String {
             Factor::Sin(a) => format!("sin({})", arg_text(a, &refs)),
             Factor::Cos(a) => format!("cos({})", arg_text(a, &refs)),
             Factor::Entry(r, c) => format!("t{}{}", r + 1, c + 1),
+            Factor::Sym(s) => symbol_text(*s, names),
         };
         if k == 1 { base } else { format!("{base}**{k}") }
     })
@@ -98,6 +100,61 @@ pub fn derivation(d: &Derivation, names: &Names) -> String {
     out
 }
 
+/// One angle rate from an inverse: `WHOLE + (OVER)/cos(theta)`, the
+/// singular factor written once as the divisor.
+pub fn inverse_rate(inv: &Inverse, i: usize, lock: &Factor, names: &Names) -> String {
+    let whole = &inv.whole[i];
+    let over = &inv.over[i];
+    let divisor = poly(&Poly::factor(lock.clone()), names);
+    match (whole.is_zero(), over.is_zero()) {
+        (_, true) => poly(whole, names),
+        (true, false) => format!("({})/{divisor}", poly(over, names)),
+        (false, false) => format!("{} + ({})/{divisor}", poly(whole, names), poly(over, names)),
+    }
+}
+
+/// The `--rates` text format (SymPy syntax), each line ending in a newline:
+/// `omega_moving_x|y|z`, `omega_fixed_x|y|z` in the angles and rates; the
+/// three angle rates `dphi`, `dtheta`, `dpsi` from `omega_moving_*`;
+/// `alpha_moving_x|y|z` in the angles, rates and accelerations; and
+/// `singular when EXPR = 0`.
+pub fn rates(d: &Derivation, names: &Names) -> String {
+    let r = &d.rates;
+    let mut out = String::new();
+    for (frame, w) in [
+        (VelocityFrame::Moving, &r.omega_moving),
+        (VelocityFrame::Fixed, &r.omega_fixed),
+    ] {
+        for (i, p) in w.iter().enumerate() {
+            out.push_str(&format!(
+                "omega_{}_{} = {}\n",
+                frame_word(frame),
+                axis_letter(i as u8),
+                poly(p, names)
+            ));
+        }
+    }
+    for i in 0..3 {
+        out.push_str(&format!(
+            "d{} = {}\n",
+            names.text[i],
+            inverse_rate(&r.from_moving, i, &r.lock_factor, names)
+        ));
+    }
+    for (i, p) in r.alpha_moving.iter().enumerate() {
+        out.push_str(&format!(
+            "alpha_moving_{} = {}\n",
+            axis_letter(i as u8),
+            poly(p, names)
+        ));
+    }
+    out.push_str(&format!(
+        "singular when {} = 0\n",
+        poly(&Poly::factor(r.lock_factor.clone()), names)
+    ));
+    out
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -130,5 +187,23 @@ mod tests {
         assert_eq!(lines[9], "theta = atan2(t31, hypot(t21, t11))");
         assert_eq!(lines[10], "psi = atan2(-t21, t11)");
         assert_eq!(lines[12], "lock theta = pi/2: phi + psi = atan2(t12, t22)");
+    }
+
+    #[test]
+    fn xyz_rates_shape() {
+        let d = Derivation::new(Sequence::parse("XYZ").unwrap(), Form::FrameIntrinsic).unwrap();
+        let s = rates(&d, &Names::standard());
+        let lines: Vec<&str> = s.lines().collect();
+        assert_eq!(lines.len(), 13);
+        let heads: Vec<&str> = lines
+            .iter()
+            .map(|l| l.split(" = ").next().unwrap())
+            .collect();
+        assert_eq!(
+            heads.join(" "),
+            "omega_moving_x omega_moving_y omega_moving_z omega_fixed_x omega_fixed_y omega_fixed_z \
+             dphi dtheta dpsi alpha_moving_x alpha_moving_y alpha_moving_z singular when cos(theta)"
+        );
+        assert_eq!(lines[12], "singular when cos(theta) = 0");
     }
 }

@@ -7,24 +7,44 @@
 use super::angle::Arg;
 use super::matrix::Mat3;
 use super::poly::Poly;
-use super::term::{Factor, Monomial, Term};
+use super::term::{Factor, Monomial, Symbol, Term, VelocityFrame};
 
-/// Numeric values for evaluation: the three angles (radians) and the nine
-/// matrix entries t11..t33 (row-major, zero-based).
+/// Numeric values for evaluation: the three angles (radians), the nine
+/// matrix entries t11..t33 (row-major, zero-based) and the rate symbols.
 #[derive(Clone, Copy, Debug, Default)]
 pub struct Env {
     /// a1, a2, a3.
     pub angles: [f64; 3],
     /// t_ij at `entries[i-1][j-1]`.
     pub entries: [[f64; 3]; 3],
+    /// da1/dt, da2/dt, da3/dt.
+    pub rates: [f64; 3],
+    /// The second derivatives of a1, a2, a3.
+    pub accels: [f64; 3],
+    /// The angular velocity in moving coordinates.
+    pub omega_moving: [f64; 3],
+    /// The angular velocity in fixed coordinates.
+    pub omega_fixed: [f64; 3],
 }
 
 impl Env {
-    /// Angles only; entries zero.
+    /// Angles only; everything else zero.
     pub fn angles(angles: [f64; 3]) -> Env {
         Env {
             angles,
-            entries: [[0.0; 3]; 3],
+            ..Env::default()
+        }
+    }
+}
+
+impl Symbol {
+    /// Numeric value.
+    pub fn eval(&self, env: &Env) -> f64 {
+        match *self {
+            Symbol::Rate(a) => env.rates[a.index()],
+            Symbol::Accel(a) => env.accels[a.index()],
+            Symbol::Omega(VelocityFrame::Moving, i) => env.omega_moving[usize::from(i)],
+            Symbol::Omega(VelocityFrame::Fixed, i) => env.omega_fixed[usize::from(i)],
         }
     }
 }
@@ -46,6 +66,7 @@ impl Factor {
             Factor::Sin(a) => a.eval(&env.angles).sin(),
             Factor::Cos(a) => a.eval(&env.angles).cos(),
             Factor::Entry(r, c) => env.entries[usize::from(*r)][usize::from(*c)],
+            Factor::Sym(s) => s.eval(env),
         }
     }
 }

@@ -4,7 +4,7 @@
 //! sit above this module, bring a polynomial to canonical form.
 
 use super::angle::Angle;
-use super::term::{Factor, Monomial, Term};
+use super::term::{Factor, Monomial, Symbol, Term};
 
 /// A sum of terms. Not necessarily canonical: run
 /// [`pass::simplify`](super::pass::simplify) or another pass to collect it.
@@ -43,6 +43,11 @@ impl Poly {
     /// The matrix entry t_{r+1, c+1}.
     pub fn entry(r: usize, c: usize) -> Poly {
         Poly::factor(Factor::Entry(r as u8, c as u8))
+    }
+
+    /// A rate symbol.
+    pub fn sym(s: Symbol) -> Poly {
+        Poly::factor(Factor::Sym(s))
     }
 
     /// From raw terms, zero coefficients dropped.

@@ -18,6 +18,30 @@ pub enum Factor {
     /// The matrix entry t_{row+1, col+1} (zero-based indices), the unknown
     /// of the inverse formulas.
     Entry(u8, u8),
+    /// A time-dependent symbol of the rate formulas: an angle rate, an
+    /// angle acceleration or an angular-velocity component.
+    Sym(Symbol),
+}
+
+/// Which frame an angular-velocity component is expressed in.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub enum VelocityFrame {
+    /// Moving (distal, body) coordinates.
+    Moving,
+    /// Fixed (proximal, space) coordinates.
+    Fixed,
+}
+
+/// The symbols of the rate formulas, beside sin and cos of the angles.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub enum Symbol {
+    /// d(angle)/dt.
+    Rate(Angle),
+    /// d^2(angle)/dt^2.
+    Accel(Angle),
+    /// Component 0, 1 or 2 (x, y, z) of the angular velocity in a frame:
+    /// the unknown of the inverse rate formulas.
+    Omega(VelocityFrame, u8),
 }
 
 impl Factor {
@@ -35,18 +59,20 @@ impl Factor {
     pub fn arg(&self) -> Option<&Arg> {
         match self {
             Factor::Sin(a) | Factor::Cos(a) => Some(a),
-            Factor::Entry(..) => None,
+            Factor::Entry(..) | Factor::Sym(..) => None,
         }
     }
 
     // Order used everywhere output is produced: trigonometric factors by
     // argument (so phi, theta, psi read in order of application, as in
-    // eq. 1.9), sin before cos, and matrix entries last.
-    fn key(&self) -> (u8, Option<&Arg>, u8, (u8, u8)) {
+    // eq. 1.9), sin before cos, then the rate symbols (so a rate formula
+    // reads `sin(psi)*cos(theta)*dphi`), and matrix entries last.
+    fn key(&self) -> (u8, Option<&Arg>, u8, (u8, u8), Option<Symbol>) {
         match self {
-            Factor::Sin(a) => (0, Some(a), 0, (0, 0)),
-            Factor::Cos(a) => (0, Some(a), 1, (0, 0)),
-            Factor::Entry(r, c) => (1, None, 0, (*r, *c)),
+            Factor::Sin(a) => (0, Some(a), 0, (0, 0), None),
+            Factor::Cos(a) => (0, Some(a), 1, (0, 0), None),
+            Factor::Sym(s) => (1, None, 0, (0, 0), Some(*s)),
+            Factor::Entry(r, c) => (2, None, 0, (*r, *c), None),
         }
     }
 }
