@@ -8,6 +8,9 @@ symbolically equal to it; then it evaluates the inverse lines (in the order
 given) at random angles within the conventions' ranges and the `lock` lines
 at the singular middle angles, and asserts the angles come back.
 
+For the `--rates` lines it differentiates that matrix itself and checks
+every line symbolically (see `check_rates`).
+
 Usage: python3 scripts/check_formulas.py path/to/rotseq
 """
 
@@ -97,6 +100,98 @@ def check(rotseq, seq, vector, extrinsic, rng):
             assert abs(wrap(got - exp)) < 1e-9, f"{seq} {line}: {got} != {exp}"
 
 
+T = sp.Symbol("t", real=True)
+PATH = [sp.Function(n)(T) for n in ("phi", "theta", "psi")]
+RATE = sp.symbols("dphi dtheta dpsi", real=True)
+ACCEL = sp.symbols("ddphi ddtheta ddpsi", real=True)
+OMEGA_M = sp.symbols("omega_moving_x omega_moving_y omega_moving_z", real=True)
+
+
+def to_symbols(e):
+    """Angles as functions of t -> phi, dphi, ddphi symbols."""
+    for f, d, dd, a in zip(PATH, RATE, ACCEL, ANGLES):
+        e = e.subs(sp.Derivative(f, (T, 2)), dd).subs(sp.Derivative(f, T), d).subs(f, a)
+    return e
+
+
+SC = sp.symbols("s1 c1 s2 c2 s3 c3", real=True)
+TRIG = {}
+for _i, _a in enumerate(ANGLES):
+    TRIG[sp.sin(_a)] = SC[2 * _i]
+    TRIG[sp.cos(_a)] = SC[2 * _i + 1]
+PYTHAGORAS = [SC[0]**2 + SC[1]**2 - 1, SC[2]**2 + SC[3]**2 - 1, SC[4]**2 + SC[5]**2 - 1]
+
+
+def is_zero(e):
+    """Exact zero test: over a common denominator, sin and cos of each angle
+    become symbols s, c, and the numerator is reduced modulo s^2 + c^2 - 1
+    (a Groebner basis, the three relations being in separate variables)."""
+    e = e.replace(sp.tan, lambda x: sp.sin(x) / sp.cos(x))
+    num = sp.numer(sp.together(sp.expand(e)))
+    p = sp.expand(num.subs(TRIG, simultaneous=True))
+    if p == 0:
+        return True
+    gens = sorted(p.free_symbols, key=str)
+    for x in SC:
+        if x not in gens:
+            gens.append(x)
+    _, r = sp.reduced(p, PYTHAGORAS, *gens)
+    return sp.expand(r) == 0
+
+
+def check_rates(rotseq, seq, vector, extrinsic, rng):
+    """The --rates lines against SymPy's own derivative of the product.
+
+    SymPy builds the matrix from the elementary rotations above with the
+    angles as functions of t, differentiates it, and forms the skew
+    matrices of CONVENTIONS.md ("Rates and angular velocity"): frame forms
+    [w_m]x = T dT^T, [w_f]x = dT^T T; vector forms [w_f]x = dA A^T,
+    [w_m]x = A^T dA; w = (S32, S13, S21). alpha_m is SymPy's d/dt of its
+    own w_m; the angle rates must invert SymPy's w_m; the singular factor
+    must be +-det E_m.
+    """
+    args = [rotseq, "formula", seq, "--rates"] + (["--vector"] if vector else []) + (
+        ["--extrinsic"] if extrinsic else [])
+    out = subprocess.run(args, check=True, capture_output=True, text=True).stdout
+    lines = out.splitlines()
+    heads = ([f"omega_moving_{c}" for c in "xyz"] + [f"omega_fixed_{c}" for c in "xyz"]
+             + ["dphi", "dtheta", "dpsi"] + [f"alpha_moving_{c}" for c in "xyz"])
+    assert len(lines) == len(heads) + 1, f"{seq}: {len(lines)} lines"
+    env = {"sin": sp.sin, "cos": sp.cos, "tan": sp.tan}
+    env.update({str(x): x for x in ANGLES + RATE + ACCEL + OMEGA_M})
+    got = {}
+    for line, head in zip(lines, heads):
+        lhs, rhs = line.split(" = ", 1)
+        assert lhs == head, f"{seq}: {line}"
+        got[lhs] = sp.sympify(rhs, locals=env)
+    m = product(seq, vector, extrinsic).subs(dict(zip(ANGLES, PATH)), simultaneous=True)
+    dm = m.diff(T)
+    if vector:
+        s_m, s_f = m.T * dm, dm * m.T
+    else:
+        s_m, s_f = m * dm.T, dm.T * m
+    skew = lambda s: [s[2, 1], s[0, 2], s[1, 0]]
+    w_m_t, w_f_t = skew(s_m), skew(s_f)
+    what = f"{seq} vector={vector} extrinsic={extrinsic}"
+    for c, w in zip("xyz", w_m_t):
+        assert is_zero(got[f"omega_moving_{c}"] - to_symbols(w)), f"{what} omega_moving_{c}"
+    for c, w in zip("xyz", w_f_t):
+        assert is_zero(got[f"omega_fixed_{c}"] - to_symbols(w)), f"{what} omega_fixed_{c}"
+    for c, w in zip("xyz", w_m_t):
+        assert is_zero(got[f"alpha_moving_{c}"] - to_symbols(w.diff(T))), f"{what} alpha_moving_{c}"
+    w_m = [to_symbols(w) for w in w_m_t]
+    for n, d in zip(("dphi", "dtheta", "dpsi"), RATE):
+        back = got[n].subs(dict(zip(OMEGA_M, w_m)), simultaneous=True)
+        assert is_zero(sp.together(back - d)), f"{what} {n}"
+    e_m = sp.Matrix([[sp.diff(w, r) for r in RATE] for w in w_m])
+    det = e_m.det()
+    head, rest = lines[-1].split(" ", 2)[:2], lines[-1].split(" ", 2)[2]
+    assert head == ["singular", "when"] and rest.endswith(" = 0"), lines[-1]
+    factor = sp.sympify(rest[:-4], locals=env)
+    assert factor.free_symbols <= {theta}, lines[-1]
+    assert is_zero(det - factor) or is_zero(det + factor), f"{what}: det E_m = {det}, line {lines[-1]}"
+
+
 def main():
     rotseq = sys.argv[1] if len(sys.argv) > 1 else "target/debug/rotseq"
     rng = random.Random(12)
@@ -107,8 +202,9 @@ def main():
         for vector in (False, True):
             for extrinsic in (False, True):
                 check(rotseq, seq, vector, extrinsic, rng)
+                check_rates(rotseq, seq, vector, extrinsic, rng)
                 n += 1
-    print(f"sympy check: {n} passed, 0 failed")
+    print(f"sympy check: {n} forms passed (matrix, inverse, lock and --rates lines), 0 failed")
 
 
 if __name__ == "__main__":

@@ -46,6 +46,23 @@ pub fn one(kind: SequenceKind, form: Form, format: FormulaFormat) -> Result<Stri
     Ok(render(&derive(kind, form)?, format))
 }
 
+/// The rate formulas of one derivation in one format.
+fn render_rates(d: &Derivation, format: FormulaFormat) -> String {
+    let names = Names::standard();
+    match format {
+        FormulaFormat::Text => text::rates(d, &names),
+        FormulaFormat::LatexShorthand => latex::rates(d, Style::Shorthand, &names),
+        FormulaFormat::LatexTrig => latex::rates(d, Style::Trig, &names),
+        FormulaFormat::Markdown => markdown::rates_section(d, &names, "###"),
+    }
+}
+
+/// The rate formulas of `kind` in `form` (`rotseq formula SEQ --rates`),
+/// ending with a newline.
+pub fn rates(kind: SequenceKind, form: Form, format: FormulaFormat) -> Result<String, DeriveError> {
+    Ok(render_rates(&derive(kind, form)?, format))
+}
+
 /// Every sequence in every form, in the order of [`SequenceKind::ALL`] and
 /// [`Form::ALL`]:
 ///
@@ -101,6 +118,22 @@ mod tests {
                     assert_eq!(
                         one(kind, form, format).unwrap(),
                         kind.formulas().get(form, format),
+                        "{kind} {form} {format:?}"
+                    );
+                }
+            }
+        }
+    }
+
+    /// The same for the rate formulas (`--rates`).
+    #[test]
+    fn run_time_rates_are_the_baked_strings_for_all_48_forms() {
+        for kind in SequenceKind::ALL {
+            for form in Form::ALL {
+                for format in FORMATS {
+                    assert_eq!(
+                        rates(kind, form, format).unwrap(),
+                        kind.formulas().get_rates(form, format),
                         "{kind} {form} {format:?}"
                     );
                 }

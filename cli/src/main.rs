@@ -21,7 +21,9 @@ const FORMULA_ABOUT: &str = "\
 Print the derived formulas of a sequence: the nine matrix entries tIJ, the
 inverse (the angles in evaluation order) and the two gimbal-lock cases,
 exactly as the library's symbolic engine rendered them. With --all, every
-sequence in every form; `--all --format markdown` is docs/FORMULAS.md.";
+sequence in every form; `--all --format markdown` is docs/FORMULAS.md.
+With --rates, the angular velocity, angle-rate and angular-acceleration
+formulas of one sequence and form instead.";
 
 /// `compose --help`.
 const COMPOSE_ABOUT: &str = "\
@@ -176,6 +178,11 @@ struct FormulaArgs {
     /// LaTeX notation (used only with --format latex)
     #[arg(long, value_enum, default_value_t = LatexStyle::Shorthand)]
     latex_style: LatexStyle,
+    /// The rate formulas instead: angular velocity in moving and fixed
+    /// coordinates, angle rates from omega_moving, angular acceleration and
+    /// where they are singular
+    #[arg(long, conflicts_with = "all")]
+    rates: bool,
 }
 
 /// Arguments of `compose`, and the shared part of `decompose`'s. The help
@@ -257,6 +264,7 @@ fn run_formula(args: &FormulaArgs) -> Result<ExitCode, ExitCode> {
         (Format::Latex, LatexStyle::Trig) => FormulaFormat::LatexTrig,
     };
     let formulas = match &args.seq {
+        Some(seq) if args.rates => formula::rates(sequence(seq)?, args.form.form(), format),
         Some(seq) => formula::one(sequence(seq)?, args.form.form(), format),
         None => formula::all(format),
     };

@@ -12,3 +12,6 @@ pub use crate::decompose::{Middle, middle};
 // The lane (batch) path.
 pub use crate::batch::decompose::{LaneDecomposition, LaneMiddle, middle_lanes};
 pub use crate::batch::lanes::Lanes;
+
+// The rate functions.
+pub use crate::rates::finish_angle_rates;

@@ -11,7 +11,10 @@
 //! R are frame (passive) rotations, eqs. 1.6-1.8; V = R^T are vector
 //! (active) rotations.
 
-use crate::{Angles, Decomposition, Real, Sequence};
+use crate::{
+    AngleRates, Angles, AngularAcceleration, AngularVelocity, Decomposition, RatesError, Real,
+    Sequence,
+};
 use core::fmt;
 use core::str::FromStr;
 
@@ -106,10 +109,36 @@ pub trait FormSpec: Copy {
     fn compose<S: Sequence, T: Real>(self, angles: Angles<T>) -> [[T; 3]; 3];
     /// Decomposes with `S`'s generated function for this form (unchecked).
     fn decompose<S: Sequence, T: Real>(self, m: &[[T; 3]; 3]) -> Decomposition<T>;
+    /// `S`'s generated angular velocity for this form.
+    fn angular_velocity<S: Sequence, T: Real>(
+        self,
+        angles: Angles<T>,
+        rates: Angles<T>,
+    ) -> AngularVelocity<T>;
+    /// `S`'s generated angle rates from w_m for this form.
+    fn angle_rates_from_moving<S: Sequence, T: Real>(
+        self,
+        angles: Angles<T>,
+        omega: [T; 3],
+    ) -> Result<AngleRates<T>, RatesError>;
+    /// `S`'s generated angle rates from w_f for this form.
+    fn angle_rates_from_fixed<S: Sequence, T: Real>(
+        self,
+        angles: Angles<T>,
+        omega: [T; 3],
+    ) -> Result<AngleRates<T>, RatesError>;
+    /// `S`'s generated angular acceleration for this form.
+    fn angular_acceleration<S: Sequence, T: Real>(
+        self,
+        angles: Angles<T>,
+        rates: Angles<T>,
+        accels: Angles<T>,
+    ) -> AngularAcceleration<T>;
 }
 
 macro_rules! marker {
-    ($(#[$doc:meta])* $name:ident, $compose:ident, $decompose:ident) => {
+    ($(#[$doc:meta])* $name:ident, $compose:ident, $decompose:ident,
+     $vel:ident, $from_moving:ident, $from_fixed:ident, $accel:ident) => {
         $(#[$doc])*
         #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
         pub struct $name;
@@ -127,25 +156,66 @@ macro_rules! marker {
             fn decompose<S: Sequence, T: Real>(self, m: &[[T; 3]; 3]) -> Decomposition<T> {
                 S::$decompose(m)
             }
+            #[inline(always)]
+            fn angular_velocity<S: Sequence, T: Real>(
+                self,
+                angles: Angles<T>,
+                rates: Angles<T>,
+            ) -> AngularVelocity<T> {
+                S::$vel(angles, rates)
+            }
+            #[inline(always)]
+            fn angle_rates_from_moving<S: Sequence, T: Real>(
+                self,
+                angles: Angles<T>,
+                omega: [T; 3],
+            ) -> Result<AngleRates<T>, RatesError> {
+                S::$from_moving(angles, omega)
+            }
+            #[inline(always)]
+            fn angle_rates_from_fixed<S: Sequence, T: Real>(
+                self,
+                angles: Angles<T>,
+                omega: [T; 3],
+            ) -> Result<AngleRates<T>, RatesError> {
+                S::$from_fixed(angles, omega)
+            }
+            #[inline(always)]
+            fn angular_acceleration<S: Sequence, T: Real>(
+                self,
+                angles: Angles<T>,
+                rates: Angles<T>,
+                accels: Angles<T>,
+            ) -> AngularAcceleration<T> {
+                S::$accel(angles, rates, accels)
+            }
         }
     };
 }
 
 marker!(
     /// Frame, intrinsic: T = R3(a3) R2(a2) R1(a1), the default.
-    FrameIntrinsic, compose_frame_intrinsic, decompose_frame_intrinsic
+    FrameIntrinsic, compose_frame_intrinsic, decompose_frame_intrinsic,
+    angular_velocity_frame_intrinsic, angle_rates_from_moving_frame_intrinsic,
+    angle_rates_from_fixed_frame_intrinsic, angular_acceleration_frame_intrinsic
 );
 marker!(
     /// Frame, extrinsic: T = R1(a1) R2(a2) R3(a3).
-    FrameExtrinsic, compose_frame_extrinsic, decompose_frame_extrinsic
+    FrameExtrinsic, compose_frame_extrinsic, decompose_frame_extrinsic,
+    angular_velocity_frame_extrinsic, angle_rates_from_moving_frame_extrinsic,
+    angle_rates_from_fixed_frame_extrinsic, angular_acceleration_frame_extrinsic
 );
 marker!(
     /// Vector, intrinsic: A = V1(a1) V2(a2) V3(a3).
-    VectorIntrinsic, compose_vector_intrinsic, decompose_vector_intrinsic
+    VectorIntrinsic, compose_vector_intrinsic, decompose_vector_intrinsic,
+    angular_velocity_vector_intrinsic, angle_rates_from_moving_vector_intrinsic,
+    angle_rates_from_fixed_vector_intrinsic, angular_acceleration_vector_intrinsic
 );
 marker!(
     /// Vector, extrinsic: A = V3(a3) V2(a2) V1(a1).
-    VectorExtrinsic, compose_vector_extrinsic, decompose_vector_extrinsic
+    VectorExtrinsic, compose_vector_extrinsic, decompose_vector_extrinsic,
+    angular_velocity_vector_extrinsic, angle_rates_from_moving_vector_extrinsic,
+    angle_rates_from_fixed_vector_extrinsic, angular_acceleration_vector_extrinsic
 );
 
 impl FormSpec for Form {
@@ -169,6 +239,63 @@ impl FormSpec for Form {
             Form::FrameExtrinsic => S::decompose_frame_extrinsic(m),
             Form::VectorIntrinsic => S::decompose_vector_intrinsic(m),
             Form::VectorExtrinsic => S::decompose_vector_extrinsic(m),
+        }
+    }
+    #[inline]
+    fn angular_velocity<S: Sequence, T: Real>(
+        self,
+        angles: Angles<T>,
+        rates: Angles<T>,
+    ) -> AngularVelocity<T> {
+        match self {
+            Form::FrameIntrinsic => S::angular_velocity_frame_intrinsic(angles, rates),
+            Form::FrameExtrinsic => S::angular_velocity_frame_extrinsic(angles, rates),
+            Form::VectorIntrinsic => S::angular_velocity_vector_intrinsic(angles, rates),
+            Form::VectorExtrinsic => S::angular_velocity_vector_extrinsic(angles, rates),
+        }
+    }
+    #[inline]
+    fn angle_rates_from_moving<S: Sequence, T: Real>(
+        self,
+        angles: Angles<T>,
+        omega: [T; 3],
+    ) -> Result<AngleRates<T>, RatesError> {
+        match self {
+            Form::FrameIntrinsic => S::angle_rates_from_moving_frame_intrinsic(angles, omega),
+            Form::FrameExtrinsic => S::angle_rates_from_moving_frame_extrinsic(angles, omega),
+            Form::VectorIntrinsic => S::angle_rates_from_moving_vector_intrinsic(angles, omega),
+            Form::VectorExtrinsic => S::angle_rates_from_moving_vector_extrinsic(angles, omega),
+        }
+    }
+    #[inline]
+    fn angle_rates_from_fixed<S: Sequence, T: Real>(
+        self,
+        angles: Angles<T>,
+        omega: [T; 3],
+    ) -> Result<AngleRates<T>, RatesError> {
+        match self {
+            Form::FrameIntrinsic => S::angle_rates_from_fixed_frame_intrinsic(angles, omega),
+            Form::FrameExtrinsic => S::angle_rates_from_fixed_frame_extrinsic(angles, omega),
+            Form::VectorIntrinsic => S::angle_rates_from_fixed_vector_intrinsic(angles, omega),
+            Form::VectorExtrinsic => S::angle_rates_from_fixed_vector_extrinsic(angles, omega),
+        }
+    }
+    #[inline]
+    fn angular_acceleration<S: Sequence, T: Real>(
+        self,
+        angles: Angles<T>,
+        rates: Angles<T>,
+        accels: Angles<T>,
+    ) -> AngularAcceleration<T> {
+        match self {
+            Form::FrameIntrinsic => S::angular_acceleration_frame_intrinsic(angles, rates, accels),
+            Form::FrameExtrinsic => S::angular_acceleration_frame_extrinsic(angles, rates, accels),
+            Form::VectorIntrinsic => {
+                S::angular_acceleration_vector_intrinsic(angles, rates, accels)
+            }
+            Form::VectorExtrinsic => {
+                S::angular_acceleration_vector_extrinsic(angles, rates, accels)
+            }
         }
     }
 }

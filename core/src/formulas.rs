@@ -16,6 +16,16 @@ pub struct Formulas {
     pub latex_trig: [&'static str; 4],
     /// Markdown that reads without any script.
     pub markdown: [&'static str; 4],
+    /// The rates text contract (`rotseq formula SEQ --rates`): `omega_moving_*`,
+    /// `omega_fixed_*`, `dphi`, `dtheta`, `dpsi` from `omega_moving_*`,
+    /// `alpha_moving_*`, `singular when EXPR = 0`; SymPy syntax.
+    pub rates_text: [&'static str; 4],
+    /// The rates in LaTeX, `c(\theta)` shorthand.
+    pub rates_latex_shorthand: [&'static str; 4],
+    /// The rates in LaTeX, `\cos\theta`.
+    pub rates_latex_trig: [&'static str; 4],
+    /// The rates in Markdown.
+    pub rates_markdown: [&'static str; 4],
 }
 
 /// An output format of the formulas.
@@ -40,6 +50,17 @@ impl Formulas {
             FormulaFormat::LatexShorthand => self.latex_shorthand[i],
             FormulaFormat::LatexTrig => self.latex_trig[i],
             FormulaFormat::Markdown => self.markdown[i],
+        }
+    }
+
+    /// The rate formulas of one form in one format.
+    pub fn get_rates(&self, form: Form, format: FormulaFormat) -> &'static str {
+        let i = form.index();
+        match format {
+            FormulaFormat::Text => self.rates_text[i],
+            FormulaFormat::LatexShorthand => self.rates_latex_shorthand[i],
+            FormulaFormat::LatexTrig => self.rates_latex_trig[i],
+            FormulaFormat::Markdown => self.rates_markdown[i],
         }
     }
 }

@@ -23,6 +23,9 @@
 //!   a1, a3 in (-pi, pi].
 //! - Matrices are `[[T; 3]; 3]` row-major (`m[i][j]` = t_{i+1,j+1}),
 //!   `nalgebra::Matrix3` or `nalgebra::Rotation3`.
+//! - Angular velocity, angle rates and angular acceleration ([`rates`]):
+//!   w = E (da1, da2, da3) in moving and fixed coordinates, and the angle
+//!   rates back, reported singular at gimbal lock instead of inf or NaN.
 //! - Gimbal lock (Cardan cos a2 = 0, Euler sin a2 = 0): a3 = 0 and a1 takes
 //!   the combination a1 + a3 or a1 - a3 the matrix determines, reported in
 //!   [`Decomposition::lock`]; see [`Real::LOCK_THRESHOLD`].
@@ -61,6 +64,7 @@ mod decompose;
 pub mod form;
 mod formulas;
 pub mod planar;
+pub mod rates;
 mod real;
 mod sequence;
 #[cfg(feature = "serde")]
@@ -77,6 +81,7 @@ pub use form::{
     VectorIntrinsic,
 };
 pub use formulas::{FormulaFormat, Formulas};
+pub use rates::{AngleRates, AngularAcceleration, AngularVelocity, RatesError};
 pub use real::Real;
 pub use sequence::{Axis, ParseSequenceError, Sequence};
 

@@ -2,7 +2,10 @@
 //! and the run-time [`SequenceKind`](crate::SequenceKind)'s parsing.
 
 use crate::check::{self, RotationError, RotationInput};
-use crate::{Angles, Decomposition, Form, FormSpec, Formulas, Real, SequenceKind};
+use crate::{
+    AngleRates, Angles, AngularAcceleration, AngularVelocity, Decomposition, Form, FormSpec,
+    Formulas, RatesError, Real, SequenceKind,
+};
 use core::fmt;
 use core::str::FromStr;
 use nalgebra::Matrix3;
@@ -55,6 +58,146 @@ pub trait Sequence: Copy + Default + 'static {
     fn compose_vector_extrinsic<T: Real>(angles: Angles<T>) -> [[T; 3]; 3];
     /// Generated: vector, extrinsic decompose (unchecked).
     fn decompose_vector_extrinsic<T: Real>(m: &[[T; 3]; 3]) -> Decomposition<T>;
+
+    /// Generated: frame, intrinsic angular velocity from angles and their rates.
+    fn angular_velocity_frame_intrinsic<T: Real>(
+        angles: Angles<T>,
+        rates: Angles<T>,
+    ) -> AngularVelocity<T>;
+    /// Generated: frame, intrinsic angle rates from the moving-frame angular velocity.
+    fn angle_rates_from_moving_frame_intrinsic<T: Real>(
+        angles: Angles<T>,
+        omega: [T; 3],
+    ) -> Result<AngleRates<T>, RatesError>;
+    /// Generated: frame, intrinsic angle rates from the fixed-frame angular velocity.
+    fn angle_rates_from_fixed_frame_intrinsic<T: Real>(
+        angles: Angles<T>,
+        omega: [T; 3],
+    ) -> Result<AngleRates<T>, RatesError>;
+    /// Generated: frame, intrinsic angular acceleration.
+    fn angular_acceleration_frame_intrinsic<T: Real>(
+        angles: Angles<T>,
+        rates: Angles<T>,
+        accels: Angles<T>,
+    ) -> AngularAcceleration<T>;
+    /// Generated: frame, extrinsic angular velocity from angles and their rates.
+    fn angular_velocity_frame_extrinsic<T: Real>(
+        angles: Angles<T>,
+        rates: Angles<T>,
+    ) -> AngularVelocity<T>;
+    /// Generated: frame, extrinsic angle rates from the moving-frame angular velocity.
+    fn angle_rates_from_moving_frame_extrinsic<T: Real>(
+        angles: Angles<T>,
+        omega: [T; 3],
+    ) -> Result<AngleRates<T>, RatesError>;
+    /// Generated: frame, extrinsic angle rates from the fixed-frame angular velocity.
+    fn angle_rates_from_fixed_frame_extrinsic<T: Real>(
+        angles: Angles<T>,
+        omega: [T; 3],
+    ) -> Result<AngleRates<T>, RatesError>;
+    /// Generated: frame, extrinsic angular acceleration.
+    fn angular_acceleration_frame_extrinsic<T: Real>(
+        angles: Angles<T>,
+        rates: Angles<T>,
+        accels: Angles<T>,
+    ) -> AngularAcceleration<T>;
+    /// Generated: vector, intrinsic angular velocity from angles and their rates.
+    fn angular_velocity_vector_intrinsic<T: Real>(
+        angles: Angles<T>,
+        rates: Angles<T>,
+    ) -> AngularVelocity<T>;
+    /// Generated: vector, intrinsic angle rates from the moving-frame angular velocity.
+    fn angle_rates_from_moving_vector_intrinsic<T: Real>(
+        angles: Angles<T>,
+        omega: [T; 3],
+    ) -> Result<AngleRates<T>, RatesError>;
+    /// Generated: vector, intrinsic angle rates from the fixed-frame angular velocity.
+    fn angle_rates_from_fixed_vector_intrinsic<T: Real>(
+        angles: Angles<T>,
+        omega: [T; 3],
+    ) -> Result<AngleRates<T>, RatesError>;
+    /// Generated: vector, intrinsic angular acceleration.
+    fn angular_acceleration_vector_intrinsic<T: Real>(
+        angles: Angles<T>,
+        rates: Angles<T>,
+        accels: Angles<T>,
+    ) -> AngularAcceleration<T>;
+    /// Generated: vector, extrinsic angular velocity from angles and their rates.
+    fn angular_velocity_vector_extrinsic<T: Real>(
+        angles: Angles<T>,
+        rates: Angles<T>,
+    ) -> AngularVelocity<T>;
+    /// Generated: vector, extrinsic angle rates from the moving-frame angular velocity.
+    fn angle_rates_from_moving_vector_extrinsic<T: Real>(
+        angles: Angles<T>,
+        omega: [T; 3],
+    ) -> Result<AngleRates<T>, RatesError>;
+    /// Generated: vector, extrinsic angle rates from the fixed-frame angular velocity.
+    fn angle_rates_from_fixed_vector_extrinsic<T: Real>(
+        angles: Angles<T>,
+        omega: [T; 3],
+    ) -> Result<AngleRates<T>, RatesError>;
+    /// Generated: vector, extrinsic angular acceleration.
+    fn angular_acceleration_vector_extrinsic<T: Real>(
+        angles: Angles<T>,
+        rates: Angles<T>,
+        accels: Angles<T>,
+    ) -> AngularAcceleration<T>;
+
+    /// The angular velocity in moving and fixed coordinates of a motion
+    /// with these `angles` changing at these `rates` (rad/s), in `form`:
+    /// w = E (da1, da2, da3), with E derived per form (see the type's
+    /// documentation and [`crate::rates`]).
+    #[inline]
+    fn angular_velocity<F: FormSpec, T: Real>(
+        form: F,
+        angles: Angles<T>,
+        rates: Angles<T>,
+    ) -> AngularVelocity<T> {
+        form.angular_velocity::<Self, T>(angles, rates)
+    }
+
+    /// The angle rates E_m^-1 w_m from the angular velocity in moving
+    /// coordinates (the kinematic differential equation), with the
+    /// distance to the singularity; an error at gimbal lock or for
+    /// non-finite input, never inf or NaN.
+    #[inline]
+    fn angle_rates_from_moving<F: FormSpec, T: Real>(
+        form: F,
+        angles: Angles<T>,
+        omega: [T; 3],
+    ) -> Result<AngleRates<T>, RatesError> {
+        form.angle_rates_from_moving::<Self, T>(angles, omega)
+    }
+
+    /// The angle rates E_f^-1 w_f from the angular velocity in fixed
+    /// coordinates, as [`Sequence::angle_rates_from_moving`].
+    #[inline]
+    fn angle_rates_from_fixed<F: FormSpec, T: Real>(
+        form: F,
+        angles: Angles<T>,
+        omega: [T; 3],
+    ) -> Result<AngleRates<T>, RatesError> {
+        form.angle_rates_from_fixed::<Self, T>(angles, omega)
+    }
+
+    /// The angular acceleration in both frames from the angles, their
+    /// rates and their second derivatives `accels`: alpha = E (dda) + dE (da).
+    #[inline]
+    fn angular_acceleration<F: FormSpec, T: Real>(
+        form: F,
+        angles: Angles<T>,
+        rates: Angles<T>,
+        accels: Angles<T>,
+    ) -> AngularAcceleration<T> {
+        form.angular_acceleration::<Self, T>(angles, rates, accels)
+    }
+
+    /// The text rate formulas of one form (the `rotseq formula --rates`
+    /// contract).
+    fn rates_text(form: Form) -> &'static str {
+        Self::FORMULAS.rates_text[form.index()]
+    }
 
     /// The matrix of `angles` (radians) in `form`, row-major.
     #[inline]

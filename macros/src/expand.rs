@@ -8,9 +8,10 @@ use crate::input::SequenceDef;
 use proc_macro2::{Literal, TokenStream};
 use quote::{format_ident, quote};
 use rotseq_engine::derive::LockCase;
+use rotseq_engine::rates::Inverse;
 use rotseq_engine::render::latex::{self, Style};
 use rotseq_engine::render::{Names, markdown, text};
-use rotseq_engine::symbolic::{Angle, Factor, Poly};
+use rotseq_engine::symbolic::{Angle, Factor, Poly, Symbol};
 use rotseq_engine::{Axis, Derivation, DeriveError, Family, Form, MiddleTrig, Sequence};
 
 /// Tokens for a polynomial, each factor mapped by `factor`.
@@ -68,7 +69,7 @@ fn compose_fn(d: &Derivation) -> Result<TokenStream, DeriveError> {
         let (a, sine) = match f {
             Factor::Sin(a) => (a.single()?, true),
             Factor::Cos(a) => (a.single()?, false),
-            Factor::Entry(..) => return None,
+            Factor::Entry(..) | Factor::Sym(..) => return None,
         };
         let (sn, cn) = trig_names(a);
         Some(if sine { quote!(#sn) } else { quote!(#cn) })
@@ -105,6 +106,148 @@ fn compose_fn(d: &Derivation) -> Result<TokenStream, DeriveError> {
             [#(#rows),*]
         }
     })
+}
+
+/// Tokens for the factors of the rate formulas: s1..c3 for sin and cos of
+/// one angle, d1..d3 for the rates, dd1..dd3 for the accelerations, w0..w2
+/// for the angular-velocity components.
+fn rate_factor(f: &Factor) -> Option<TokenStream> {
+    Some(match f {
+        Factor::Sin(a) => {
+            let (sn, _) = trig_names(a.single()?);
+            quote!(#sn)
+        }
+        Factor::Cos(a) => {
+            let (_, cn) = trig_names(a.single()?);
+            quote!(#cn)
+        }
+        Factor::Sym(Symbol::Rate(a)) => {
+            let id = format_ident!("d{}", a.index() + 1);
+            quote!(#id)
+        }
+        Factor::Sym(Symbol::Accel(a)) => {
+            let id = format_ident!("dd{}", a.index() + 1);
+            quote!(#id)
+        }
+        Factor::Sym(Symbol::Omega(_, i)) => {
+            let id = format_ident!("w{}", i);
+            quote!(#id)
+        }
+        Factor::Entry(..) => return None,
+    })
+}
+
+/// Three polynomials as let-bound names `prefix0..2` (as in compose: plain
+/// names in the arrays).
+fn vec_lets(
+    ps: &[Poly; 3],
+    prefix: &str,
+) -> Result<(Vec<TokenStream>, Vec<proc_macro2::Ident>), DeriveError> {
+    let mut lets = Vec::new();
+    let mut names = Vec::new();
+    for (i, p) in ps.iter().enumerate() {
+        let var = format_ident!("{}{}", prefix, i);
+        let value = poly_tokens(p, &rate_factor)?;
+        lets.push(quote!(let #var = #value;));
+        names.push(var);
+    }
+    Ok((lets, names))
+}
+
+/// The four rate functions of one derivation: angular velocity, angle
+/// rates from w_m and from w_f, angular acceleration.
+fn rate_fns(d: &Derivation) -> Result<Vec<TokenStream>, DeriveError> {
+    let r = &d.rates;
+    let (form, label) = (d.form.snake(), d.form.label());
+    let trig = quote! {
+        let (s1, c1) = angles.a1.sin_cos();
+        let (s2, c2) = angles.a2.sin_cos();
+        let (s3, c3) = angles.a3.sin_cos();
+        let _ = (s1, c1, s2, c2, s3, c3);
+    };
+    let rates = quote! {
+        let (d1, d2, d3) = (rates.a1, rates.a2, rates.a3);
+        let _ = (d1, d2, d3);
+    };
+    let mut out = Vec::new();
+
+    let (lm, m) = vec_lets(&r.omega_moving, "wm")?;
+    let (lf, f) = vec_lets(&r.omega_fixed, "wf")?;
+    let name = format_ident!("angular_velocity_{form}");
+    let doc = format!(
+        "The {label} angular velocity in moving and fixed coordinates, w = E (da1, da2, da3); generated from the symbolic derivation (see the type's documentation)."
+    );
+    out.push(quote! {
+        #[doc = #doc]
+        #[inline]
+        fn #name<T: ::rotseq::Real>(
+            angles: ::rotseq::Angles<T>,
+            rates: ::rotseq::Angles<T>,
+        ) -> ::rotseq::AngularVelocity<T> {
+            #trig
+            #rates
+            #(#lm)*
+            #(#lf)*
+            ::rotseq::AngularVelocity { moving: [#(#m),*], fixed: [#(#f),*] }
+        }
+    });
+
+    let lock = rate_factor(&r.lock_factor)
+        .ok_or_else(|| DeriveError(format!("no code for the lock factor {:?}", r.lock_factor)))?;
+    for (inv, which) in [(&r.from_moving, "moving"), (&r.from_fixed, "fixed")] {
+        let Inverse { whole, over, .. } = inv;
+        let (lw, w) = vec_lets(whole, "whole")?;
+        let (lo, o) = vec_lets(over, "over")?;
+        let name = format_ident!("angle_rates_from_{which}_{form}");
+        let doc = format!(
+            "The {label} angle rates from the angular velocity in {which} coordinates, with the singular factor as the one divisor; an error at gimbal lock, never inf or NaN. Generated from the symbolic derivation (see the type's documentation)."
+        );
+        out.push(quote! {
+            #[doc = #doc]
+            #[inline]
+            fn #name<T: ::rotseq::Real>(
+                angles: ::rotseq::Angles<T>,
+                omega: [T; 3],
+            ) -> ::core::result::Result<::rotseq::AngleRates<T>, ::rotseq::RatesError> {
+                #trig
+                let [w0, w1, w2] = omega;
+                let _ = (w0, w1, w2);
+                #(#lw)*
+                #(#lo)*
+                ::rotseq::__private::finish_angle_rates(
+                    #lock,
+                    [#(#w),*],
+                    [#(#o),*],
+                    [angles.a1, angles.a2, angles.a3, w0, w1, w2],
+                )
+            }
+        });
+    }
+
+    let (lm, m) = vec_lets(&r.alpha_moving, "am")?;
+    let (lf, f) = vec_lets(&r.alpha_fixed, "af")?;
+    let name = format_ident!("angular_acceleration_{form}");
+    let doc = format!(
+        "The {label} angular acceleration in moving and fixed coordinates, alpha = E (dda) + dE (da); generated from the symbolic derivation (see the type's documentation)."
+    );
+    out.push(quote! {
+        #[doc = #doc]
+        #[inline]
+        fn #name<T: ::rotseq::Real>(
+            angles: ::rotseq::Angles<T>,
+            rates: ::rotseq::Angles<T>,
+            accels: ::rotseq::Angles<T>,
+        ) -> ::rotseq::AngularAcceleration<T> {
+            #trig
+            #rates
+            let (dd1, dd2, dd3) = (accels.a1, accels.a2, accels.a3);
+            let _ = (dd1, dd2, dd3);
+            #(#lm)*
+            #(#lf)*
+            ::rotseq::AngularAcceleration { moving: [#(#m),*], fixed: [#(#f),*] }
+        }
+    });
+    Ok(out)
 }
 
 fn entry_tokens(r: usize, c: usize, sign: i64) -> TokenStream {
@@ -281,12 +424,25 @@ fn formulas_tokens(ds: &[Derivation], names: &Names) -> TokenStream {
         .iter()
         .map(|d| markdown::section(d, names, "###"))
         .collect();
+    let rtext: Vec<String> = ds.iter().map(|d| text::rates(d, names)).collect();
+    let rlat =
+        |style| -> Vec<String> { ds.iter().map(|d| latex::rates(d, style, names)).collect() };
+    let rshort = rlat(Style::Shorthand);
+    let rtrig = rlat(Style::Trig);
+    let rmd: Vec<String> = ds
+        .iter()
+        .map(|d| markdown::rates_section(d, names, "###"))
+        .collect();
     quote! {
         ::rotseq::Formulas {
             text: [#(#text),*],
             latex_shorthand: [#(#short),*],
             latex_trig: [#(#trig),*],
             markdown: [#(#md),*],
+            rates_text: [#(#rtext),*],
+            rates_latex_shorthand: [#(#rshort),*],
+            rates_latex_trig: [#(#rtrig),*],
+            rates_markdown: [#(#rmd),*],
         }
     }
 }
@@ -313,6 +469,7 @@ fn sequence_type(
     for d in &ds {
         fns.push(compose_fn(d)?);
         fns.push(decompose_fn(d, Path::Scalar)?);
+        fns.extend(rate_fns(d)?);
         lane_fns.push(decompose_fn(d, Path::Lanes)?);
     }
     let variant = kind_variant(seq);
@@ -453,6 +610,26 @@ pub fn builtin() -> Result<TokenStream, DeriveError> {
             /// [`Sequence::compose_rows`] for the sequence chosen at run time.
             pub fn compose_rows<F: FormSpec, T: Real>(self, form: F, angles: Angles<T>) -> [[T; 3]; 3] {
                 match self { #(SequenceKind::#variants => form.compose::<#variants, T>(angles),)* }
+            }
+
+            /// [`Sequence::angular_velocity`] for the sequence chosen at run time.
+            pub fn angular_velocity<F: FormSpec, T: Real>(self, form: F, angles: Angles<T>, rates: Angles<T>) -> AngularVelocity<T> {
+                match self { #(SequenceKind::#variants => form.angular_velocity::<#variants, T>(angles, rates),)* }
+            }
+
+            /// [`Sequence::angle_rates_from_moving`] for the sequence chosen at run time.
+            pub fn angle_rates_from_moving<F: FormSpec, T: Real>(self, form: F, angles: Angles<T>, omega: [T; 3]) -> ::core::result::Result<AngleRates<T>, RatesError> {
+                match self { #(SequenceKind::#variants => form.angle_rates_from_moving::<#variants, T>(angles, omega),)* }
+            }
+
+            /// [`Sequence::angle_rates_from_fixed`] for the sequence chosen at run time.
+            pub fn angle_rates_from_fixed<F: FormSpec, T: Real>(self, form: F, angles: Angles<T>, omega: [T; 3]) -> ::core::result::Result<AngleRates<T>, RatesError> {
+                match self { #(SequenceKind::#variants => form.angle_rates_from_fixed::<#variants, T>(angles, omega),)* }
+            }
+
+            /// [`Sequence::angular_acceleration`] for the sequence chosen at run time.
+            pub fn angular_acceleration<F: FormSpec, T: Real>(self, form: F, angles: Angles<T>, rates: Angles<T>, accels: Angles<T>) -> AngularAcceleration<T> {
+                match self { #(SequenceKind::#variants => form.angular_acceleration::<#variants, T>(angles, rates, accels),)* }
             }
 
             /// Runs `v` with the type of this sequence: the one dispatch of the

@@ -43,6 +43,35 @@ pub fn section(d: &Derivation, names: &Names, heading: &str) -> String {
     }
     lock.pop();
     out.push_str(&fence(&lock));
+    out.push('\n');
+    out.push_str(&rates_body(d, names));
+    out
+}
+
+/// The rates part of a section: E_m, E_f with their determinants, dE_m,
+/// then the `--rates` lines, with a sentence naming the singular factor.
+fn rates_body(d: &Derivation, names: &Names) -> String {
+    let lock = pretty::poly(
+        &crate::symbolic::Poly::factor(d.rates.lock_factor.clone()),
+        names,
+    );
+    format!(
+        "Rates (CONVENTIONS.md, \"Rates and angular velocity\"): angular velocity in moving and fixed \
+         coordinates, ω_m = E_m (d{n1}, d{n2}, d{n3}) and ω_f = E_f (d{n1}, d{n2}, d{n3}); the angle rates \
+         from ω_m, where {lock} is the one divisor (singular where {lock} = 0, at gimbal lock); and the \
+         angular acceleration α_m = E_m (dd{n1}, dd{n2}, dd{n3}) + dE_m (d{n1}, d{n2}, d{n3}):\n\n{}",
+        fence(&pretty::rates(d, names)),
+        n1 = names.short[0],
+        n2 = names.short[1],
+        n3 = names.short[2],
+    )
+}
+
+/// The rates of one form alone, for `rotseq formula SEQ --rates --format
+/// markdown`: a heading, then the rates part of [`section`].
+pub fn rates_section(d: &Derivation, names: &Names, heading: &str) -> String {
+    let mut out = format!("{heading} {} ({}) rates\n\n", d.sequence, d.form.label());
+    out.push_str(&rates_body(d, names));
     out
 }
 
@@ -77,7 +106,8 @@ pub fn page(ds: &[Derivation], names: &Names) -> String {
 
 /// The hidden TeX of one derivation, for the KaTeX header to render.
 pub fn tex_block(d: &Derivation, names: &Names) -> String {
-    let eqs = latex::equations(d, Style::Trig, names);
+    let mut eqs = latex::equations(d, Style::Trig, names);
+    eqs.extend(latex::rate_equations(d, Style::Trig, names));
     let mut out = String::from("<div class=\"rotseq-tex\" hidden>\n");
     for e in eqs {
         // Raw HTML keeps backslashes; `<` and `&` would still be read as
