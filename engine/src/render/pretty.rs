@@ -159,5 +159,13 @@ pub fn rates(d: &Derivation, names: &Names) -> String {
     out.push_str(&format!("dE_m/dt\n{}", matrix(&r.de_moving, names)));
     out.push('\n');
     out.push_str(&text::rates(d, names));
+    out.push_str("\nthe angle rates from omega_fixed:\n");
+    for i in 0..3 {
+        out.push_str(&format!(
+            "d{} = {}\n",
+            names.text[i],
+            text::inverse_rate(&r.from_fixed, i, &r.lock_factor, names)
+        ));
+    }
     out
 }
