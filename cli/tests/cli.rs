@@ -110,6 +110,54 @@ fn formula_every_form_and_format_is_the_library_string() {
 }
 
 #[test]
+fn formula_rates_every_form_and_format_is_the_library_string() {
+    use rotseq::FormulaFormat as F;
+    for (kind, seq) in [(SequenceKind::Xyz, "xyz"), (SequenceKind::Yxy, "YXY")] {
+        for form in Form::ALL {
+            for (fmt, args) in [
+                (F::Text, vec![]),
+                (F::LatexShorthand, vec!["--format", "latex"]),
+                (
+                    F::LatexTrig,
+                    vec!["--format", "latex", "--latex-style", "trig"],
+                ),
+                (F::Markdown, vec!["--format", "markdown"]),
+            ] {
+                let mut a = vec!["formula", seq, "--rates"];
+                a.extend(form_flags(form));
+                a.extend(args);
+                let o = run(&a, b"");
+                assert!(o.status.success(), "{a:?}: {}", stderr(&o));
+                assert_eq!(stdout(&o), kind.formulas().get_rates(form, fmt), "{a:?}");
+            }
+        }
+    }
+    // The text contract: 12 lines in a fixed order, then the singular line.
+    let o = run(
+        &["formula", "YXY", "--rates", "--vector", "--extrinsic"],
+        b"",
+    );
+    let text = stdout(&o);
+    let heads: Vec<&str> = text
+        .lines()
+        .map(|l| l.split(" = ").next().unwrap())
+        .collect();
+    assert_eq!(heads.len(), 13);
+    assert_eq!(heads[0], "omega_moving_x");
+    assert_eq!(heads[5], "omega_fixed_z");
+    assert_eq!(&heads[6..9], ["dphi", "dtheta", "dpsi"]);
+    assert_eq!(heads[11], "alpha_moving_z");
+    assert_eq!(text.lines().last(), Some("singular when sin(theta) = 0"));
+}
+
+#[test]
+fn formula_rates_is_for_one_sequence() {
+    let o = run(&["formula", "--all", "--rates"], b"");
+    assert_eq!(o.status.code(), Some(2));
+    assert!(o.stdout.is_empty());
+}
+
+#[test]
 fn formula_all_markdown_is_the_formula_page() {
     let o = run(&["formula", "--all", "--format", "markdown"], b"");
     assert!(o.status.success(), "{}", stderr(&o));

@@ -13,6 +13,7 @@
 use crate::sequence::{Form, Rotating};
 use crate::symbolic::diff::time_derivative;
 use crate::symbolic::pass;
+use crate::symbolic::term::Term;
 use crate::symbolic::{Angle, Factor, Mat3, Poly, Symbol, VelocityFrame};
 
 /// The three rate symbols da1, da2, da3.
@@ -76,11 +77,11 @@ pub struct Rates {
 /// d/dt of every entry, simplified.
 fn mat_derivative(m: &Mat3) -> Result<Mat3, String> {
     let mut rows: [[Poly; 3]; 3] = Default::default();
-    for i in 0..3 {
-        for j in 0..3 {
+    for (i, row) in rows.iter_mut().enumerate() {
+        for (j, cell) in row.iter_mut().enumerate() {
             let d = time_derivative(&m.rows[i][j])
                 .map_err(|e| format!("entry {}{} has no derivative: {:?}", i + 1, j + 1, e.0))?;
-            rows[i][j] = pass::simplify(&d);
+            *cell = pass::simplify(&d);
         }
     }
     Ok(Mat3 { rows })
@@ -127,9 +128,7 @@ fn coefficients(p: &Poly, syms: [Symbol; 3], what: &str) -> Result<[Poly; 3], St
             .without(&f, 1)
             .filter(|r| r.power(&f) == 0)
             .ok_or_else(|| format!("{what}: not linear in the rates"))?;
-        out[*k] = out[*k].add(&Poly::from_terms(vec![crate::symbolic::term::Term::new(
-            t.coef, rest,
-        )]));
+        out[*k] = out[*k].add(&Poly::from_terms(vec![Term::new(t.coef, rest)]));
     }
     Ok(out.map(|p| pass::simplify(&p)))
 }
@@ -194,18 +193,17 @@ fn inverse(
     let mut whole: [Poly; 3] = Default::default();
     let mut over: [Poly; 3] = Default::default();
     for i in 0..3 {
-        for j in 0..3 {
+        for (j, w) in omega.iter().enumerate() {
             // inv_ij = adj_ij / (sign * lock) = sign * adj_ij / lock.
             let n = adj.rows[i][j].scale(sign);
             for t in &n.terms {
                 let term = Poly::from_terms(vec![t.clone()]);
                 match t.mono.without(lock, 1) {
                     Some(rest) => {
-                        let q =
-                            Poly::from_terms(vec![crate::symbolic::term::Term::new(t.coef, rest)]);
-                        whole[i] = whole[i].add(&q.mul(&omega[j]));
+                        let q = Poly::from_terms(vec![Term::new(t.coef, rest)]);
+                        whole[i] = whole[i].add(&q.mul(w));
                     }
-                    None => over[i] = over[i].add(&term.mul(&omega[j])),
+                    None => over[i] = over[i].add(&term.mul(w)),
                 }
             }
         }
