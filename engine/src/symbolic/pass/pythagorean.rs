@@ -73,4 +73,16 @@ mod tests {
         let q = t.mul(&s1.mul(&s1)).add(&t.mul(&c1.mul(&c1)));
         assert_eq!(run(&q), t);
     }
+
+    #[test]
+    fn folds_with_rate_symbols_in_the_cofactor() {
+        // c2 s1^2 dphi + c2 c1^2 dphi = c2 dphi, as in a product T dT^T:
+        // the rate symbol is part of the common rest like any factor.
+        use crate::symbolic::term::Symbol;
+        let s1 = Poly::sin(Angle::A1);
+        let c1 = Poly::cos(Angle::A1);
+        let k = Poly::cos(Angle::A2).mul(&Poly::sym(Symbol::Rate(Angle::A1)));
+        let p = k.mul(&s1.mul(&s1)).add(&k.mul(&c1.mul(&c1)));
+        assert_eq!(run(&p), collect::run(&k));
+    }
 }
