@@ -1,9 +1,9 @@
 //! Angular velocity, angle rates and angular acceleration: the result types of the generated rate functions.
 //!
 //! Definitions (CONVENTIONS.md, "Rates and angular velocity"): in frame
-//! forms the moving frame's orientation is Q = T^T, [w_m]x = T dT^T and
-//! [w_f]x = dT^T T; in vector forms Q = A, [w_f]x = dA A^T and
-//! [w_m]x = A^T dA; [w]x is the skew matrix with w = (S32, S13, S21).
+//! forms the moving frame's orientation is Q = T^T, `[w_m]x = T dT^T` and
+//! `[w_f]x = dT^T T`; in vector forms Q = A, `[w_f]x = dA A^T` and
+//! `[w_m]x = A^T dA`; `[w]x` is the skew matrix with w = (S32, S13, S21).
 //! Then w_m = E_m (da1, da2, da3), w_f = E_f (da1, da2, da3), and det E is
 //! +-cos a2 (Cardan) or +-sin a2 (Euler): the angle rates from an angular
 //! velocity are singular exactly at gimbal lock. The matrices, their

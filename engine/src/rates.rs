@@ -1,8 +1,8 @@
 //! Angular velocity, angle rates and angular acceleration of one sequence in one form, derived from its matrix.
 //!
 //! The definitions are those of CONVENTIONS.md, "Rates and angular
-//! velocity": frame forms Q = T^T, [w_m]x = T dT^T, [w_f]x = dT^T T; vector
-//! forms Q = A, [w_f]x = dA A^T, [w_m]x = A^T dA; [w]x is the skew matrix
+//! velocity": frame forms Q = T^T, `[w_m]x = T dT^T`, `[w_f]x = dT^T T`; vector
+//! forms Q = A, `[w_f]x = dA A^T`, `[w_m]x = A^T dA`; `[w]x` is the skew matrix
 //! with w = (S32, S13, S21). The engine differentiates the symbolic matrix,
 //! multiplies, checks the product is skew, reads w, and reads off E_m and
 //! E_f as the coefficients of the angle rates. It then finds det E and
