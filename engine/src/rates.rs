@@ -305,3 +305,62 @@ impl Rates {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::symbolic::Env;
+
+    #[test]
+    fn unskew_refuses_a_matrix_that_is_not_skew() {
+        assert!(unskew(&Mat3::identity(), "I").is_err());
+        let mut s = Mat3::from_fn(|_, _| Poly::zero());
+        s.rows[2][1] = Poly::sin(Angle::A1);
+        assert!(unskew(&s, "S").is_err());
+        s.rows[1][2] = Poly::sin(Angle::A1).neg();
+        assert_eq!(unskew(&s, "S").unwrap()[0], Poly::sin(Angle::A1));
+    }
+
+    #[test]
+    fn coefficients_need_linear_homogeneous_rates() {
+        let r1 = Poly::sym(RATES[0]);
+        let p = Poly::cos(Angle::A2).mul(&r1).add(&Poly::sym(RATES[2]));
+        let c = coefficients(&p, RATES, "p").unwrap();
+        assert_eq!(c[0], Poly::cos(Angle::A2));
+        assert!(c[1].is_zero());
+        assert_eq!(c[2], Poly::constant(1));
+        assert!(coefficients(&r1.mul(&r1), RATES, "sq").is_err());
+        assert!(coefficients(&Poly::sin(Angle::A1), RATES, "no rate").is_err());
+    }
+
+    #[test]
+    fn determinant_and_cofactor_inverse() {
+        // E of XYZ frame intrinsic, typed in: det = cos a2.
+        let (s2, c2) = (Poly::sin(Angle::A2), Poly::cos(Angle::A2));
+        let (s3, c3) = (Poly::sin(Angle::A3), Poly::cos(Angle::A3));
+        let e = Mat3 {
+            rows: [
+                [c2.mul(&c3), s3.clone(), Poly::zero()],
+                [c2.mul(&s3).neg(), c3.clone(), Poly::zero()],
+                [s2.clone(), Poly::zero(), Poly::constant(1)],
+            ],
+        };
+        assert_eq!(determinant(&e), c2);
+        let lock = Factor::cos(Angle::A2);
+        let inv = inverse(&e, 1, &lock, VelocityFrame::Moving, "E").unwrap();
+        // dtheta has no divisor; dphi is all over cos a2.
+        assert!(inv.over[1].is_zero() && inv.whole[0].is_zero());
+        let mut env = Env::angles([0.0, 0.4, -1.1]);
+        env.omega_moving = [0.3, -0.8, 1.7];
+        let rates: [f64; 3] = std::array::from_fn(|i| {
+            inv.whole[i].eval(&env) + inv.over[i].eval(&env) / 0.4f64.cos()
+        });
+        let ne = e.eval(&env);
+        for (i, w) in env.omega_moving.iter().enumerate() {
+            let back: f64 = (0..3).map(|j| ne[i][j] * rates[j]).sum();
+            assert!((back - w).abs() < 1e-14);
+        }
+        // A wrong determinant sign is caught by the adjugate check.
+        assert!(inverse(&e, -1, &lock, VelocityFrame::Moving, "E").is_err());
+    }
+}

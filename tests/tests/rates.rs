@@ -198,6 +198,46 @@ fn near_lock_the_error_grows_like_eps_over_distance() {
     }
 }
 
+/// The same measurement in f32, down to the distances f32 can resolve.
+#[test]
+fn near_lock_f32_error_grows_like_eps_over_distance() {
+    let mut rng = Rng(6);
+    let eps = f64::from(f32::EPSILON);
+    println!("f32: distance  worst |rates error| * distance / eps_f32");
+    for p in 1..=6 {
+        let delta = 10f64.powi(-p);
+        let mut worst = 0.0f64;
+        for (k, f) in all_forms() {
+            for _ in 0..20 {
+                let lock = singular_middles(k)[0];
+                let inward = if k.is_euler() || lock < 0.0 {
+                    1.0
+                } else {
+                    -1.0
+                };
+                let a = [
+                    rng.range(-PI, PI),
+                    lock + inward * delta.asin(),
+                    rng.range(-PI, PI),
+                ];
+                let a32 = Angles::new(a[0] as f32, a[1] as f32, a[2] as f32);
+                let r = triple(&mut rng, 1.0);
+                let r32 = Angles::new(r[0] as f32, r[1] as f32, r[2] as f32);
+                let w = k.angular_velocity(f, a32, r32);
+                let got = k.angle_rates_from_moving(f, a32, w.moving).unwrap();
+                let d = f64::from(got.singularity_distance);
+                let e = diff(
+                    got.rates.to_array().map(f64::from),
+                    r32.to_array().map(f64::from),
+                );
+                worst = worst.max(e * d / eps);
+            }
+        }
+        println!("     1e-{p}      {worst:.1}");
+        assert!(worst <= 16.0, "f32 at distance 1e-{p}: {worst}");
+    }
+}
+
 #[test]
 fn at_lock_and_for_bad_input_the_inverse_is_an_error() {
     // Euler at a2 = 0: sin(0) is exactly 0.
