@@ -215,7 +215,7 @@ impl Plan {
         let compose_atom = |f: &Factor| match f {
             Factor::Sin(a) => Some(Atom::Sin(a.single()?.index())),
             Factor::Cos(a) => Some(Atom::Cos(a.single()?.index())),
-            Factor::Entry(..) => None,
+            Factor::Entry(..) | Factor::Sym(_) => None,
         };
         let [s3, c3] = d.a3_pair;
         let steps = vec![
