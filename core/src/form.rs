@@ -48,6 +48,31 @@ impl Form {
         }
     }
 
+    /// The form whose matrix, for the same sequence and angles, is the
+    /// transpose of this one's: frame intrinsic T = R3 R2 R1 is the
+    /// transpose of vector intrinsic A = V1 V2 V3 (V = R^T), and frame
+    /// extrinsic that of vector extrinsic. So decomposing M^T in
+    /// `form.transposed()` gives the angles of M in `form`: how a
+    /// column-major matrix is decomposed without a copy.
+    pub const fn transposed(self) -> Form {
+        match self {
+            Form::FrameIntrinsic => Form::VectorIntrinsic,
+            Form::FrameExtrinsic => Form::VectorExtrinsic,
+            Form::VectorIntrinsic => Form::FrameIntrinsic,
+            Form::VectorExtrinsic => Form::FrameExtrinsic,
+        }
+    }
+
+    /// Whether the matrix rotates vectors (active) rather than frames.
+    pub const fn is_vector(self) -> bool {
+        matches!(self, Form::VectorIntrinsic | Form::VectorExtrinsic)
+    }
+
+    /// Whether the angles are about the fixed axes (extrinsic).
+    pub const fn is_extrinsic(self) -> bool {
+        matches!(self, Form::FrameExtrinsic | Form::VectorExtrinsic)
+    }
+
     /// Position in [`Form::ALL`].
     pub const fn index(self) -> usize {
         self as usize
@@ -76,9 +101,23 @@ pub struct ParseFormError(String);
 
 impl fmt::Display for ParseFormError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let t = self.0.trim();
+        let hint = if t.is_empty() {
+            "it is empty"
+        } else {
+            let n = normalise(t);
+            match (
+                n.contains("frame") || n.contains("vector"),
+                n.contains("intrinsic") || n.contains("extrinsic"),
+            ) {
+                (true, false) => "it does not say intrinsic or extrinsic",
+                (false, true) => "it does not say frame or vector",
+                _ => "no form has that name",
+            }
+        };
         write!(
             f,
-            "unknown form `{}`: expected frame-intrinsic, frame-extrinsic, vector-intrinsic or vector-extrinsic",
+            "`{}` is not a form: {hint}; expected frame-intrinsic, frame-extrinsic, vector-intrinsic or vector-extrinsic (or FrameIntrinsic ...)",
             self.0
         )
     }
@@ -86,13 +125,27 @@ impl fmt::Display for ParseFormError {
 
 impl std::error::Error for ParseFormError {}
 
+/// Lower case without separators: `frame-intrinsic`, `FrameIntrinsic` and
+/// `frame_intrinsic` all become `frameintrinsic`.
+fn normalise(s: &str) -> String {
+    s.trim()
+        .chars()
+        .filter(|c| !matches!(c, '-' | '_' | ' '))
+        .map(|c| c.to_ascii_lowercase())
+        .collect()
+}
+
 impl FromStr for Form {
     type Err = ParseFormError;
+
+    /// The Display spelling (`frame-intrinsic`), the Debug spelling
+    /// (`FrameIntrinsic`) or `frame_intrinsic`, any case, surrounding white
+    /// space ignored.
     fn from_str(s: &str) -> Result<Form, ParseFormError> {
-        let norm = s.trim().to_ascii_lowercase().replace('_', "-");
+        let norm = normalise(s);
         Form::ALL
             .into_iter()
-            .find(|f| f.name() == norm)
+            .find(|f| normalise(f.name()) == norm)
             .ok_or_else(|| ParseFormError(s.to_string()))
     }
 }

@@ -60,6 +60,7 @@ pub mod check;
 mod decompose;
 pub mod form;
 mod formulas;
+pub mod interop;
 pub mod planar;
 mod real;
 mod sequence;
@@ -77,6 +78,7 @@ pub use form::{
     VectorIntrinsic,
 };
 pub use formulas::{FormulaFormat, Formulas};
+pub use interop::{RotationOutput, scipy};
 pub use real::Real;
 pub use sequence::{Axis, ParseSequenceError, Sequence};
 

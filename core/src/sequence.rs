@@ -69,6 +69,34 @@ pub trait Sequence: Copy + Default + 'static {
         Matrix3::from_fn(|i, j| r[i][j])
     }
 
+    /// The matrix of `angles` (radians) in `form` as any
+    /// [`RotationOutput`](crate::RotationOutput): `[[T; 3]; 3]`,
+    /// nalgebra's `Matrix3`, `Rotation3` and `UnitQuaternion`, glam's and
+    /// mint's types under their features. A quaternion is that of the
+    /// matrix read as a vector rotation: for the vector forms the rotation
+    /// SciPy, glam and nalgebra build from the same angles.
+    ///
+    /// ```
+    /// use nalgebra::{Rotation3, UnitQuaternion, Vector3};
+    /// use rotseq::{Angles, Sequence, VectorIntrinsic, Zxy};
+    ///
+    /// let a = Angles::new(0.3, -0.2, 1.1);
+    /// let r: Rotation3<f64> = Zxy::compose_as(VectorIntrinsic, a);
+    /// let q: UnitQuaternion<f64> = Zxy::compose_as(VectorIntrinsic, a);
+    /// let want = UnitQuaternion::from_axis_angle(&Vector3::z_axis(), 0.3)
+    ///     * UnitQuaternion::from_axis_angle(&Vector3::x_axis(), -0.2)
+    ///     * UnitQuaternion::from_axis_angle(&Vector3::y_axis(), 1.1);
+    /// assert!(q.angle_to(&want) < 1e-15);
+    /// assert!((r.matrix() - want.to_rotation_matrix().matrix()).abs().max() < 1e-15);
+    /// ```
+    #[inline]
+    fn compose_as<O: crate::RotationOutput<T>, F: FormSpec, T: Real>(
+        form: F,
+        angles: Angles<T>,
+    ) -> O {
+        O::from_rows(Self::compose_rows(form, angles))
+    }
+
     /// Decomposes `m` in `form` after checking that it is a rotation to
     /// within [`Real::DEFAULT_TOLERANCE`]: finite entries, `M M^T = I` and
     /// `det M = 1`. See [`check::check_rotation`] for what each error means.
@@ -147,11 +175,22 @@ pub trait Sequence: Copy + Default + 'static {
     }
 }
 
-/// A string that names no sequence.
+/// A string that names no sequence: the message says what was wrong with
+/// it (its length, a letter that is not an axis, an axis that follows
+/// itself) and then states the rule.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct ParseSequenceError {
     input: String,
-    reason: &'static str,
+    reason: String,
+}
+
+impl ParseSequenceError {
+    pub(crate) fn new(input: &str, reason: impl Into<String>) -> ParseSequenceError {
+        ParseSequenceError {
+            input: input.to_string(),
+            reason: reason.into(),
+        }
+    }
 }
 
 impl fmt::Display for ParseSequenceError {
@@ -166,32 +205,84 @@ impl fmt::Display for ParseSequenceError {
 
 impl std::error::Error for ParseSequenceError {}
 
+/// The axis letters of `s` with their case: surrounding white space
+/// trimmed, and either three letters (`ZXY`) or letters separated by single
+/// hyphens (`Z-X-Y`, the notation of the documentation).
+pub(crate) fn parse_letters(s: &str) -> Result<([Axis; 3], [bool; 3]), ParseSequenceError> {
+    let err = |reason: String| ParseSequenceError::new(s, reason);
+    let t = s.trim();
+    if t.is_empty() {
+        return Err(err("it is empty".into()));
+    }
+    let letters: Vec<char> = if t.contains('-') {
+        let parts: Vec<&str> = t.split('-').collect();
+        if let Some(p) = parts.iter().find(|p| p.chars().count() != 1) {
+            return Err(err(if p.is_empty() {
+                "two hyphens or a hyphen at an end (write `Z-X-Y` or `ZXY`)".into()
+            } else {
+                format!("`{p}` between hyphens is not one axis letter (write `Z-X-Y` or `ZXY`)")
+            }));
+        }
+        parts.iter().filter_map(|p| p.chars().next()).collect()
+    } else {
+        t.chars().collect()
+    };
+    let mut axes = Vec::with_capacity(3);
+    let mut upper = Vec::with_capacity(3);
+    for (i, &c) in letters.iter().enumerate() {
+        let axis = match c.to_ascii_uppercase() {
+            'X' => Axis::X,
+            'Y' => Axis::Y,
+            'Z' => Axis::Z,
+            _ => {
+                return Err(err(format!(
+                    "`{c}` (character {}) is not an axis: axes are X, Y and Z",
+                    i + 1
+                )));
+            }
+        };
+        axes.push(axis);
+        upper.push(c.is_ascii_uppercase());
+    }
+    if axes.len() != 3 {
+        return Err(err(format!(
+            "it has {} ax{}, a sequence has 3",
+            axes.len(),
+            if axes.len() == 1 { "is" } else { "es" }
+        )));
+    }
+    for i in 0..2 {
+        if axes[i] == axes[i + 1] {
+            return Err(err(format!(
+                "axis {:?} follows itself (axes {} and {}), which is one rotation, not two",
+                axes[i],
+                i + 1,
+                i + 2
+            )));
+        }
+    }
+    Ok(([axes[0], axes[1], axes[2]], [upper[0], upper[1], upper[2]]))
+}
+
 impl FromStr for SequenceKind {
     type Err = ParseSequenceError;
 
-    /// Three axis letters, any case: `"ZXY"`, `"yxy"`.
+    /// Three axis letters, any case, optionally separated by hyphens, with
+    /// surrounding white space ignored: `"ZXY"`, `"yxy"`, `"Z-X-Y"`,
+    /// `" z-x-y "`. The case carries no meaning here (for SciPy's, where
+    /// lower case means extrinsic, see [`scipy`](crate::scipy)).
     fn from_str(s: &str) -> Result<SequenceKind, ParseSequenceError> {
-        let err = |reason| ParseSequenceError {
-            input: s.to_string(),
-            reason,
-        };
-        let up = s.to_ascii_uppercase();
-        if up.chars().any(|c| !matches!(c, 'X' | 'Y' | 'Z')) {
-            return Err(err("axes are X, Y and Z"));
-        }
-        if up.len() != 3 {
-            return Err(err("a sequence has exactly three axes"));
-        }
-        let b = up.as_bytes();
-        if b[0] == b[1] || b[1] == b[2] {
-            return Err(err(
-                "an axis follows itself, which is one rotation, not two",
-            ));
-        }
-        SequenceKind::ALL
-            .into_iter()
-            .find(|k| k.name() == up)
-            .ok_or_else(|| err("unknown sequence"))
+        let (axes, _) = parse_letters(s)?;
+        SequenceKind::from_axes(axes)
+            .ok_or_else(|| ParseSequenceError::new(s, "not one of the twelve sequences"))
+    }
+}
+
+impl SequenceKind {
+    /// The sequence of three axes, if neighbours differ (then every triple
+    /// is one of the twelve).
+    pub fn from_axes(axes: [Axis; 3]) -> Option<SequenceKind> {
+        SequenceKind::ALL.into_iter().find(|k| k.axes() == axes)
     }
 }
 
@@ -213,6 +304,16 @@ impl SequenceKind {
     pub fn compose<F: FormSpec, T: Real>(self, form: F, angles: Angles<T>) -> Matrix3<T> {
         let r = self.compose_rows(form, angles);
         Matrix3::from_fn(|i, j| r[i][j])
+    }
+
+    /// The matrix as any [`RotationOutput`](crate::RotationOutput), as
+    /// [`Sequence::compose_as`].
+    pub fn compose_as<O: crate::RotationOutput<T>, F: FormSpec, T: Real>(
+        self,
+        form: F,
+        angles: Angles<T>,
+    ) -> O {
+        O::from_rows(self.compose_rows(form, angles))
     }
 
     /// Checked decomposition, as [`Sequence::decompose`].

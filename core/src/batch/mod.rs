@@ -45,6 +45,7 @@
 
 mod atan;
 pub(crate) mod decompose;
+mod inputs;
 pub(crate) mod lanes;
 #[cfg(target_arch = "x86_64")]
 mod x86;
@@ -56,6 +57,10 @@ use crate::{
 use core::fmt;
 use decompose::LaneDecomposition;
 use lanes::Lanes;
+
+pub use inputs::BatchInput;
+#[doc(hidden)]
+pub use inputs::Layout;
 
 /// Input and output slices of different lengths.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -263,6 +268,44 @@ pub trait BatchSequence: Sequence {
         out: &mut [Decomposition<T>],
     ) -> Result<(), LengthMismatch> {
         run::<Self, F, T>(form, input, out)
+    }
+
+    /// [`BatchSequence::decompose_batch`] over a slice of any
+    /// [`BatchInput`]: nalgebra's `Matrix3`, `Rotation3` and
+    /// `UnitQuaternion`, glam's and mint's types under their features, or
+    /// row-major arrays. Column-major matrices are read in place; the
+    /// others are converted in blocks on the stack. Not checked, as
+    /// [`Sequence::decompose_unchecked`].
+    ///
+    /// ```
+    /// use nalgebra::{Matrix3, UnitQuaternion};
+    /// use rotseq::batch::{self, BatchSequence};
+    /// use rotseq::{Angles, FrameIntrinsic, Sequence, VectorIntrinsic, Zxy};
+    ///
+    /// let ms: Vec<Matrix3<f64>> = (0..10)
+    ///     .map(|i| Zxy::compose(FrameIntrinsic, Angles::new(0.1 * i as f64, 0.2, -0.3)))
+    ///     .collect();
+    /// let mut out = batch::buffer(ms.len());
+    /// Zxy::decompose_batch_of(FrameIntrinsic, &ms, &mut out)?;
+    /// assert!((out[7].angles.a1 - 0.7).abs() < 1e-14);
+    ///
+    /// // Quaternions (vector rotations, as IMUs give them).
+    /// let qs: Vec<UnitQuaternion<f64>> = (0..10)
+    ///     .map(|i| Zxy::compose_as(VectorIntrinsic, Angles::new(0.1 * i as f64, 0.2, -0.3)))
+    ///     .collect();
+    /// Zxy::decompose_batch_of(VectorIntrinsic, &qs, &mut out)?;
+    /// assert!((out[7].angles.a1 - 0.7).abs() < 1e-14);
+    /// # Ok::<(), batch::LengthMismatch>(())
+    /// ```
+    ///
+    /// # Errors
+    /// [`LengthMismatch`] when `out.len() != input.len()` (nothing written).
+    fn decompose_batch_of<F: FormSpec, T: BatchReal, M: BatchInput<T>>(
+        form: F,
+        input: &[M],
+        out: &mut [Decomposition<T>],
+    ) -> Result<(), LengthMismatch> {
+        inputs::run_of::<Self, F, T, M>(form, input, out)
     }
 
     /// [`BatchSequence::decompose_batch`] split over the rayon thread pool
