@@ -152,7 +152,9 @@ macro_rules! quaternion_output {
             /// The quaternion of the vector rotation the rows apply (sign
             /// as nalgebra's `from_rotation_matrix` chooses it).
             fn from_rows(rows: [[$t; 3]; 3]) -> Self {
-                UnitQuaternion::from_rotation_matrix(&<Rotation3<$t> as RotationOutput<$t>>::from_rows(rows))
+                UnitQuaternion::from_rotation_matrix(
+                    &<Rotation3<$t> as RotationOutput<$t>>::from_rows(rows),
+                )
             }
         }
     };

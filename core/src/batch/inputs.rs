@@ -85,9 +85,19 @@ copied!(f64, glam::DQuat);
 #[cfg(feature = "glam")]
 copied!(f32, glam::Quat);
 #[cfg(feature = "mint")]
-copied!(f64, mint::RowMatrix3<f64>, mint::ColumnMatrix3<f64>, mint::Quaternion<f64>);
+copied!(
+    f64,
+    mint::RowMatrix3<f64>,
+    mint::ColumnMatrix3<f64>,
+    mint::Quaternion<f64>
+);
 #[cfg(feature = "mint")]
-copied!(f32, mint::RowMatrix3<f32>, mint::ColumnMatrix3<f32>, mint::Quaternion<f32>);
+copied!(
+    f32,
+    mint::RowMatrix3<f32>,
+    mint::ColumnMatrix3<f32>,
+    mint::Quaternion<f32>
+);
 
 /// The loop behind [`BatchSequence::decompose_batch_of`].
 pub(crate) fn run_of<S: BatchSequence, F: FormSpec, T: BatchReal, M: BatchInput<T>>(
