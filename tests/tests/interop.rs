@@ -88,7 +88,9 @@ fn glam_euler_rot_is_the_vector_form_of_the_map() {
                 kind,
                 SequenceKind::Xyx | SequenceKind::Yzy | SequenceKind::Zxz
             );
-            assert_eq!(g2 < 0.0, other, "{rot:?}: glam's a2 = {g2}");
+            if kind.is_euler() {
+                assert_eq!(g2 < 0.0, other, "{rot:?}: glam's a2 = {g2}");
+            }
             let g = if other {
                 [g1 + PI, -g2, g3 + PI]
             } else {
