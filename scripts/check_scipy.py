@@ -36,7 +36,7 @@ def vector_matrices(seq, extrinsic, angles):
 def main():
     rotseq = sys.argv[1] if len(sys.argv) > 1 else "target/debug/rotseq"
     rng = np.random.default_rng(5)
-    worst_m = worst_a = worst_lock = 0.0
+    worst_m = worst_a = worst_lock = worst_map = 0.0
     n = 0
     for seq in SEQS:
         euler = seq[0] == seq[2]
@@ -54,7 +54,15 @@ def main():
                 worst_m = max(worst_m, np.abs(got.reshape(-1, 3, 3) - want).max())
                 dec = run(rotseq, "decompose", seq, flags, want.reshape(-1, 9))
                 ang = np.array([[float(x) for x in r[:3]] for r in dec])
-                ref = Rotation.from_matrix(vec).as_euler(seq.lower() if extrinsic else seq)
+                # The map's SciPy row (CONVENTIONS.md "Other libraries'
+                # conventions"), called literally: the vector forms are
+                # as_euler of the matrix, the frame forms as_euler of its
+                # inverse, with upper case intrinsic, lower case extrinsic.
+                s = seq.lower() if extrinsic else seq
+                r = Rotation.from_matrix(want)
+                ref = (r if vector else r.inv()).as_euler(s)
+                built = Rotation.from_euler(s, a)
+                worst_map = max(worst_map, np.abs((built if vector else built.inv()).as_matrix() - want).max())
                 worst_a = max(worst_a, np.abs(np.angle(np.exp(1j * (ang - ref)))).max())
                 # Exact lock: rotseq says so, and its angles rebuild the input.
                 lock = a.copy()[:20]
@@ -69,8 +77,9 @@ def main():
                 worst_lock = max(worst_lock, np.abs(back - lvec).max())
                 n += 1
     print(f"compose vs from_euler: max |diff| {worst_m:.2e}; decompose vs as_euler: "
-          f"max angle diff {worst_a:.2e} rad; exact lock rebuilt to {worst_lock:.2e}")
-    assert worst_m < 4e-15 and worst_a < 1e-13 and worst_lock < 4e-15
+          f"max angle diff {worst_a:.2e} rad; exact lock rebuilt to {worst_lock:.2e}; "
+          f"map rows (from_euler, .inv() for frame forms) {worst_map:.2e}")
+    assert worst_m < 4e-15 and worst_a < 1e-13 and worst_lock < 4e-15 and worst_map < 4e-15
     print(f"scipy check: {n} passed, 0 failed")
 
 

@@ -21,13 +21,18 @@
 //!   A = V3 V2 V1 (SciPy `from_euler("xyz")`).
 //! - Decomposed ranges: Cardan a2 in [-pi/2, pi/2], Euler a2 in [0, pi];
 //!   a1, a3 in (-pi, pi].
-//! - Matrices are `[[T; 3]; 3]` row-major (`m[i][j]` = t_{i+1,j+1}),
-//!   `nalgebra::Matrix3` or `nalgebra::Rotation3`.
+//! - Input: `[[T; 3]; 3]` row-major (`m[i][j]` = t_{i+1,j+1}), nalgebra's
+//!   `Matrix3`, `Rotation3`, `UnitQuaternion` and `Quaternion`; glam's
+//!   `Mat3`, `DMat3`, `Quat`, `DQuat` (feature `glam`); mint's
+//!   `RowMatrix3`, `ColumnMatrix3`, `Quaternion` (feature `mint`); single
+//!   or as slices ([`BatchSequence::decompose_batch_of`]). Output: any of
+//!   them ([`Sequence::compose_as`]). Quaternions are read through their
+//!   rotation matrix, which the generated formulas then decompose.
 //! - Gimbal lock (Cardan cos a2 = 0, Euler sin a2 = 0): a3 = 0 and a1 takes
 //!   the combination a1 + a3 or a1 - a3 the matrix determines, reported in
 //!   [`Decomposition::lock`]; see [`Real::LOCK_THRESHOLD`].
 //!
-//! # Example
+//! # Examples
 //!
 //! ```
 //! use rotseq::{Angles, FrameIntrinsic, Sequence, Zxy};
@@ -36,6 +41,26 @@
 //! let d = Zxy::decompose(FrameIntrinsic, &m).expect("a rotation");
 //! assert!((d.angles.a1 - 0.3f64).abs() < 1e-15);
 //! assert!(!d.lock.is_locked());
+//! ```
+//!
+//! Coming from nalgebra, glam or SciPy: their matrices and quaternions
+//! rotate vectors, so their Euler angles are the vector forms (the map is
+//! [below](#other-libraries-conventions)):
+//!
+//! ```
+//! use nalgebra::{Rotation3, UnitQuaternion, Vector3};
+//!
+//! let a = Rotation3::from_axis_angle(&Vector3::z_axis(), 0.3)
+//!     * Rotation3::from_axis_angle(&Vector3::x_axis(), -0.2)
+//!     * Rotation3::from_axis_angle(&Vector3::y_axis(), 1.1);
+//! // SciPy's as_euler("ZXY"), glam's EulerRot::ZXY.
+//! let (seq, form) = rotseq::scipy("ZXY")?;
+//! let d = seq.decompose(form, &a).unwrap();
+//! assert!((d.angles.a2 + 0.2f64).abs() < 1e-15);
+//! let q = UnitQuaternion::from_rotation_matrix(&a);
+//! let d = seq.decompose(form, &q).unwrap();
+//! assert!((d.angles.a3 - 1.1f64).abs() < 1e-15);
+//! # Ok::<(), rotseq::ParseSequenceError>(())
 //! ```
 //!
 //! The sequence can also be chosen at run time:
@@ -49,6 +74,8 @@
 //! let d = seq.decompose(form, &m).unwrap();
 //! assert!((d.angles.a3 + 0.25f64).abs() < 1e-15);
 //! ```
+
+#![doc = include_str!("interop/map.md")]
 
 // The macros emit `::rotseq::...` paths; this makes them resolve inside
 // this crate too.

@@ -394,3 +394,30 @@ fn batch_f32_user_types_and_length_mismatch() {
     let e = Zxy::decompose_batch_of(FrameIntrinsic, &three, &mut short).unwrap_err();
     assert_eq!((e.input, e.output), (3, 2));
 }
+
+/// Why the nalgebra row says "Cardan sequences only": nalgebra 0.34's
+/// `euler_angles_ordered` panics for a proper Euler sequence (it asserts
+/// that the first and third axes are perpendicular).
+#[test]
+fn nalgebra_euler_angles_ordered_refuses_proper_euler() {
+    let unit = |i: usize| Unit::new_unchecked(Vector3::from_fn(|r, _| f64::from(r == i)));
+    let r = Rotation3::from_matrix_unchecked(rotseq::Zxz::compose(
+        VectorIntrinsic,
+        Angles::new(0.3, 1.0, -0.5),
+    ));
+    let axes = axis_indices(SequenceKind::Zxz).map(unit);
+    let panicked = std::panic::catch_unwind(|| r.euler_angles_ordered(axes, false)).is_err();
+    assert!(panicked);
+}
+
+/// The map is written once (core/src/interop/map.md, on the crate root
+/// page) and docs/CONVENTIONS.md carries the same text.
+#[test]
+fn conventions_md_carries_the_map() {
+    let root = concat!(env!("CARGO_MANIFEST_DIR"), "/..");
+    let map = std::fs::read_to_string(format!("{root}/core/src/interop/map.md")).unwrap();
+    let conv = std::fs::read_to_string(format!("{root}/docs/CONVENTIONS.md")).unwrap();
+    let body = map.split_once('\n').unwrap().1;
+    assert!(conv.contains("## Other libraries' conventions\n"));
+    assert!(conv.contains(body), "docs/CONVENTIONS.md differs from core/src/interop/map.md");
+}
