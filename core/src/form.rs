@@ -117,7 +117,7 @@ impl fmt::Display for ParseFormError {
         };
         write!(
             f,
-            "`{}` is not a form: {hint}; expected frame-intrinsic, frame-extrinsic, vector-intrinsic or vector-extrinsic (or FrameIntrinsic ...)",
+            "unknown form `{}`: {hint}; expected frame-intrinsic, frame-extrinsic, vector-intrinsic or vector-extrinsic (or FrameIntrinsic ...)",
             self.0
         )
     }
