@@ -348,15 +348,44 @@ pub fn sequence(def: &SequenceDef) -> Result<TokenStream, DeriveError> {
         None => Names::standard(),
     };
     let user_doc = def.attrs.iter().any(|a| a.path().is_ident("doc"));
-    let ty = sequence_type(
-        &def.attrs,
-        &def.vis,
-        &def.ident,
-        def.sequence,
-        &names,
-        user_doc,
-    )?;
+    let mut attrs = def.attrs.clone();
+    if let Some(ns) = &def.names {
+        let text = named_paragraph(&def.ident, ns);
+        attrs.push(syn::parse_quote!(#[doc = #text]));
+    }
+    let ty = sequence_type(&attrs, &def.vis, &def.ident, def.sequence, &names, user_doc)?;
     let Some(ns) = &def.names else { return Ok(ty) };
+    let named = named_angles(def, ns);
+    Ok(quote! {
+        #ty
+
+        #named
+    })
+}
+
+/// The paragraph on the sequence type's page that points to its named
+/// angles, with an example.
+fn named_paragraph(ident: &proc_macro2::Ident, ns: &[syn::Ident; 3]) -> String {
+    let [n1, n2, n3] = ns.clone().map(|n| n.to_string());
+    format!(
+        "\n\nIts angles by name are [`{ident}Angles`]: `{n1}`, `{n2}`, `{n3}`, in radians \
+         (degree helpers, `Display`, serde under rotseq's `serde` feature, conversions to and \
+         from [`rotseq::Angles`](::rotseq::Angles) and `[T; 3]`):\n\n\
+         ```ignore\n\
+         use rotseq::FrameIntrinsic;\n\
+         let named = {ident}Angles::from_degrees(10.0, 20.0, 30.0);\n\
+         let m: nalgebra::Matrix3<f64> = named.compose(FrameIntrinsic);\n\
+         let back = {ident}Angles::decompose(FrameIntrinsic, &m)?;\n\
+         println!(\"{{back:.3}}\"); // {n1} 0.175, {n2} 0.349, {n3} 0.524 (rad)\n\
+         ```\n"
+    )
+}
+
+/// `NameAngles<T>`: the angles of a named `sequence!` under their names.
+/// The struct goes through `::rotseq::__private::named_angles_struct!`,
+/// which adds serde's derives when rotseq's `serde` feature is on: the
+/// feature is decided in rotseq, not in the crate the macro expands in.
+fn named_angles(def: &SequenceDef, ns: &[syn::Ident; 3]) -> TokenStream {
     let ident = &def.ident;
     let vis = &def.vis;
     let named = format_ident!("{}Angles", ident);
@@ -366,20 +395,26 @@ pub fn sequence(def: &SequenceDef) -> Result<TokenStream, DeriveError> {
     let d2 = format!("a2, the middle rotation, about {} (radians).", axes[1]);
     let d3 = format!("a3, the last rotation, about {} (radians).", axes[2]);
     let sdoc = format!(
-        "The angles of [`{ident}`] by name; converts to and from [`rotseq::Angles`](::rotseq::Angles)."
+        "The angles of [`{ident}`] by name, in radians: `{n1}` about {}, `{n2}` about {}, \
+         `{n3}` about {} (in order of application). Converts to and from \
+         [`rotseq::Angles`](::rotseq::Angles) and `[T; 3]`; `Display` prints \
+         `{n1} 0.1, {n2} 0.2, {n3} 0.3 (rad)` (a precision such as `{{:.3}}` applies to each \
+         angle); with rotseq's `serde` feature it serializes as a struct with these field names.",
+        axes[0], axes[1], axes[2]
     );
-    Ok(quote! {
-        #ty
-
-        #[doc = #sdoc]
-        #[derive(Clone, Copy, Debug, Default, PartialEq)]
-        #vis struct #named<T> {
-            #[doc = #d1]
-            pub #n1: T,
-            #[doc = #d2]
-            pub #n2: T,
-            #[doc = #d3]
-            pub #n3: T,
+    let (s1, s2, s3) = (n1.to_string(), n2.to_string(), n3.to_string());
+    quote! {
+        ::rotseq::__private::named_angles_struct! {
+            #[doc = #sdoc]
+            #[derive(Clone, Copy, Debug, Default, PartialEq)]
+            #vis struct #named<T> {
+                #[doc = #d1]
+                pub #n1: T,
+                #[doc = #d2]
+                pub #n2: T,
+                #[doc = #d3]
+                pub #n3: T,
+            }
         }
 
         impl<T> ::core::convert::From<::rotseq::Angles<T>> for #named<T> {
@@ -393,7 +428,74 @@ pub fn sequence(def: &SequenceDef) -> Result<TokenStream, DeriveError> {
                 ::rotseq::Angles { a1: a.#n1, a2: a.#n2, a3: a.#n3 }
             }
         }
-    })
+
+        impl<T> ::core::convert::From<[T; 3]> for #named<T> {
+            fn from([a1, a2, a3]: [T; 3]) -> Self {
+                #named { #n1: a1, #n2: a2, #n3: a3 }
+            }
+        }
+
+        impl<T> ::core::convert::From<#named<T>> for [T; 3] {
+            fn from(a: #named<T>) -> Self {
+                [a.#n1, a.#n2, a.#n3]
+            }
+        }
+
+        impl<T: ::core::fmt::Display> ::core::fmt::Display for #named<T> {
+            /// Each angle with the formatter's options, then the unit.
+            fn fmt(&self, f: &mut ::core::fmt::Formatter<'_>) -> ::core::fmt::Result {
+                f.write_str(#s1)?;
+                f.write_str(" ")?;
+                ::core::fmt::Display::fmt(&self.#n1, f)?;
+                f.write_str(concat!(", ", #s2, " "))?;
+                ::core::fmt::Display::fmt(&self.#n2, f)?;
+                f.write_str(concat!(", ", #s3, " "))?;
+                ::core::fmt::Display::fmt(&self.#n3, f)?;
+                f.write_str(" (rad)")
+            }
+        }
+
+        impl<T: ::rotseq::Real> #named<T> {
+            /// From the three angles in radians.
+            pub const fn new(#n1: T, #n2: T, #n3: T) -> Self {
+                #named { #n1, #n2, #n3 }
+            }
+
+            /// From the three angles in degrees.
+            pub fn from_degrees(#n1: T, #n2: T, #n3: T) -> Self {
+                ::rotseq::Angles::from_degrees(#n1, #n2, #n3).into()
+            }
+
+            /// The three angles in degrees, in order of application.
+            pub fn to_degrees(self) -> [T; 3] {
+                ::rotseq::Angles::from(self).to_degrees()
+            }
+
+            /// The matrix of these angles in `form`, as any
+            /// [`RotationOutput`](::rotseq::RotationOutput) (nalgebra's
+            /// `Matrix3`, `Rotation3`, `UnitQuaternion`, `[[T; 3]; 3]`, ...).
+            pub fn compose<O: ::rotseq::RotationOutput<T>, F: ::rotseq::FormSpec>(
+                self,
+                form: F,
+            ) -> O {
+                <#ident as ::rotseq::Sequence>::compose_as(form, self.into())
+            }
+
+            /// Checked decomposition of `m` in `form`, the angles by name
+            /// ([`Sequence::decompose`](::rotseq::Sequence::decompose); its
+            /// `Decomposition` also reports gimbal lock).
+            ///
+            /// # Errors
+            /// [`RotationError`](::rotseq::RotationError) when `m` is not a
+            /// rotation.
+            pub fn decompose<F: ::rotseq::FormSpec, M: ::rotseq::RotationInput<T>>(
+                form: F,
+                m: &M,
+            ) -> ::core::result::Result<Self, ::rotseq::RotationError> {
+                <#ident as ::rotseq::Sequence>::decompose(form, m).map(|d| d.angles.into())
+            }
+        }
+    }
 }
 
 /// The twelve built-in sequence types, the run-time enum's dispatch, and the

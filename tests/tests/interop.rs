@@ -419,5 +419,8 @@ fn conventions_md_carries_the_map() {
     let conv = std::fs::read_to_string(format!("{root}/docs/CONVENTIONS.md")).unwrap();
     let body = map.split_once('\n').unwrap().1;
     assert!(conv.contains("## Other libraries' conventions\n"));
-    assert!(conv.contains(body), "docs/CONVENTIONS.md differs from core/src/interop/map.md");
+    assert!(
+        conv.contains(body),
+        "docs/CONVENTIONS.md differs from core/src/interop/map.md"
+    );
 }

@@ -46,7 +46,10 @@ fn sequence_errors_say_what_was_wrong() {
     ];
     for (s, want) in cases {
         let e = err(s);
-        assert!(e.starts_with(&format!("`{s}` is not a sequence: {want}")), "`{s}`: {e}");
+        assert!(
+            e.starts_with(&format!("`{s}` is not a sequence: {want}")),
+            "`{s}`: {e}"
+        );
     }
 }
 
@@ -74,7 +77,10 @@ fn form_errors_say_what_was_wrong() {
     ];
     for (s, want) in cases {
         let e = s.parse::<Form>().unwrap_err().to_string();
-        assert!(e.starts_with(&format!("unknown form `{s}`: {want};")), "`{s}`: {e}");
+        assert!(
+            e.starts_with(&format!("unknown form `{s}`: {want};")),
+            "`{s}`: {e}"
+        );
     }
 }
 
