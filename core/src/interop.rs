@@ -98,6 +98,7 @@ pub fn quaternion_rows<T: Real>(w: T, x: T, y: T, z: T) -> [[T; 3]; 3] {
     ]
 }
 
+#[cfg(any(feature = "glam", feature = "mint"))]
 pub(crate) fn transpose<T: Copy>(m: &[[T; 3]; 3]) -> [[T; 3]; 3] {
     core::array::from_fn(|i| core::array::from_fn(|j| m[j][i]))
 }

@@ -76,6 +76,21 @@
 //! ```
 
 #![doc = include_str!("interop/map.md")]
+//!
+//! # Features
+//!
+//! None is on by default; on docs.rs every item that needs one is marked.
+//!
+//! - `serde`: `Serialize`/`Deserialize` for [`SequenceKind`], [`Form`] (as
+//!   their names, `"ZXY"`, `"frame-intrinsic"`), [`Angles`], [`Lock`],
+//!   [`Decomposition`], and the named-angles structs of [`sequence!`].
+//! - `rayon`: `par_decompose_batch`, the batch path on rayon's thread pool.
+//! - `glam`: glam 0.30's `Mat3`, `DMat3`, `Quat`, `DQuat` as input (scalar
+//!   and batch) and output; `interop::glam` maps an `EulerRot` to
+//!   (sequence, form).
+//! - `mint`: mint's `RowMatrix3`, `ColumnMatrix3`, `Quaternion` as input
+//!   and output.
+#![cfg_attr(docsrs, feature(doc_cfg))]
 
 // The macros emit `::rotseq::...` paths; this makes them resolve inside
 // this crate too.

@@ -3,7 +3,7 @@
 //!
 //! Reduction: with ax = |x|, ay = |y|, q = min / max in [0, 1] and
 //! atan(q) = q + q^3 P(q^2), P of degree 21 (f64) or 8 (f32) fitted by
-//! `fit_atan.py` (beside this file). The quadrant adds 0, pi/2 or pi, each
+//! `scripts/fit_atan.py` (in the repository). The quadrant adds 0, pi/2 or pi, each
 //! as a sum of two floats (hi + lo), so that pi/2 - atan(q), whose result
 //! can be half of pi/2, loses nothing to the rounding of pi/2 (a single
 //! rounded pi/2 costs a full ulp there). Worst measured error against libm

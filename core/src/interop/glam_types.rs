@@ -86,7 +86,7 @@ impl RotationInput<f64> for DMat3 {
 
 impl RotationInput<f32> for Quat {
     /// The vector rotation of the quaternion
-    /// ([`quaternion_rows`](super::quaternion_rows)).
+    /// ([`quaternion_rows`]).
     fn to_rows(&self) -> [[f32; 3]; 3] {
         let [x, y, z, w] = self.to_array();
         quaternion_rows(w, x, y, z)
@@ -95,7 +95,7 @@ impl RotationInput<f32> for Quat {
 
 impl RotationInput<f64> for DQuat {
     /// The vector rotation of the quaternion
-    /// ([`quaternion_rows`](super::quaternion_rows)).
+    /// ([`quaternion_rows`]).
     fn to_rows(&self) -> [[f64; 3]; 3] {
         let [x, y, z, w] = self.to_array();
         quaternion_rows(w, x, y, z)

@@ -10,7 +10,7 @@ atan(q). Degree 21 (f64) and 8 (f32) keep it near 0.2 and 0.4 of those
 units, which leaves room for the rounding of the evaluation inside the
 1-2 ulp bound the tests hold the kernel to.
 
-Run: python3 -m venv v && v/bin/pip install mpmath && v/bin/python fit_atan.py
+Run: python3 -m venv v && v/bin/pip install mpmath && v/bin/python scripts/fit_atan.py
 """
 import struct
 
