@@ -307,6 +307,7 @@ fn sequence_type(
     } else {
         doc.push_str(&format!("\n\n# Formulas\n\n{}", intro(seq, names)));
     }
+    doc.push_str(&example_doc(seq, ident, attrs.is_empty()));
     doc.push_str(&markdown::rustdoc(&ds, names));
     let mut fns = Vec::new();
     let mut lane_fns = Vec::new();
@@ -350,7 +351,7 @@ pub fn sequence(def: &SequenceDef) -> Result<TokenStream, DeriveError> {
     let user_doc = def.attrs.iter().any(|a| a.path().is_ident("doc"));
     let mut attrs = def.attrs.clone();
     if let Some(ns) = &def.names {
-        let text = named_paragraph(&def.ident, ns);
+        let text = named_paragraph(&def.ident, def.sequence, ns);
         attrs.push(syn::parse_quote!(#[doc = #text]));
     }
     let ty = sequence_type(&attrs, &def.vis, &def.ident, def.sequence, &names, user_doc)?;
@@ -363,21 +364,60 @@ pub fn sequence(def: &SequenceDef) -> Result<TokenStream, DeriveError> {
     })
 }
 
+/// The example on every sequence type's page: compose and decompose in the
+/// default form, and the vector form other libraries use. A type of
+/// rotseq's is imported; a downstream type is defined again inside the
+/// doctest (hidden lines), since its crate's path is not known here.
+fn example_doc(seq: Sequence, ident: &proc_macro2::Ident, builtin: bool) -> String {
+    let (a, check) = match seq.family() {
+        Family::Cardan => ("0.3, -0.2, 1.1", "a2 + 0.2"),
+        Family::Euler => ("0.3, 1.1, -0.2", "a2 - 1.1"),
+    };
+    let import = if builtin {
+        format!("use rotseq::{{Angles, FrameIntrinsic, Sequence, VectorIntrinsic, {ident}}};\n")
+    } else {
+        format!(
+            "# rotseq::sequence! {{ struct {ident} = {}; }}\n\
+             use rotseq::{{Angles, FrameIntrinsic, Sequence, VectorIntrinsic}};\n",
+            seq.name()
+        )
+    };
+    let (first, rest) = check.split_at(2);
+    format!(
+        "# Example\n\n\
+         ```\n\
+         {import}\n\
+         let m = {ident}::compose(FrameIntrinsic, Angles::new({a}));\n\
+         let d = {ident}::decompose(FrameIntrinsic, &m)?;\n\
+         assert!((d.angles.{first}{rest}f64).abs() < 1e-15);\n\
+         // SciPy's as_euler(\"{n}\"), glam's EulerRot::{n}: the vector intrinsic form,\n\
+         // whose matrix is the transpose for the same angles.\n\
+         let d = {ident}::decompose(VectorIntrinsic, &m.transpose())?;\n\
+         assert!((d.angles.a1 - 0.3f64).abs() < 1e-15);\n\
+         # Ok::<(), rotseq::RotationError>(())\n\
+         ```\n\n",
+        n = seq.name()
+    )
+}
+
 /// The paragraph on the sequence type's page that points to its named
 /// angles, with an example.
-fn named_paragraph(ident: &proc_macro2::Ident, ns: &[syn::Ident; 3]) -> String {
+fn named_paragraph(ident: &proc_macro2::Ident, seq: Sequence, ns: &[syn::Ident; 3]) -> String {
     let [n1, n2, n3] = ns.clone().map(|n| n.to_string());
     format!(
         "\n\nIts angles by name are [`{ident}Angles`]: `{n1}`, `{n2}`, `{n3}`, in radians \
          (degree helpers, `Display`, serde under rotseq's `serde` feature, conversions to and \
          from [`rotseq::Angles`](::rotseq::Angles) and `[T; 3]`):\n\n\
-         ```ignore\n\
+         ```\n\
+         # rotseq::sequence! {{ struct {ident} = {}({n1}, {n2}, {n3}); }}\n\
          use rotseq::FrameIntrinsic;\n\
          let named = {ident}Angles::from_degrees(10.0, 20.0, 30.0);\n\
-         let m: nalgebra::Matrix3<f64> = named.compose(FrameIntrinsic);\n\
+         let m: [[f64; 3]; 3] = named.compose(FrameIntrinsic);\n\
          let back = {ident}Angles::decompose(FrameIntrinsic, &m)?;\n\
-         println!(\"{{back:.3}}\"); // {n1} 0.175, {n2} 0.349, {n3} 0.524 (rad)\n\
-         ```\n"
+         assert_eq!(format!(\"{{back:.3}}\"), \"{n1} 0.175, {n2} 0.349, {n3} 0.524 (rad)\");\n\
+         # Ok::<(), rotseq::RotationError>(())\n\
+         ```\n",
+        seq.name()
     )
 }
 

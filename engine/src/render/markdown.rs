@@ -88,12 +88,21 @@ pub fn tex_block(d: &Derivation, names: &Names) -> String {
     out
 }
 
-/// The formula part of a sequence's rustdoc: all four forms.
+/// The formula part of a sequence's rustdoc: all four forms. Each form's
+/// plain-text blocks sit in a `<div class="rotseq-plain">` and its TeX in
+/// the hidden `<div class="rotseq-tex">` after it: the KaTeX header shows
+/// the TeX and hides the plain text once KaTeX has rendered, so a page
+/// shows each formula once, typeset where KaTeX loads and plain where not.
 pub fn rustdoc(ds: &[Derivation], names: &Names) -> String {
     let mut out = String::new();
     for d in ds {
-        out.push_str(&section(d, names, "#"));
-        out.push('\n');
+        let sec = section(d, names, "#");
+        let (heading, body) = sec.split_once("\n\n").unwrap_or((&sec, ""));
+        // Blank lines around the body: Markdown inside a raw HTML block is
+        // read as Markdown only after one.
+        out.push_str(&format!(
+            "{heading}\n\n<div class=\"rotseq-plain\">\n\n{body}\n</div>\n\n"
+        ));
         out.push_str(&tex_block(d, names));
         out.push('\n');
     }
