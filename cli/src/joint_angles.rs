@@ -279,7 +279,7 @@ impl Progress {
     }
 
     fn tick(&self, done: usize) {
-        if self.on && done % self.step == 0 {
+        if self.on && done.is_multiple_of(self.step) {
             let _ = write!(
                 io::stderr(),
                 "\rjoint-angles: frame {done} of {}",

@@ -25,6 +25,11 @@ pub enum Layout {
     ColumnMajor,
 }
 
+/// What [`BatchInput::for_blocks`] calls on each block: its layout, the
+/// block, and the index of its first element.
+#[doc(hidden)]
+pub type BlockFn<'a, T> = dyn FnMut(Layout, &[[[T; 3]; 3]], usize) + 'a;
+
 /// Matrices copied per block for input types that cannot be read in place
 /// (quaternions, mint): 18 KiB of f64 on the stack, enough that the copy
 /// loop and the SIMD loop each run long.
@@ -41,7 +46,7 @@ pub trait BatchInput<T: BatchReal>: RotationInput<T> + Sized {
     /// the block's first element. The default copies blocks of row-major
     /// rows.
     #[doc(hidden)]
-    fn for_blocks(input: &[Self], f: &mut dyn FnMut(Layout, &[[[T; 3]; 3]], usize)) {
+    fn for_blocks(input: &[Self], f: &mut BlockFn<'_, T>) {
         let mut buf = [[[T::ZERO; 3]; 3]; BLOCK];
         for (k, chunk) in input.chunks(BLOCK).enumerate() {
             for (b, m) in buf.iter_mut().zip(chunk) {
@@ -56,7 +61,7 @@ macro_rules! in_place {
     ($layout:ident, $t:ty, $($ty:ty),+) => {$(
         impl BatchInput<$t> for $ty {
             #[inline]
-            fn for_blocks(input: &[Self], f: &mut dyn FnMut(Layout, &[[[$t; 3]; 3]], usize)) {
+            fn for_blocks(input: &[Self], f: &mut BlockFn<'_, $t>) {
                 // Pod on both sides: same size, no padding, any bits valid;
                 // the cast cannot fail for these types.
                 f(Layout::$layout, bytemuck::cast_slice(input), 0);

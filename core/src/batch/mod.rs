@@ -60,7 +60,7 @@ use lanes::Lanes;
 
 pub use inputs::BatchInput;
 #[doc(hidden)]
-pub use inputs::Layout;
+pub use inputs::{BlockFn, Layout};
 
 /// Input and output slices of different lengths.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
