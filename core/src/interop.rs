@@ -8,8 +8,9 @@
 //! Quaternions are read through their rotation matrix (the vector rotation
 //! they apply, `q v q*`), which is then decomposed by the generated
 //! formulas: the route the accuracy guarantee is measured on. A direct
-//! quaternion-to-angles formula (Bernardes & Viollet 2022) was not
-//! implemented; see `docs/CONVENTIONS.md`.
+//! quaternion-to-angles formula (Bernardes & Viollet 2022) was not tried;
+//! the route's cost and accuracy are measured on the
+//! [crate root page](crate#other-libraries-conventions).
 
 #[cfg(feature = "glam")]
 mod glam_types;
