@@ -262,6 +262,8 @@ fn quaternions_in_and_out() {
         Zxy::decompose(FrameIntrinsic, &zero),
         Err(RotationError::NonFinite { .. })
     ));
+    let d = Zxy::decompose_unchecked(FrameIntrinsic, &zero);
+    assert!(d.angles.to_array().iter().any(|a| a.is_nan()));
 }
 
 /// mint's types in and out.
