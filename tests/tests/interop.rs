@@ -426,3 +426,26 @@ fn conventions_md_carries_the_map() {
         "docs/CONVENTIONS.md differs from core/src/interop/map.md"
     );
 }
+
+/// The rayon split of the batch over user types: the same results as the
+/// serial call, over several blocks of `PAR_BLOCK`.
+#[test]
+fn par_batch_over_user_types_matches_serial() {
+    let mut rng = Rng(19);
+    let n = 3 * batch::PAR_BLOCK + 17;
+    let qs: Vec<UnitQuaternion<f64>> = (0..n)
+        .map(|_| {
+            Zxy::compose_as(
+                FrameIntrinsic,
+                Angles::from(free_angles(SequenceKind::Zxy, &mut rng)),
+            )
+        })
+        .collect();
+    let mut serial = batch::buffer(n);
+    let mut par = batch::buffer(n);
+    Zxy::decompose_batch_of(FrameIntrinsic, &qs, &mut serial).unwrap();
+    Zxy::par_decompose_batch_of(FrameIntrinsic, &qs, &mut par).unwrap();
+    assert_eq!(serial, par);
+    let e = Zxy::par_decompose_batch_of(FrameIntrinsic, &qs[1..], &mut par).unwrap_err();
+    assert_eq!((e.input, e.output), (n - 1, n));
+}

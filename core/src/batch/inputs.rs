@@ -125,6 +125,33 @@ pub(crate) fn run_of<S: BatchSequence, F: FormSpec, T: BatchReal, M: BatchInput<
     Ok(())
 }
 
+/// The loop behind [`BatchSequence::par_decompose_batch_of`]: blocks of
+/// [`PAR_BLOCK`](super::PAR_BLOCK) elements on rayon's pool, each as
+/// [`run_of`].
+#[cfg(feature = "rayon")]
+pub(crate) fn par_run_of<S, F, T, M>(
+    form: F,
+    input: &[M],
+    out: &mut [Decomposition<T>],
+) -> Result<(), LengthMismatch>
+where
+    S: BatchSequence,
+    F: FormSpec + Send + Sync,
+    T: BatchReal,
+    M: BatchInput<T> + Sync,
+{
+    use rayon::prelude::*;
+    check_len(input.len(), out.len())?;
+    input
+        .par_chunks(super::PAR_BLOCK)
+        .zip(out.par_chunks_mut(super::PAR_BLOCK))
+        .for_each(|(i, o)| {
+            // Lengths are equal block by block.
+            let _ = run_of::<S, F, T, M>(form, i, o);
+        });
+    Ok(())
+}
+
 struct BatchOf<'a, F, T: BatchReal, M> {
     form: F,
     input: &'a [M],

@@ -308,6 +308,20 @@ pub trait BatchSequence: Sequence {
         inputs::run_of::<Self, F, T, M>(form, input, out)
     }
 
+    /// [`BatchSequence::decompose_batch_of`] split over the rayon thread
+    /// pool in blocks of [`PAR_BLOCK`] elements.
+    ///
+    /// # Errors
+    /// [`LengthMismatch`] when `out.len() != input.len()` (nothing written).
+    #[cfg(feature = "rayon")]
+    fn par_decompose_batch_of<F: FormSpec + Send + Sync, T: BatchReal, M: BatchInput<T> + Sync>(
+        form: F,
+        input: &[M],
+        out: &mut [Decomposition<T>],
+    ) -> Result<(), LengthMismatch> {
+        inputs::par_run_of::<Self, F, T, M>(form, input, out)
+    }
+
     /// [`BatchSequence::decompose_batch`] split over the rayon thread pool
     /// in blocks of [`PAR_BLOCK`] matrices.
     ///
