@@ -22,8 +22,13 @@
 //!   A = V3 V2 V1 (SciPy `from_euler("xyz")`).
 //! - Decomposed ranges: Cardan a2 in [-pi/2, pi/2], Euler a2 in [0, pi];
 //!   a1, a3 in (-pi, pi].
-//! - Matrices are `[[T; 3]; 3]` row-major (`m[i][j]` = t_{i+1,j+1}),
-//!   `nalgebra::Matrix3` or `nalgebra::Rotation3`.
+//! - Input: `[[T; 3]; 3]` row-major (`m[i][j]` = t_{i+1,j+1}), nalgebra's
+//!   `Matrix3`, `Rotation3`, `UnitQuaternion` and `Quaternion`; glam's
+//!   `Mat3`, `DMat3`, `Quat`, `DQuat` (feature `glam`); mint's
+//!   `RowMatrix3`, `ColumnMatrix3`, `Quaternion` (feature `mint`); single
+//!   or as slices ([`BatchSequence::decompose_batch_of`]). Output: any of
+//!   them ([`Sequence::compose_as`]). Quaternions are read through their
+//!   rotation matrix, which the generated formulas then decompose.
 //! - Angular velocity, angle rates and angular acceleration ([`rates`]):
 //!   w = E (da1, da2, da3) in moving and fixed coordinates, and the angle
 //!   rates back, reported singular at gimbal lock instead of inf or NaN.
@@ -31,7 +36,7 @@
 //!   the combination a1 + a3 or a1 - a3 the matrix determines, reported in
 //!   [`Decomposition::lock`]; see [`Real::LOCK_THRESHOLD`].
 //!
-//! # Example
+//! # Examples
 //!
 //! ```
 //! use rotseq::{Angles, FrameIntrinsic, Sequence, Zxy};
@@ -40,6 +45,26 @@
 //! let d = Zxy::decompose(FrameIntrinsic, &m).expect("a rotation");
 //! assert!((d.angles.a1 - 0.3f64).abs() < 1e-15);
 //! assert!(!d.lock.is_locked());
+//! ```
+//!
+//! Coming from nalgebra, glam or SciPy: their matrices and quaternions
+//! rotate vectors, so their Euler angles are the vector forms (the map is
+//! [below](#other-libraries-conventions)):
+//!
+//! ```
+//! use nalgebra::{Rotation3, UnitQuaternion, Vector3};
+//!
+//! let a = Rotation3::from_axis_angle(&Vector3::z_axis(), 0.3)
+//!     * Rotation3::from_axis_angle(&Vector3::x_axis(), -0.2)
+//!     * Rotation3::from_axis_angle(&Vector3::y_axis(), 1.1);
+//! // SciPy's as_euler("ZXY"), glam's EulerRot::ZXY.
+//! let (seq, form) = rotseq::scipy("ZXY")?;
+//! let d = seq.decompose(form, &a).unwrap();
+//! assert!((d.angles.a2 + 0.2f64).abs() < 1e-15);
+//! let q = UnitQuaternion::from_rotation_matrix(&a);
+//! let d = seq.decompose(form, &q).unwrap();
+//! assert!((d.angles.a3 - 1.1f64).abs() < 1e-15);
+//! # Ok::<(), rotseq::ParseSequenceError>(())
 //! ```
 //!
 //! The sequence can also be chosen at run time:
@@ -54,6 +79,23 @@
 //! assert!((d.angles.a3 + 0.25f64).abs() < 1e-15);
 //! ```
 
+#![doc = include_str!("interop/map.md")]
+//!
+//! # Features
+//!
+//! None is on by default; on docs.rs every item that needs one is marked.
+//!
+//! - `serde`: `Serialize`/`Deserialize` for [`SequenceKind`], [`Form`] (as
+//!   their names, `"ZXY"`, `"frame-intrinsic"`), [`Angles`], [`Lock`],
+//!   [`Decomposition`], and the named-angles structs of [`sequence!`].
+//! - `rayon`: `par_decompose_batch`, the batch path on rayon's thread pool.
+//! - `glam`: glam 0.30's `Mat3`, `DMat3`, `Quat`, `DQuat` as input (scalar
+//!   and batch) and output; `interop::glam` maps an `EulerRot` to
+//!   (sequence, form).
+//! - `mint`: mint's `RowMatrix3`, `ColumnMatrix3`, `Quaternion` as input
+//!   and output.
+#![cfg_attr(docsrs, feature(doc_cfg))]
+
 // The macros emit `::rotseq::...` paths; this makes them resolve inside
 // this crate too.
 extern crate self as rotseq;
@@ -65,6 +107,7 @@ pub mod continuity;
 mod decompose;
 pub mod form;
 mod formulas;
+pub mod interop;
 pub mod planar;
 pub mod rates;
 mod real;
@@ -83,6 +126,7 @@ pub use form::{
     VectorIntrinsic,
 };
 pub use formulas::{FormulaFormat, Formulas};
+pub use interop::{RotationOutput, scipy};
 pub use rates::{AngleRates, AngularAcceleration, AngularVelocity, RatesError};
 pub use real::Real;
 pub use sequence::{Axis, ParseSequenceError, Sequence};
