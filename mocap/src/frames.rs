@@ -186,8 +186,26 @@ pub fn reference_and_segment(
     up: Up,
     segment: &Segment,
 ) -> Result<(Vec<Option<Rotation3<f64>>>, Vec<Option<Rotation3<f64>>>), FrameAnglesError> {
-    let distal = segment_frames(trial, segment, Side::Distal, &mut |_| {})
-        .map_err(FrameAnglesError::Trial)?;
+    // Strict, as before the lenient segment frames (branch hostile): the
+    // first row the geometry refuses is an error.
+    let mut refused = Vec::new();
+    let distal = segment_frames(
+        trial,
+        segment,
+        Side::Distal,
+        0..trial.frames.len(),
+        &mut |_| {},
+        &mut refused,
+    )
+    .map_err(FrameAnglesError::Trial)?;
+    if let Some(r) = refused.into_iter().next() {
+        return Err(FrameAnglesError::Trial(TrialAnglesError::Segment {
+            frame: r.frame,
+            side: r.side,
+            markers: segment.markers.clone(),
+            error: r.error,
+        }));
+    }
     let r = match reference {
         Reference::Lab => Rotation3::identity(),
         Reference::Progression => {

@@ -101,14 +101,44 @@ impl From<TrialError> for TrialAnglesError {
     }
 }
 
-/// The segment frame of `segment` in every row of `trial`, `None` where one
-/// of its markers is missing; `progress` is called with each row's index
+/// A row whose markers are all present but fix no segment frame: the
+/// geometry refused them (coincident, collinear, not finite, ...).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Refusal {
+    /// The row's index in the trial.
+    pub row: usize,
+    /// The row's frame number ([`Trial::frames`]).
+    pub frame: i64,
+    /// The segment whose frame was refused.
+    pub side: Side,
+    /// Why.
+    pub error: SegmentError,
+}
+
+/// The joint angles of a trial, with the rows the geometry refused: those
+/// rows are `None` in `angles`, like rows with a missing marker.
+#[derive(Clone, Debug)]
+pub struct TrialAngles {
+    /// One entry per row of the trial.
+    pub angles: Vec<TrialFrame>,
+    /// The refused rows, in order (a row refused for both segments appears
+    /// once, for the proximal one; a row whose distal segment is refused
+    /// but whose proximal segment misses a marker is a missing row, not
+    /// listed here).
+    pub refused: Vec<Refusal>,
+}
+
+/// The segment frame of `segment` in `rows` of `trial`, `None` where one
+/// of its markers is missing or the geometry refuses them (those rows are
+/// pushed to `refused`); `progress` is called with each row's index
 /// before its frame is built.
 pub(crate) fn segment_frames(
     trial: &Trial,
     segment: &Segment,
     side: Side,
+    rows: std::ops::Range<usize>,
     progress: &mut impl FnMut(usize),
+    refused: &mut Vec<Refusal>,
 ) -> Result<Vec<Option<Rotation3<f64>>>, TrialAnglesError> {
     let tracks = segment
         .markers
@@ -122,10 +152,9 @@ pub(crate) fn segment_frames(
                 })
         })
         .collect::<Result<Vec<_>, _>>()?;
-    let n = trial.frames.len();
-    let mut out = Vec::with_capacity(n);
+    let mut out = Vec::with_capacity(rows.len());
     let mut markers: Vec<Vector3<f64>> = Vec::with_capacity(tracks.len());
-    for row in 0..n {
+    for row in rows {
         progress(row);
         markers.clear();
         markers.extend(tracks.iter().map_while(|t| t[row]));
@@ -133,15 +162,18 @@ pub(crate) fn segment_frames(
             out.push(None);
             continue;
         }
-        let r = segment_frame(segment.construction, &markers).map_err(|error| {
-            TrialAnglesError::Segment {
-                frame: trial.frames[row],
-                side,
-                markers: segment.markers.clone(),
-                error,
+        match segment_frame(segment.construction, &markers) {
+            Ok(r) => out.push(Some(r)),
+            Err(error) => {
+                refused.push(Refusal {
+                    row,
+                    frame: trial.frames[row],
+                    side,
+                    error,
+                });
+                out.push(None);
             }
-        })?;
-        out.push(Some(r));
+        }
     }
     Ok(out)
 }
@@ -186,19 +218,98 @@ pub fn trial_angles(
     trial_angles_with_progress(trial, kind, proximal, distal, |_| {})
 }
 
+/// Rows per chunk of [`trial_angles_lenient`].
+const CHUNK: usize = 4096;
+
 /// [`trial_angles`], calling `progress` with the index of each row before
-/// its segment frame is built: 0 to n - 1 for the proximal segment, then
-/// again for the distal one.
+/// its segment frame is built: for each chunk of 4096 rows, its rows for
+/// the proximal segment, then again for the distal one (0 to n - 1 twice
+/// for a trial of up to 4096 rows). Strict: the first row the geometry refuses is
+/// an error ([`TrialAnglesError::Segment`]); [`trial_angles_lenient`]
+/// keeps such rows as `None` instead.
 pub fn trial_angles_with_progress(
     trial: &Trial,
     kind: SequenceKind,
     proximal: &Segment,
     distal: &Segment,
-    mut progress: impl FnMut(usize),
+    progress: impl FnMut(usize),
 ) -> Result<Vec<TrialFrame>, TrialAnglesError> {
-    let p = segment_frames(trial, proximal, Side::Proximal, &mut progress)?;
-    let d = segment_frames(trial, distal, Side::Distal, &mut progress)?;
-    Ok(trial_joint_angles(kind, &p, &d)?)
+    let out = trial_angles_lenient(trial, kind, proximal, distal, progress)?;
+    match out.refused.into_iter().min_by_key(|r| r.row) {
+        Some(r) => Err(TrialAnglesError::Segment {
+            frame: r.frame,
+            side: r.side,
+            markers: match r.side {
+                Side::Proximal => proximal.markers.clone(),
+                Side::Distal => distal.markers.clone(),
+            },
+            error: r.error,
+        }),
+        None => Ok(out.angles),
+    }
+}
+
+/// [`trial_angles_with_progress`], but a row whose markers the geometry
+/// refuses (for either segment) becomes `None`, like a row with a missing
+/// marker, and is listed in [`TrialAngles::refused`]: one bad frame does
+/// not lose the trial.
+pub fn trial_angles_lenient(
+    trial: &Trial,
+    kind: SequenceKind,
+    proximal: &Segment,
+    distal: &Segment,
+    mut progress: impl FnMut(usize),
+) -> Result<TrialAngles, TrialAnglesError> {
+    let n = trial.frames.len();
+    let mut angles = Vec::with_capacity(n);
+    let mut refused = Vec::new();
+    // In chunks of rows, so the segment frames in memory at once are a
+    // chunk's, not the trial's (160 bytes a row for the two of them).
+    let mut start = 0;
+    loop {
+        let rows = start..(start + CHUNK).min(n);
+        let mut prox_refused = Vec::new();
+        let p = segment_frames(
+            trial,
+            proximal,
+            Side::Proximal,
+            rows.clone(),
+            &mut progress,
+            &mut prox_refused,
+        )?;
+        let mut distal_refused = Vec::new();
+        let d = segment_frames(
+            trial,
+            distal,
+            Side::Distal,
+            rows.clone(),
+            &mut progress,
+            &mut distal_refused,
+        )?;
+        refused.extend(prox_refused);
+        // A row refused for both segments is reported once, for the
+        // proximal one; a row with a proximal marker missing is a missing
+        // row.
+        refused.extend(
+            distal_refused
+                .into_iter()
+                .filter(|r| p[r.row - start].is_some()),
+        );
+        let chunk = trial_joint_angles(kind, &p, &d).map_err(|e| match e {
+            TrialError::NotRotation { frame, error } => TrialError::NotRotation {
+                frame: frame + start,
+                error,
+            },
+            e => e,
+        })?;
+        angles.extend(chunk);
+        start = rows.end;
+        if start >= n {
+            break;
+        }
+    }
+    refused.sort_by_key(|r| r.row);
+    Ok(TrialAngles { angles, refused })
 }
 
 #[cfg(test)]
@@ -265,6 +376,23 @@ mod tests {
         assert!(
             e.to_string()
                 .starts_with("frame 2: proximal segment (PO,PX,PY,PZ): marker 2")
+        );
+
+        // Lenient: the refused row is None and listed, the others stay.
+        let t = trial(vec![good, bad, good]);
+        let out =
+            trial_angles_lenient(&t, SequenceKind::Zxy, &four("P"), &four("D"), |_| {}).unwrap();
+        assert!(out.angles[0].is_some() && out.angles[2].is_some());
+        assert!(out.angles[1].is_none());
+        assert_eq!(
+            out.refused,
+            [Refusal {
+                row: 1,
+                frame: 2,
+                side: Side::Proximal,
+                error: SegmentError::Coincident { marker: 1 },
+            }],
+            "once, though the distal segment (the same markers) is refused too"
         );
 
         let t = trial(vec![good]);
