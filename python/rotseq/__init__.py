@@ -29,6 +29,7 @@ project's docs/CONVENTIONS.md):
 
 from __future__ import annotations
 
+import os
 from typing import Any, NamedTuple, Union
 
 import numpy as np
@@ -50,19 +51,15 @@ __all__ = [
     "nearest_rotation",
     "formula",
     "simd_level",
+    "segment_frames",
+    "read_c3d",
+    "C3d",
 ]
 
 __version__ = "0.1.0"
 
 # float64 or float32 results; a 0-d result is a NumPy scalar.
 FloatArray = Union[NDArray[np.float64], NDArray[np.float32]]
-
-_CONTINUOUS = (
-    "continuous=True is not available yet: the continuous decomposition "
-    "over a trial (each frame's angle set nearest the previous frame's, "
-    "docs/CONVENTIONS.md 'Continuity over a trial') is not in the rotseq "
-    "library yet; use continuous=False (each frame decomposed canonically)"
-)
 
 
 class Decomposition(NamedTuple):
@@ -134,8 +131,17 @@ def decompose(
     degrees : bool
         Return degrees instead of radians.
     continuous : bool
-        Reserved for the continuous decomposition over a trial, which the
-        library does not have yet: ``True`` raises NotImplementedError.
+        Continuity along the first axis (docs/CONVENTIONS.md "Continuity
+        over a trial"): for input (N, ...) each trailing index is a stream
+        of N frames; its first frame is canonical and every later one gets
+        the solution nearest the previous frame's angles (2 pi shifts and
+        the other solution set only), so angles run on past +-pi and a
+        Cardan a2 past +-pi/2 without jumps. At gimbal lock a3 keeps the
+        previous frame's value and a1 takes the determined combination
+        (``locked`` still True). The angles rebuild each matrix as the
+        canonical ones do. This is the library's ``Continuous`` stream
+        (``rotseq::continuity``). For a single matrix (shape (3, 3)) it
+        changes nothing.
 
     Returns
     -------
@@ -152,12 +158,10 @@ def decompose(
         ...``. Project measured matrices with :func:`nearest_rotation`.
     ValueError
         For a bad sequence, form or shape.
-    NotImplementedError
-        For ``continuous=True``.
     """
-    if continuous:
-        raise NotImplementedError(_CONTINUOUS)
-    return _result(*_rotseq.decompose(_floats(m, "m"), seq, form, bool(degrees)))
+    return _result(
+        *_rotseq.decompose(_floats(m, "m"), seq, form, bool(degrees), continuous=bool(continuous))
+    )
 
 
 def compose(
@@ -240,15 +244,24 @@ def joint_angles(
 
     Both inputs are checked as rotations (:class:`RotationError` names
     ``proximal matrix (i,)`` or ``distal matrix (i,)``). Results as
-    :func:`decompose`; ``continuous=True`` raises NotImplementedError.
+    :func:`decompose`, ``continuous=True`` included (continuity along the
+    first axis, over the frames present).
+
+    Missing frames: a frame where the proximal or the distal matrix is NaN
+    in all nine entries (what :func:`segment_frames` gives for a frame with
+    a missing marker) is a missing frame, not an error: its angles and
+    ``singularity_distance`` are NaN and ``locked`` is False. It is not
+    checked, and the continuity skips it (the next present frame is
+    nearest the last present one). A matrix with only some NaN entries is
+    still refused.
     """
-    if continuous:
-        raise NotImplementedError(_CONTINUOUS)
     p = _floats(proximal, "proximal")
     d = _floats(distal, "distal")
     if p.dtype != d.dtype:
         p, d = p.astype(np.float64), d.astype(np.float64)
-    return _result(*_rotseq.joint_angles(p, d, seq, form, bool(degrees)))
+    return _result(
+        *_rotseq.joint_angles(p, d, seq, form, bool(degrees), continuous=bool(continuous))
+    )
 
 
 def nearest_rotation(m: ArrayLike) -> FloatArray:
@@ -269,3 +282,64 @@ def formula(seq: str, form: str = "frame-intrinsic", format: str = "text") -> st
     ``"markdown"``.
     """
     return _rotseq.formula(seq, form, format)
+
+
+def segment_frames(origin: ArrayLike, x: ArrayLike, y: ArrayLike, z: ArrayLike) -> NDArray[np.float64]:
+    """Segment rotations (N, 3, 3) from four markers per frame.
+
+    ``origin``, ``x``, ``y``, ``z``: marker positions (N, 3) in lab
+    coordinates: the segment's origin and one point on each of its positive
+    axes (Plug-in Gait's bone markers O, A, L, P). Each frame's rotation is
+    the nearest rotation (polar decomposition) to the three normalised
+    directions x - O, y - O, z - O (``rotseq_mocap::segment_frame``, the
+    CLI's four-marker construction); its columns are the segment's axes
+    i, j, k in lab coordinates, as :func:`joint_angles` takes them.
+
+    Missing markers: a frame where any coordinate of any of the four
+    markers is NaN (as :func:`read_c3d` gives a missing point) is a matrix
+    of NaN, kept in its place (nothing is dropped or interpolated);
+    :func:`joint_angles` turns it into NaN angles with ``locked`` False.
+
+    Raises ``ValueError`` naming the frame (0-based index) when the
+    markers of a frame fix no rotation: a marker on the origin, collinear
+    markers, directions far from perpendicular (a swapped marker), a
+    left-handed triple (mirrored markers), or an infinite coordinate; and
+    for shapes other than (N, 3) or different N.
+    """
+    return _rotseq.segment_frames(
+        *(np.asarray(_floats(a, n), dtype=np.float64) for a, n in ((origin, "origin"), (x, "x"), (y, "y"), (z, "z")))
+    )
+
+
+class C3d(NamedTuple):
+    """The result of :func:`read_c3d`; unpacks as ``labels, points, rate``.
+
+    - ``labels``: one string per point, in file order (trimmed; a point
+      without a label is ``"point M"``, 1-based).
+    - ``points``: float64 (frames, markers, 3), ``points[f, m]`` the x, y,
+      z of point m in frame f in the file's units (usually mm), NaN where
+      the point is missing (its residual word marks it invalid, or a
+      coordinate is not finite). C3D files also store model outputs as
+      points: Plug-in Gait's ``RHipAngles`` etc. are degrees.
+    - ``rate``: the point frame rate in Hz from the header (0 if none).
+    """
+
+    labels: list
+    points: NDArray[np.float64]
+    rate: float
+
+
+def read_c3d(path: Union[str, "os.PathLike[str]"]) -> C3d:
+    """Every point of a C3D file, through rotseq's bounded C3D reader (the
+    one ``rotseq joint-angles`` uses): header and parameters checked
+    against each other and the file length before anything is allocated,
+    one frame read at a time.
+
+    Raises ``FileNotFoundError`` (an ``OSError``) for a missing file,
+    ``OSError`` for another read failure, and ``ValueError`` with the
+    reader's one-line message for a file that is not a readable C3D (a
+    CSV, a malformed or inconsistent header, a file cut short of the
+    frames its header announces).
+    """
+    labels, points, rate = _rotseq.read_c3d(os.fspath(path))
+    return C3d(list(labels), points, float(rate))

@@ -21,12 +21,29 @@ class RotationError(ValueError):
     orthonormal to within the tolerance); the message names its index."""
 
 def decompose(
-    m: _Floats, seq: str, form: str, degrees: bool, strategy: str = "auto"
+    m: _Floats,
+    seq: str,
+    form: str,
+    degrees: bool,
+    strategy: str = "auto",
+    continuous: bool = False,
 ) -> Tuple[_Floats, NDArray[np.bool_], _Floats]: ...
 def compose(angles: _Floats, seq: str, form: str, degrees: bool) -> _Floats: ...
 def joint_angles(
-    proximal: _Floats, distal: _Floats, seq: str, form: str, degrees: bool
+    proximal: _Floats,
+    distal: _Floats,
+    seq: str,
+    form: str,
+    degrees: bool,
+    continuous: bool = False,
 ) -> Tuple[_Floats, NDArray[np.bool_], _Floats]: ...
 def nearest_rotation(m: _Floats) -> _Floats: ...
 def formula(seq: str, form: str, format: str) -> str: ...
 def simd_level() -> str: ...
+def segment_frames(
+    origin: NDArray[np.float64],
+    x: NDArray[np.float64],
+    y: NDArray[np.float64],
+    z: NDArray[np.float64],
+) -> NDArray[np.float64]: ...
+def read_c3d(path: str) -> Tuple[List[str], NDArray[np.float64], float]: ...

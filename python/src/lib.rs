@@ -4,16 +4,16 @@
 //! conversion, SciPy's string conventions and the result type.
 //!
 //! Layout: `arrays` (NumPy in and out), `pipeline` (the work on slices,
-//! no Python), this file (one `#[pyfunction]` per entry point). Bindings of
-//! the mocap crate (`segment_frames`, `read_c3d`) belong in a `mocap` module
-//! next to these, exported from the module below.
+//! no Python), this file (one `#[pyfunction]` per entry point), `mocap`
+//! (bindings of the mocap crate: `segment_frames`, `read_c3d`).
 
 mod arrays;
+mod mocap;
 mod pipeline;
 
 use arrays::{Dtype, Flat, batch_shape, dtype, fresh_slice, position, readonly, zeros};
 use numpy::PyUntypedArrayMethods;
-use pipeline::{Float, Matrix, Outputs, Refused, Segment, Strategy};
+use pipeline::{Float, Matrix, Outputs, Refused, Segment, Strategy, TrialOptions};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use rotseq::{Form, FormulaFormat, SequenceKind};
@@ -58,6 +58,7 @@ fn decompose_into<'py, T: Float>(
     tolerance: Option<T>,
     degrees: bool,
     strategy: Strategy,
+    trial: Option<TrialOptions<'_>>,
 ) -> PyResult<Decomposed<'py>> {
     let mut angle_shape = batch.to_vec();
     angle_shape.push(3);
@@ -73,8 +74,11 @@ fn decompose_into<'py, T: Float>(
         }
     };
     py.detach(move || {
-        input.with_items(|ms: &[Matrix<T>]| {
-            pipeline::decompose(ms, kind, form, tolerance, degrees, strategy, out)
+        input.with_items(|ms: &[Matrix<T>]| match trial {
+            None => pipeline::decompose(ms, kind, form, tolerance, degrees, strategy, out),
+            Some(options) => {
+                pipeline::decompose_trial(ms, kind, form, tolerance, degrees, options, out)
+            }
         })
     })
     .map_err(|r| refused("matrix", r, batch))?;
@@ -88,10 +92,15 @@ fn decompose_typed<'py, T: Float>(
     form: Form,
     degrees: bool,
     strategy: Strategy,
+    continuous: bool,
 ) -> PyResult<Decomposed<'py>> {
     let array = readonly::<T>(m)?;
     let batch = batch_shape(array.shape(), &[3, 3], "m")?;
     let input = Flat::of(&array);
+    let trial = continuous.then(|| TrialOptions {
+        missing: None,
+        continuous: Some(stream_count(&batch)),
+    });
     decompose_into(
         py,
         input,
@@ -101,18 +110,26 @@ fn decompose_typed<'py, T: Float>(
         Some(T::DEFAULT_TOLERANCE),
         degrees,
         strategy,
+        trial,
     )
 }
 
-/// decompose(m, seq, form, degrees, strategy="auto")
+/// The number of streams of a batch made continuous along its first axis:
+/// the product of the trailing batch dimensions (1 for shapes () and (N,)).
+fn stream_count(batch: &[usize]) -> usize {
+    batch.iter().skip(1).product()
+}
+
+/// decompose(m, seq, form, degrees, strategy="auto", continuous=False)
 /// --
 ///
 /// Checked decomposition of float64 or float32 matrices of shape
 /// (..., 3, 3): returns (angles (..., 3), locked (...), singularity
 /// distance (...)). `strategy` is for the benchmark only: "auto",
-/// "serial", "per-element" or "unchecked".
+/// "serial", "per-element" or "unchecked" (ignored when `continuous`).
+/// `continuous`: continuity along the first axis, for each trailing index.
 #[pyfunction]
-#[pyo3(signature = (m, seq, form, degrees, strategy = "auto"))]
+#[pyo3(signature = (m, seq, form, degrees, strategy = "auto", continuous = false))]
 fn decompose<'py>(
     py: Python<'py>,
     m: &Bound<'py, PyAny>,
@@ -120,6 +137,7 @@ fn decompose<'py>(
     form: &str,
     degrees: bool,
     strategy: &str,
+    continuous: bool,
 ) -> PyResult<Decomposed<'py>> {
     let kind = parse_sequence(seq)?;
     let form = parse_form(form)?;
@@ -129,8 +147,8 @@ fn decompose<'py>(
         ))
     })?;
     match dtype(m, "m")? {
-        Dtype::F64 => decompose_typed::<f64>(py, m, kind, form, degrees, strategy),
-        Dtype::F32 => decompose_typed::<f32>(py, m, kind, form, degrees, strategy),
+        Dtype::F64 => decompose_typed::<f64>(py, m, kind, form, degrees, strategy, continuous),
+        Dtype::F32 => decompose_typed::<f32>(py, m, kind, form, degrees, strategy, continuous),
     }
 }
 
@@ -184,6 +202,7 @@ fn joint_typed<'py, T: Float>(
     kind: SequenceKind,
     form: Form,
     degrees: bool,
+    continuous: bool,
 ) -> PyResult<Decomposed<'py>> {
     let p = readonly::<T>(proximal)?;
     let d = readonly::<T>(distal)?;
@@ -197,7 +216,7 @@ fn joint_typed<'py, T: Float>(
         )));
     }
     let (fp, fd) = (Flat::of(&p), Flat::of(&d));
-    let joint = py
+    let (joint, missing) = py
         .detach(move || {
             fp.with_items(|ps: &[Matrix<T>]| {
                 fd.with_items(|ds: &[Matrix<T>]| {
@@ -210,6 +229,10 @@ fn joint_typed<'py, T: Float>(
             Segment::Distal => refused("distal matrix", r, &batch),
         })?;
     let flat: &[T] = joint.as_flattened().as_flattened();
+    let trial = (continuous || missing.is_some()).then(|| TrialOptions {
+        missing: missing.as_deref(),
+        continuous: continuous.then(|| stream_count(&batch)),
+    });
     decompose_into(
         py,
         Flat::Contiguous(flat),
@@ -219,14 +242,18 @@ fn joint_typed<'py, T: Float>(
         None,
         degrees,
         Strategy::Auto,
+        trial,
     )
 }
 
-/// joint_angles(proximal, distal, seq, form, degrees)
+/// joint_angles(proximal, distal, seq, form, degrees, continuous=False)
 /// --
 ///
 /// Decomposes T_c = R_dist^T R_prox frame by frame (both inputs checked).
+/// A frame where either matrix is NaN in all nine entries is missing: NaN
+/// angles and distance, not locked. `continuous`: along the first axis.
 #[pyfunction]
+#[pyo3(signature = (proximal, distal, seq, form, degrees, continuous = false))]
 fn joint_angles<'py>(
     py: Python<'py>,
     proximal: &Bound<'py, PyAny>,
@@ -234,12 +261,13 @@ fn joint_angles<'py>(
     seq: &str,
     form: &str,
     degrees: bool,
+    continuous: bool,
 ) -> PyResult<Decomposed<'py>> {
     let kind = parse_sequence(seq)?;
     let form = parse_form(form)?;
     match (dtype(proximal, "proximal")?, dtype(distal, "distal")?) {
-        (Dtype::F64, Dtype::F64) => joint_typed::<f64>(py, proximal, distal, kind, form, degrees),
-        (Dtype::F32, Dtype::F32) => joint_typed::<f32>(py, proximal, distal, kind, form, degrees),
+        (Dtype::F64, Dtype::F64) => joint_typed::<f64>(py, proximal, distal, kind, form, degrees, continuous),
+        (Dtype::F32, Dtype::F32) => joint_typed::<f32>(py, proximal, distal, kind, form, degrees, continuous),
         _ => Err(PyValueError::new_err(
             "proximal and distal differ in dtype; give both as float64 or both as float32",
         )),
@@ -318,6 +346,8 @@ mod _rotseq {
 
     #[pymodule_export]
     use super::{compose, decompose, formula, joint_angles, nearest_rotation, simd_level};
+    #[pymodule_export]
+    use crate::mocap::{read_c3d, segment_frames};
 
     #[pymodule_init]
     fn init(m: &Bound<'_, PyModule>) -> PyResult<()> {

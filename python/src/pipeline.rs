@@ -250,6 +250,89 @@ pub fn decompose<T: Float>(
     }
 }
 
+/// How [`decompose_trial`] treats a batch: which rows are missing, and
+/// whether the angles are made continuous.
+pub struct TrialOptions<'a> {
+    /// `missing[i]`: matrix i is a missing frame (NaN angles, not locked,
+    /// NaN distance; not checked, and skipped by the continuity).
+    pub missing: Option<&'a [bool]>,
+    /// `Some(inner)`: continuity along the first axis of a batch whose
+    /// trailing axes hold `inner` matrices (C order: matrix `i * inner + j`
+    /// is frame i of stream j); each stream is made continuous on its own.
+    pub continuous: Option<usize>,
+}
+
+/// [`decompose`] for trials: missing frames and continuity along the first
+/// axis (`rotseq::continuity::make_continuous_frames` on each stream: the
+/// first present frame canonical, every later one the solution nearest the
+/// previous present frame, a gap skipped). The check (with a `tolerance`)
+/// covers the present frames; the first refused one is the error.
+pub fn decompose_trial<T: Float>(
+    input: &[Matrix<T>],
+    kind: SequenceKind,
+    form: Form,
+    tolerance: Option<T>,
+    degrees: bool,
+    options: TrialOptions<'_>,
+    out: Outputs<'_, T>,
+) -> Result<(), Refused> {
+    let n = input.len();
+    let present = |i: usize| options.missing.is_none_or(|m| !m[i]);
+    if let Some(tol) = tolerance {
+        match options.missing {
+            None => first_refused(input, tol)?,
+            Some(_) => {
+                for (index, m) in input.iter().enumerate().filter(|(i, _)| present(*i)) {
+                    check_rotation(m, tol).map_err(|error| Refused { index, error })?;
+                }
+            }
+        }
+    }
+    let mut decs = batch::buffer(n);
+    // The lengths are equal by construction: the error cannot occur.
+    let _ = kind.decompose_batch(form, input, &mut decs);
+    let mut frames: Vec<Option<Decomposition<T>>> = decs
+        .into_iter()
+        .enumerate()
+        .map(|(i, d)| present(i).then_some(d))
+        .collect();
+    if let Some(inner) = options.continuous.filter(|&k| k > 0) {
+        let mut stream = Vec::with_capacity(n / inner);
+        for j in 0..inner {
+            stream.clear();
+            stream.extend(frames.iter().skip(j).step_by(inner).copied());
+            rotseq::continuity::make_continuous_frames(&mut stream);
+            for (f, d) in frames.iter_mut().skip(j).step_by(inner).zip(&stream) {
+                *f = *d;
+            }
+        }
+    }
+    let scale = if degrees { T::DEG_PER_RAD } else { T::ONE };
+    let nan = T::from_f64(f64::NAN);
+    for (((f, a), l), s) in frames
+        .iter()
+        .zip(out.angles.chunks_exact_mut(3))
+        .zip(out.locked.iter_mut())
+        .zip(out.distance.iter_mut())
+    {
+        match f {
+            Some(d) => {
+                a[0] = d.angles.a1 * scale;
+                a[1] = d.angles.a2 * scale;
+                a[2] = d.angles.a3 * scale;
+                *l = d.lock.is_locked();
+                *s = d.singularity_distance;
+            }
+            None => {
+                a.fill(nan);
+                *l = false;
+                *s = nan;
+            }
+        }
+    }
+    Ok(())
+}
+
 /// Composes every angle triple of `angles` (radians, or degrees when
 /// `degrees`) in `form` into `out`.
 pub fn compose<T: Float>(
@@ -292,8 +375,26 @@ pub fn joint_rotations<T: Float>(
     proximal: &[Matrix<T>],
     distal: &[Matrix<T>],
     tolerance: T,
-) -> Result<Vec<Matrix<T>>, (Segment, Refused)> {
+) -> Result<(Vec<Matrix<T>>, Option<Vec<bool>>), (Segment, Refused)> {
     debug_assert_eq!(proximal.len(), distal.len());
+    // A matrix of NaN only is a missing frame (segment_frames gives one
+    // where a marker is missing): its joint angles are NaN, it is not
+    // checked. A matrix with some NaN entries is still refused.
+    let all_nan = |m: &Matrix<T>| m.iter().flatten().all(|x| x.to_f64().is_nan());
+    if proximal.iter().chain(distal).any(all_nan) {
+        let missing: Vec<bool> = proximal
+            .iter()
+            .zip(distal)
+            .map(|(p, d)| all_nan(p) || all_nan(d))
+            .collect();
+        for (which, ms) in [(Segment::Proximal, proximal), (Segment::Distal, distal)] {
+            for (index, m) in ms.iter().enumerate().filter(|(i, _)| !missing[*i]) {
+                check_rotation(m, tolerance).map_err(|error| (which, Refused { index, error }))?;
+            }
+        }
+        let joint = proximal.iter().zip(distal).map(joint_product).collect();
+        return Ok((joint, Some(missing)));
+    }
     let check = |ms: &[Matrix<T>], which| -> Result<(), (Segment, Refused)> {
         let run = |ms: &[Matrix<T>]| first_refused(ms, tolerance);
         let r = if ms.len() >= PARALLEL_MIN {
@@ -305,15 +406,18 @@ pub fn joint_rotations<T: Float>(
     };
     check(proximal, Segment::Proximal)?;
     check(distal, Segment::Distal)?;
-    let product = |(p, d): (&Matrix<T>, &Matrix<T>)| -> Matrix<T> {
-        core::array::from_fn(|i| {
-            core::array::from_fn(|j| d[0][i] * p[0][j] + d[1][i] * p[1][j] + d[2][i] * p[2][j])
-        })
-    };
-    Ok(if proximal.len() >= PARALLEL_MIN {
-        proximal.par_iter().zip(distal).map(product).collect()
+    let joint = if proximal.len() >= PARALLEL_MIN {
+        proximal.par_iter().zip(distal).map(joint_product).collect()
     } else {
-        proximal.iter().zip(distal).map(product).collect()
+        proximal.iter().zip(distal).map(joint_product).collect()
+    };
+    Ok((joint, None))
+}
+
+/// R_dist^T R_prox of one frame.
+fn joint_product<T: Float>((p, d): (&Matrix<T>, &Matrix<T>)) -> Matrix<T> {
+    core::array::from_fn(|i| {
+        core::array::from_fn(|j| d[0][i] * p[0][j] + d[1][i] * p[1][j] + d[2][i] * p[2][j])
     })
 }
 

@@ -288,10 +288,30 @@ fn read_at<R: Read + Seek>(r: &mut R, offset: u64, buf: &mut [u8]) -> io::Result
 /// Reads `wanted` from the C3D file `r` of `len` bytes (named `path`).
 pub(super) fn read<R: Read + Seek>(
     path: &Path,
-    mut r: R,
+    r: R,
     len: u64,
     wanted: &[String],
 ) -> Result<Trial, MarkerError> {
+    read_points(path, r, len, Select::Wanted(wanted)).map(|(trial, _)| trial)
+}
+
+/// Which points [`read_points`] reads.
+pub(super) enum Select<'a> {
+    /// These labels, resolved as [`super::load`] resolves them.
+    Wanted(&'a [String]),
+    /// Every point, in file order, under its label (trimmed); labels that
+    /// occur twice are kept twice.
+    All,
+}
+
+/// Reads the points `select` names from the C3D file `r` of `len` bytes
+/// (named `path`), with the header's frame rate in Hz.
+pub(super) fn read_points<R: Read + Seek>(
+    path: &Path,
+    mut r: R,
+    len: u64,
+    select: Select<'_>,
+) -> Result<(Trial, f64), MarkerError> {
     let c3d = |error| MarkerError::C3d {
         path: path.to_path_buf(),
         error,
@@ -503,10 +523,23 @@ pub(super) fn read<R: Read + Seek>(
         }
     }
     labels.truncate(points as usize);
-    let columns = resolve(path, wanted, &labels, |i| format!("point {}", i + 1))?;
+    let (names, columns) = match select {
+        Select::Wanted(wanted) => (
+            wanted.to_vec(),
+            resolve(path, wanted, &labels, |i| format!("point {}", i + 1))?,
+        ),
+        Select::All => {
+            // A file with fewer labels than points: the rest are named by
+            // number, as `point N` in the messages.
+            let mut all = labels.clone();
+            all.extend((all.len()..points as usize).map(|i| format!("point {}", i + 1)));
+            let columns = (0..all.len()).collect();
+            (all, columns)
+        }
+    };
 
     // Only now, with `rows` frames known to be in the file, allocate.
-    let mut trial = Trial::with_capacity(wanted, rows as usize);
+    let mut trial = Trial::with_capacity(&names, rows as usize);
     let mut frame = vec![0u8; if rows > 0 { stride as usize } else { 0 }];
     r.seek(SeekFrom::Start(data_start)).map_err(io_err)?;
     let scale = f64::from(scale.abs());
@@ -543,7 +576,7 @@ pub(super) fn read<R: Read + Seek>(
             partial: Box::new(trial),
         });
     }
-    Ok(trial)
+    Ok((trial, f64::from(rate)))
 }
 
 #[cfg(test)]

@@ -16,9 +16,11 @@
 //! Which reader a file goes to is [`detect`]ed from its extension and its
 //! first bytes together (see there).
 
+mod all;
 mod c3d;
 mod csv;
 
+pub use all::{AllPoints, read_all};
 pub use c3d::C3dError;
 
 use nalgebra::Vector3;
