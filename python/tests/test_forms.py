@@ -190,8 +190,6 @@ def test_joint_angles_errors():
         rotseq.joint_angles(bad, good, "XYZ")
     with pytest.raises(ValueError, match="differ in shape"):
         rotseq.joint_angles(good, good[:3], "XYZ")
-    with pytest.raises(NotImplementedError, match="continuous"):
-        rotseq.joint_angles(good, good, "XYZ", continuous=True)
 
 
 def test_formula():
@@ -297,8 +295,6 @@ def test_bad_sequence_form_and_dtype():
         rotseq.decompose(np.eye(3, dtype=complex), "XYZ")
     with pytest.raises(TypeError, match="dtype"):
         rotseq.decompose(np.array([["a"] * 3] * 3), "XYZ")
-    with pytest.raises(NotImplementedError, match="continuous=True is not available yet"):
-        rotseq.decompose(np.eye(3), "XYZ", continuous=True)
 
 
 def test_constants():
