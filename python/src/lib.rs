@@ -266,8 +266,12 @@ fn joint_angles<'py>(
     let kind = parse_sequence(seq)?;
     let form = parse_form(form)?;
     match (dtype(proximal, "proximal")?, dtype(distal, "distal")?) {
-        (Dtype::F64, Dtype::F64) => joint_typed::<f64>(py, proximal, distal, kind, form, degrees, continuous),
-        (Dtype::F32, Dtype::F32) => joint_typed::<f32>(py, proximal, distal, kind, form, degrees, continuous),
+        (Dtype::F64, Dtype::F64) => {
+            joint_typed::<f64>(py, proximal, distal, kind, form, degrees, continuous)
+        }
+        (Dtype::F32, Dtype::F32) => {
+            joint_typed::<f32>(py, proximal, distal, kind, form, degrees, continuous)
+        }
         _ => Err(PyValueError::new_err(
             "proximal and distal differ in dtype; give both as float64 or both as float32",
         )),

@@ -19,10 +19,7 @@ struct Refusal {
 /// each), row-major 3x3 into `out`: a row where any coordinate of any of
 /// the four markers is NaN (a missing marker) is a matrix of NaN; the
 /// first row the geometry refuses is the error.
-fn frames(
-    markers: [&[[f64; 3]]; 4],
-    out: &mut [[[f64; 3]; 3]],
-) -> Result<(), Refusal> {
+fn frames(markers: [&[[f64; 3]]; 4], out: &mut [[[f64; 3]; 3]]) -> Result<(), Refusal> {
     for (index, o) in out.iter_mut().enumerate() {
         let row = markers.map(|m| Vector3::from(m[index]));
         if row.iter().any(|v| v.iter().any(|x| x.is_nan())) {
@@ -109,13 +106,15 @@ type C3dContents<'py> = (Vec<String>, Bound<'py, PyAny>, f64);
 /// NaN where a point is missing, frame rate in Hz).
 #[pyfunction]
 pub fn read_c3d<'py>(py: Python<'py>, path: PathBuf) -> PyResult<C3dContents<'py>> {
-    let all = py.detach(|| markers::read_all(&path)).map_err(|e| match &e {
-        MarkerError::Io { error, .. } if error.kind() == std::io::ErrorKind::NotFound => {
-            PyFileNotFoundError::new_err(e.to_string())
-        }
-        MarkerError::Io { .. } => PyOSError::new_err(e.to_string()),
-        _ => PyValueError::new_err(e.to_string()),
-    })?;
+    let all = py
+        .detach(|| markers::read_all(&path))
+        .map_err(|e| match &e {
+            MarkerError::Io { error, .. } if error.kind() == std::io::ErrorKind::NotFound => {
+                PyFileNotFoundError::new_err(e.to_string())
+            }
+            MarkerError::Io { .. } => PyOSError::new_err(e.to_string()),
+            _ => PyValueError::new_err(e.to_string()),
+        })?;
     let t = all.trial;
     let (frames, count) = (t.frames.len(), t.labels.len());
     let out = zeros::<f64>(py, &[frames, count, 3]);

@@ -359,6 +359,10 @@ pub fn compose<T: Float>(
     }
 }
 
+/// The joint rotations of [`joint_rotations`], and which frames are
+/// missing (`None`: none is).
+pub type Joint<T> = (Vec<Matrix<T>>, Option<Vec<bool>>);
+
 /// Which input of [`joint_rotations`] was refused.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Segment {
@@ -375,7 +379,7 @@ pub fn joint_rotations<T: Float>(
     proximal: &[Matrix<T>],
     distal: &[Matrix<T>],
     tolerance: T,
-) -> Result<(Vec<Matrix<T>>, Option<Vec<bool>>), (Segment, Refused)> {
+) -> Result<Joint<T>, (Segment, Refused)> {
     debug_assert_eq!(proximal.len(), distal.len());
     // A matrix of NaN only is a missing frame (segment_frames gives one
     // where a marker is missing): its joint angles are NaN, it is not

@@ -83,7 +83,9 @@ mod tests {
         assert_eq!(t.frames.last(), Some(&600));
         assert_eq!(all.rate, 120.0);
         // The same points as load gives for a few labels, missing ones included.
-        let some: Vec<String> = ["PELO", "RFEO", "RHipAngles", "LTOE"].map(String::from).to_vec();
+        let some: Vec<String> = ["PELO", "RFEO", "RHipAngles", "LTOE"]
+            .map(String::from)
+            .to_vec();
         let l = load(&sample(), &some, None).unwrap();
         assert_eq!(l.frames, t.frames);
         assert_eq!(l.times, t.times);
