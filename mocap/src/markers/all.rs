@@ -22,7 +22,7 @@ pub struct AllPoints {
 /// missing point, the header checked against the parameters and the file
 /// length, a cut file a [`MarkerError::Truncated`]). A file that
 /// [`detect`] does not take for a C3D is an error
-/// ([`MarkerError::NotTrajectory`]), a CSV included.
+/// ([`MarkerError::NotTrajectory`], or [`MarkerError::NotC3d`] for a CSV).
 ///
 /// ```
 /// use rotseq_mocap::markers::read_all;
@@ -45,7 +45,7 @@ pub fn read_all(path: &Path) -> Result<AllPoints, MarkerError> {
         .take(SNIFF_BYTES as u64)
         .read_to_end(&mut prefix)
         .map_err(io_err)?;
-    let not_c3d = |why: &str| MarkerError::NotTrajectory {
+    let not_c3d = |why: &str| MarkerError::NotC3d {
         path: path.to_path_buf(),
         why: why.into(),
     };
@@ -56,7 +56,11 @@ pub fn read_all(path: &Path) -> Result<AllPoints, MarkerError> {
                 "a C3D file must be a regular file (it is read by offset)",
             ));
         }
-        FileKind::Csv => return Err(not_c3d("it is text (a CSV?), not a C3D file")),
+        FileKind::Csv => {
+            return Err(not_c3d(
+                "its first bytes are text (a CSV?); read_all reads C3D files only",
+            ));
+        }
     }
     // Read from the start again: `read_points` seeks by offset.
     let file = File::open(path).map_err(io_err)?;

@@ -109,6 +109,14 @@ pub enum MarkerError {
         /// What it is instead.
         why: String,
     },
+    /// [`read_all`] was given a file that [`detect`] does not take for a
+    /// C3D (a CSV, or not a regular file).
+    NotC3d {
+        /// The file.
+        path: PathBuf,
+        /// What it is instead.
+        why: String,
+    },
     /// The C3D file is malformed or inconsistent.
     C3d {
         /// The file.
@@ -199,6 +207,9 @@ impl fmt::Display for MarkerError {
                 "{}: not a C3D or CSV trajectory file: {why}",
                 path.display()
             ),
+            MarkerError::NotC3d { path, why } => {
+                write!(f, "{}: not a C3D file: {why}", path.display())
+            }
             MarkerError::C3d { path, error } => {
                 write!(f, "{}: not a readable C3D file: {error}", path.display())
             }
