@@ -16,9 +16,11 @@
 //! Which reader a file goes to is [`detect`]ed from its extension and its
 //! first bytes together (see there).
 
+mod all;
 mod c3d;
 mod csv;
 
+pub use all::{AllPoints, read_all};
 pub use c3d::C3dError;
 
 use nalgebra::Vector3;
@@ -102,6 +104,14 @@ pub enum MarkerError {
     /// The file is neither a C3D nor a CSV of trajectories (by [`detect`]),
     /// or not the one its extension says.
     NotTrajectory {
+        /// The file.
+        path: PathBuf,
+        /// What it is instead.
+        why: String,
+    },
+    /// [`read_all`] was given a file that [`detect`] does not take for a
+    /// C3D (a CSV, or not a regular file).
+    NotC3d {
         /// The file.
         path: PathBuf,
         /// What it is instead.
@@ -207,6 +217,9 @@ impl fmt::Display for MarkerError {
                 "{}: not a C3D or CSV trajectory file: {why}",
                 path.display()
             ),
+            MarkerError::NotC3d { path, why } => {
+                write!(f, "{}: not a C3D file: {why}", path.display())
+            }
             MarkerError::C3d { path, error } => {
                 write!(f, "{}: not a readable C3D file: {error}", path.display())
             }
