@@ -1,11 +1,14 @@
 #!/usr/bin/env python3
-"""Every file name a doc or a doc comment mentions exists in the repository.
+"""Every repository file a doc or a doc comment mentions exists.
 
 Scans the Markdown files and the `//!` / `///` comments of the Rust sources
 for things that look like repository paths (`docs/CONVENTIONS.md`,
 `core/src/decompose.rs`, `ACCURACY.md`, `katex-header.html`...) and checks
 each one exists: relative to the repository root, to the mentioning file's
-folder, to its crate, or (for a bare file name) anywhere in the tree.
+folder, to its crate, or (for a bare file name) anywhere in the tree. Bare
+names of data files (`right-hip.csv`, `arm.svg`) are a user's own files in
+examples and are not checked; paths with a folder, and bare `.md`, `.rs` and
+`.toml` names, are.
 Prints each dangling mention as `file:line: name` and exits 1 if any.
 
 Usage: python3 scripts/check_doc_paths.py
@@ -81,6 +84,13 @@ def main():
             for m in PATH.finditer(line):
                 name = m.group(1).rstrip(".")
                 if EXTERNAL.match(name) and "/" not in name:
+                    continue
+                # A user's own file in an example command (`./trial.c3d`,
+                # `--output right-hip.csv`): only repository paths (with a
+                # folder) and bare names of docs and sources are checked.
+                if name.startswith("./") or m.start() > 0 and line[m.start() - 1] == "/":
+                    continue
+                if "/" not in name and not name.endswith((".md", ".rs", ".toml")):
                     continue
                 if "/" not in name:
                     if name in names:
