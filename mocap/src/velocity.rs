@@ -2,7 +2,7 @@
 //!
 //! The relative rotation R_rel = R_prox^T R_dist (the distal axes in
 //! proximal coordinates; the transpose of T_c of eq. 1.15) satisfies
-//! dR_rel/dt = R_rel [w_d]x = [w_p]x R_rel, with w_d the angular velocity
+//! dR_rel/dt = `R_rel [w_d]x = [w_p]x R_rel`, with w_d the angular velocity
 //! of the distal segment relative to the proximal one in distal
 //! coordinates and w_p = R_rel w_d the same vector in proximal coordinates.
 //! At frame k, w_d = log(R_rel(k-1)^T R_rel(k+1)) / (t(k+1) - t(k-1)):
