@@ -11,11 +11,16 @@
 use crate::{Angles, Combination, Decomposition, Lock, LockAt, Real};
 
 /// `atan2(y, x)` mapped into (-pi, pi], the range the conventions give a1
-/// and a3: [`Real::atan2`] (libm) gives -pi for y = -0.0 with x < 0 (or a
-/// y too small to move -pi), which that range excludes.
+/// and a3: [`Real::atan2_poly`] (like libm) gives -pi for y = -0.0 with
+/// x < 0 (or a y too small to move -pi), which that range excludes.
+///
+/// The polynomial kernel, not libm's `atan2`, is the scalar path's atan2
+/// (issue 15: libm cost most of a decomposition); its bound is in
+/// `core/src/atan.rs`, and the recomposition guarantee is measured with it
+/// in ACCURACY.md.
 #[inline(always)]
 pub fn atan2_in_range<T: Real>(y: T, x: T) -> T {
-    let a = y.atan2(x);
+    let a = y.atan2_poly(x);
     if a <= -T::PI { T::PI } else { a }
 }
 
@@ -56,11 +61,11 @@ pub fn middle<T: Real, const SINE_LIKE: bool>(mid: T, es: T, ec: T) -> Middle<T>
     // more (see BENCHMARKS.md).
     let h = (es * es + ec * ec).sqrt();
     // a2's range ([-pi/2, pi/2] or [0, pi], h >= 0) never reaches -pi, so
-    // libm's atan2 needs no mapping here.
+    // the kernel's atan2 needs no mapping here.
     let a2 = if SINE_LIKE {
-        mid.atan2(h)
+        mid.atan2_poly(h)
     } else {
-        h.atan2(mid)
+        h.atan2_poly(mid)
     };
     let locked = is_locked(h);
     // The residual entries a1 is read from are linear in (sin a3, cos a3)

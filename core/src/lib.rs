@@ -55,6 +55,7 @@
 extern crate self as rotseq;
 
 mod angles;
+mod atan;
 pub mod batch;
 pub mod check;
 mod decompose;

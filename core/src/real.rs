@@ -60,6 +60,13 @@ pub trait Real:
     /// (libm's) `atan2`, in [-pi, pi]: -pi where x < 0 and y is -0.0 or a
     /// negative too small to move it.
     fn atan2(self, x: Self) -> Self;
+    /// Four-quadrant arctangent of `self / x` with rotseq's polynomial
+    /// kernel, what the scalar decomposition uses: within 2 ulp of libm's
+    /// `atan2` for f64 and within about half an ulp of the exact value for
+    /// f32 (computed in f64), several times cheaper than libm; in [-pi, pi]
+    /// with the same special values as [`Real::atan2`] (see the tests in
+    /// `tests/tests/batch.rs`).
+    fn atan2_poly(self, x: Self) -> Self;
     /// Square root.
     fn sqrt(self) -> Self;
     /// Absolute value.
@@ -73,7 +80,7 @@ pub trait Real:
 }
 
 macro_rules! impl_real {
-    ($t:ident, $tol:expr) => {
+    ($t:ident, $tol:expr, $poly:path) => {
         impl Real for $t {
             const ZERO: Self = 0.0;
             const ONE: Self = 1.0;
@@ -88,6 +95,10 @@ macro_rules! impl_real {
             #[inline(always)]
             fn atan2(self, x: Self) -> Self {
                 $t::atan2(self, x)
+            }
+            #[inline(always)]
+            fn atan2_poly(self, x: Self) -> Self {
+                $poly(self, x)
             }
             #[inline(always)]
             fn sqrt(self) -> Self {
@@ -113,5 +124,5 @@ macro_rules! impl_real {
     };
 }
 
-impl_real!(f32, 1e-4);
-impl_real!(f64, 1e-6);
+impl_real!(f32, 1e-4, crate::atan::atan2_f32);
+impl_real!(f64, 1e-6, crate::atan::atan2_f64);

@@ -4,7 +4,7 @@
 //! input. Accuracy only: no timing here.
 
 use rotseq::batch::{self, BatchSequence, LengthMismatch, SimdLevel};
-use rotseq::{Form, FrameIntrinsic, Lock, SequenceKind};
+use rotseq::{Form, FrameIntrinsic, Lock, Real, SequenceKind};
 use rotseq_tests::plain::{M3, angle_diff, max_diff};
 use rotseq_tests::{Rng, all_forms, compose, near_lock_with_noise, singular_middles};
 use std::f64::consts::PI;
@@ -147,6 +147,89 @@ fn atan2_f32_is_within_2_ulp_of_libm() {
         worst = worst.max(u);
     }
     eprintln!("atan2 f32: worst {worst} ulp over {} pairs", y.len());
+}
+
+/// The scalar kernel the decomposition uses ([`Real::atan2_poly`]) on the
+/// same dense and adversarial pairs: within 2 ulp of libm, every pair.
+#[test]
+fn scalar_atan2_f64_is_within_2_ulp_of_libm() {
+    let mut worst = (0, 0.0, 0.0);
+    let mut total = 0u64;
+    let pairs = pairs64();
+    for &(y, x) in &pairs {
+        let (got, want) = (y.atan2_poly(x), y.atan2(x));
+        let u = ulps64(got, want);
+        assert!(u <= 2, "atan2_poly({y:e}, {x:e}) = {got:e}, libm {want:e}: {u} ulp");
+        total += u;
+        if u > worst.0 {
+            worst = (u, y, x);
+        }
+    }
+    eprintln!(
+        "scalar atan2 f64: worst {} ulp at ({:e}, {:e}), mean {:.4} ulp over {} pairs",
+        worst.0,
+        worst.1,
+        worst.2,
+        total as f64 / pairs.len() as f64,
+        pairs.len()
+    );
+}
+
+/// f32's scalar kernel runs in f64 and rounds once: within 1 ulp of the
+/// correctly rounded value (f64 libm rounded to f32, itself within
+/// 2^-53 relative of exact before that rounding), and not worse than
+/// glibc's `atan2f` anywhere by more than one ulp.
+#[test]
+fn scalar_atan2_f32_is_within_1_ulp_of_the_rounded_f64() {
+    let mut pairs: Vec<(f32, f32)> = pairs64()
+        .into_iter()
+        .map(|(y, x)| (y as f32, x as f32))
+        .filter(|(y, x)| y.is_finite() && x.is_finite())
+        .collect();
+    for &y in &[0.0f32, -0.0, f32::MIN_POSITIVE, 1e-45, -1e-45, 1.0, -1.0] {
+        for &x in &[0.0f32, -0.0, f32::MIN_POSITIVE, 1e-45, -1e-45, 1.0, -1.0] {
+            pairs.push((y, x));
+        }
+    }
+    let (mut off, mut off_libm) = (0usize, 0usize);
+    for &(y, x) in &pairs {
+        let got = y.atan2_poly(x);
+        let want = f64::from(y).atan2(f64::from(x)) as f32;
+        let u = ulps32(got, want);
+        assert!(u <= 1, "atan2_poly({y:e}, {x:e}) = {got:e}, rounded f64 {want:e}: {u} ulp");
+        off += usize::from(u > 0);
+        let libm = ulps32(y.atan2(x), want);
+        assert!(u <= libm.max(1), "({y:e}, {x:e}): {u} ulp, atan2f {libm}");
+        off_libm += usize::from(libm > 0);
+    }
+    eprintln!(
+        "scalar atan2 f32: {off} of {} pairs 1 ulp off the rounded f64 value (atan2f: {off_libm})",
+        pairs.len()
+    );
+}
+
+/// Non-finite arguments give what libm gives: NaN for NaN, and the axis
+/// angles and odd multiples of pi/4 for infinities.
+#[test]
+fn scalar_atan2_non_finite_follows_libm() {
+    let vals = [f64::INFINITY, f64::NEG_INFINITY, f64::NAN, 0.0, -0.0, 1.0, -2.5, f64::MAX];
+    for &y in &vals {
+        for &x in &vals {
+            let (got, want) = (y.atan2_poly(x), y.atan2(x));
+            if want.is_nan() {
+                assert!(got.is_nan(), "({y}, {x}): {got}");
+            } else {
+                assert!(ulps64(got, want) <= 1, "({y}, {x}): {got}, libm {want}");
+            }
+            let (y, x) = (y as f32, x as f32);
+            let (got, want) = (y.atan2_poly(x), y.atan2(x));
+            if want.is_nan() {
+                assert!(got.is_nan(), "f32 ({y}, {x}): {got}");
+            } else {
+                assert!(ulps32(got, want) <= 1, "f32 ({y}, {x}): {got}, libm {want}");
+            }
+        }
+    }
 }
 
 /// Random, near-lock-with-noise (M = A (A^T T) in floating point, T within

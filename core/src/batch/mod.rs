@@ -6,8 +6,10 @@
 //! (`BatchSequence`) with the same entries, signs and residual formulas,
 //! written against [`Lanes`] instead of [`Real`] (its steps in
 //! `batch/decompose.rs`, the lane twin of `decompose.rs`). Only the three
-//! atan2 calls differ: the lanes use a branch-free polynomial kernel (see
-//! [`atan2`] for its bound) instead of libm.
+//! atan2 calls differ: the lanes run the branch-free polynomial kernel (see
+//! [`atan2`] for its bound) with FMA at the lanes' precision, the scalar
+//! path its scalar twin [`Real::atan2_poly`] (no FMA; f32 evaluated in
+//! f64).
 //!
 //! - Which code runs is decided once per call, at run time: AVX2 + FMA
 //!   (`is_x86_feature_detected!`, cached by std) runs 4 f64 or 8 f32
@@ -43,7 +45,7 @@
 //! # Ok::<(), batch::LengthMismatch>(())
 //! ```
 
-mod atan;
+pub(crate) mod atan;
 pub(crate) mod decompose;
 pub(crate) mod lanes;
 #[cfg(target_arch = "x86_64")]
@@ -95,7 +97,8 @@ pub fn buffer<T: BatchReal>(len: usize) -> Vec<Decomposition<T>> {
 pub enum SimdLevel {
     /// AVX2 + FMA lanes: 4 f64 or 8 f32 per step, the polynomial atan2.
     Avx2Fma,
-    /// The scalar generated functions in a loop, libm's atan2.
+    /// The scalar generated functions in a loop, with the scalar
+    /// polynomial atan2 ([`Real::atan2_poly`]).
     Scalar,
 }
 
@@ -156,7 +159,8 @@ pub trait BatchReal: Real + Send + Sync + sealed::Sealed {
     );
     /// The slice loop behind the public [`atan2`] at this precision (lengths
     /// already checked): the polynomial kernel on AVX2 lanes where
-    /// detected, else libm's [`Real::atan2`]; not range-mapped.
+    /// detected, else the scalar kernel [`Real::atan2_poly`]; not
+    /// range-mapped.
     #[doc(hidden)]
     fn atan2_slice(y: &[Self], x: &[Self], out: &mut [Self]);
 }
@@ -198,7 +202,7 @@ macro_rules! batch_real {
                     return;
                 }
                 for ((y, x), o) in y.iter().zip(x).zip(out) {
-                    *o = y.atan2(*x);
+                    *o = y.atan2_poly(*x);
                 }
             }
         }
@@ -368,7 +372,7 @@ impl SequenceKind {
 /// Four-quadrant arctangent of `y[i] / x[i]` into `out[i]`, with the
 /// kernel the batch decomposition uses: on AVX2 + FMA a branch-free
 /// polynomial (one division, 11 FMA pairs, a two-float quadrant constant),
-/// elsewhere libm's `atan2`.
+/// elsewhere its scalar twin [`Real::atan2_poly`] (the same bound).
 ///
 /// Bound (finite arguments): within 2 ulp of libm's `atan2` (`f64`) and
 /// `atan2f` (`f32`), zeros of both signs and subnormals included; tested
