@@ -82,6 +82,7 @@ impl fmt::Display for RotationError {
 
 impl std::error::Error for RotationError {}
 
+#[inline(always)]
 fn det<T: Real>(m: &[[T; 3]; 3]) -> T {
     m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1])
         - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0])
@@ -107,7 +108,41 @@ pub fn orthonormality_deviation<T: Real>(m: &[[T; 3]; 3]) -> T {
 /// Checks that `m` is a rotation: every entry finite, the determinant
 /// positive, and `M M^T = I` to within `tolerance` in every entry (which
 /// also bounds |det M - 1| by about 1.5 tolerance).
+///
+/// The accepting path is straight-line and inlined into the checked
+/// decompositions: the six distinct entries of the symmetric M M^T and the
+/// determinant, all compared without a branch per entry (issue 15: the
+/// checked path cost 1.15-1.36x the unchecked one). It accepts only what
+/// the ordered checks accept: a finite trace of M M^T (a sum of squares)
+/// means finite entries, and then accepting every entry of M M^T against
+/// the tolerance is accepting their maximum. Everything else takes the
+/// ordered, out-of-line path, whose answer is returned as it is: the first
+/// problem named as before, or `Ok` where only the fast test was too
+/// strict (a trace that overflows under an infinite tolerance).
+#[inline]
 pub fn check_rotation<T: Real>(m: &[[T; 3]; 3], tolerance: T) -> Result<(), RotationError> {
+    let dot = |i: usize, j: usize| m[i][0] * m[j][0] + m[i][1] * m[j][1] + m[i][2] * m[j][2];
+    // `<=` is false for NaN, so a NaN anywhere refuses.
+    let near = |d: T, want: T| (d - want).abs() <= tolerance;
+    let (d0, d1, d2) = (dot(0, 0), dot(1, 1), dot(2, 2));
+    let diagonal = near(d0, T::ONE) & near(d1, T::ONE) & near(d2, T::ONE);
+    let finite = (d0 + d1 + d2).is_finite();
+    let off = near(dot(0, 1), T::ZERO) & near(dot(0, 2), T::ZERO) & near(dot(1, 2), T::ZERO);
+    #[allow(clippy::neg_cmp_op_on_partial_ord)]
+    let positive = !(det(m) < T::ZERO);
+    if diagonal & off & positive & finite {
+        Ok(())
+    } else {
+        refusal(m, tolerance)
+    }
+}
+
+/// Why `m` is refused, in the order the checks are documented: a
+/// non-finite entry (the first, row by row), a reflection, then the
+/// deviation. Reached only when [`check_rotation`]'s accepting test fails.
+#[cold]
+#[inline(never)]
+fn refusal<T: Real>(m: &[[T; 3]; 3], tolerance: T) -> Result<(), RotationError> {
     for (row, r) in m.iter().enumerate() {
         for (col, x) in r.iter().enumerate() {
             if !x.is_finite() {

@@ -4,6 +4,10 @@
 //! angles in range; the checked path answers Ok exactly as the unchecked
 //! one or with a typed error, and Ok only for what passes the check. The
 //! batch path gives finite angles too, with the scalar path's lock state.
+//! The scalar decomposition runs on the polynomial atan2
+//! ([`Real::atan2_poly`]); each pair of entries is also fed to it directly
+//! and held to its bound against libm (f64: 2 ulp; f32: 1 ulp of the
+//! rounded f64 value), NaN exactly where libm gives NaN.
 #![no_main]
 
 use libfuzzer_sys::fuzz_target;
@@ -59,16 +63,59 @@ fn one<T: BatchReal>(m: &[[T; 3]; 3], kind: SequenceKind, form: Form) {
     }
 }
 
+/// Distance in ulp through the ordered integer images (0.0 and -0.0 are
+/// 0 apart).
+fn ulps64(a: f64, b: f64) -> u64 {
+    let key = |x: f64| {
+        let i = x.to_bits() as i64;
+        if i < 0 { i64::MIN - i } else { i }
+    };
+    key(a).abs_diff(key(b))
+}
+
+fn ulps32(a: f32, b: f32) -> u32 {
+    let key = |x: f32| {
+        let i = x.to_bits() as i32;
+        if i < 0 { i32::MIN - i } else { i }
+    };
+    key(a).abs_diff(key(b))
+}
+
+fn atan2_bounds(m64: Option<[[f64; 3]; 3]>, m32: Option<[[f32; 3]; 3]>) {
+    if let Some(m) = m64 {
+        for (y, x) in m.iter().flatten().zip(m.iter().flatten().skip(1)) {
+            let (got, want) = (y.atan2_poly(*x), y.atan2(*x));
+            assert_eq!(got.is_nan(), want.is_nan(), "({y:e}, {x:e})");
+            if !want.is_nan() {
+                assert!(ulps64(got, want) <= 2, "({y:e}, {x:e}): {got:e} vs libm {want:e}");
+            }
+        }
+    }
+    if let Some(m) = m32 {
+        for (y, x) in m.iter().flatten().zip(m.iter().flatten().skip(1)) {
+            let got = y.atan2_poly(*x);
+            let want = f64::from(*y).atan2(f64::from(*x)) as f32;
+            assert_eq!(got.is_nan(), want.is_nan(), "f32 ({y:e}, {x:e})");
+            if !want.is_nan() {
+                assert!(ulps32(got, want) <= 1, "f32 ({y:e}, {x:e}): {got:e} vs {want:e}");
+            }
+        }
+    }
+}
+
 fuzz_target!(|data: &[u8]| {
     let Some((&selector, rest)) = data.split_first() else {
         return;
     };
     let kind = SequenceKind::ALL[usize::from(selector % 12)];
     let form = Form::ALL[usize::from(selector / 12 % 4)];
-    if let Some(m) = floats::<f64, 8>(rest, f64::from_le_bytes) {
+    let m64 = floats::<f64, 8>(rest, f64::from_le_bytes);
+    let m32 = floats::<f32, 4>(rest, f32::from_le_bytes);
+    atan2_bounds(m64, m32);
+    if let Some(m) = m64 {
         one(&m, kind, form);
     }
-    if let Some(m) = floats::<f32, 4>(rest, f32::from_le_bytes) {
+    if let Some(m) = m32 {
         one(&m, kind, form);
     }
 });

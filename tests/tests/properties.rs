@@ -1,10 +1,12 @@
 //! Properties (proptest): for random angles in all 48 forms, compose then
 //! decompose recovers the angles; for arbitrary finite matrices, the
 //! checked path returns Ok or a typed error and the unchecked path returns
-//! finite angles. Nothing panics.
+//! finite angles. Nothing panics. The scalar atan2 kernel stays within its
+//! bound of libm on arbitrary arguments, and the inlined rotation check
+//! answers exactly as the ordered checks it replaced.
 
 use proptest::prelude::*;
-use rotseq::{Angles, Form, Lock, SequenceKind};
+use rotseq::{Angles, Form, Lock, Real, RotationError, SequenceKind, check_rotation};
 use rotseq_tests::plain::{angle_diff, max_diff};
 use std::f64::consts::{FRAC_PI_2, PI};
 
@@ -57,5 +59,114 @@ proptest! {
             Ok(d) => prop_assert_eq!(d, u),
             Err(e) => prop_assert!(!e.to_string().is_empty()),
         }
+    }
+}
+
+fn ulps64(a: f64, b: f64) -> u64 {
+    let key = |x: f64| {
+        let i = x.to_bits() as i64;
+        if i < 0 { i64::MIN - i } else { i }
+    };
+    key(a).abs_diff(key(b))
+}
+
+fn ulps32(a: f32, b: f32) -> u32 {
+    let key = |x: f32| {
+        let i = x.to_bits() as i32;
+        if i < 0 { i32::MIN - i } else { i }
+    };
+    key(a).abs_diff(key(b))
+}
+
+/// Any float, with the special values and the edges over-weighted.
+fn wild() -> impl Strategy<Value = f64> {
+    prop_oneof![
+        any::<f64>(),
+        -1.5..1.5f64,
+        Just(0.0), Just(-0.0), Just(1.0), Just(-1.0), Just(f64::INFINITY),
+        Just(f64::NEG_INFINITY), Just(f64::NAN), Just(5e-324), Just(f64::MAX),
+    ]
+}
+
+/// The checks as they were written before the inlined fast path: the
+/// first non-finite entry, then the sign of the determinant, then the
+/// largest entry of |M M^T - I| against the tolerance.
+fn ordered_check(m: &[[f64; 3]; 3], tolerance: f64) -> Result<(), RotationError> {
+    for (row, r) in m.iter().enumerate() {
+        for (col, x) in r.iter().enumerate() {
+            if !x.is_finite() {
+                return Err(RotationError::NonFinite { row, col });
+            }
+        }
+    }
+    let d = m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1])
+        - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0])
+        + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
+    if d < 0.0 {
+        return Err(RotationError::Reflection { determinant: d });
+    }
+    let mut dev = 0.0f64;
+    for i in 0..3 {
+        for j in 0..3 {
+            let dot = m[i][0] * m[j][0] + m[i][1] * m[j][1] + m[i][2] * m[j][2];
+            let e = (dot - if i == j { 1.0 } else { 0.0 }).abs();
+            if e > dev {
+                dev = e;
+            }
+        }
+    }
+    if dev <= tolerance {
+        Ok(())
+    } else {
+        Err(RotationError::NotOrthonormal { deviation: dev, tolerance })
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(20000))]
+
+    #[test]
+    fn scalar_atan2_f64_within_2_ulp_of_libm(y in wild(), x in wild()) {
+        let (got, want) = (y.atan2_poly(x), y.atan2(x));
+        if want.is_nan() {
+            prop_assert!(got.is_nan());
+        } else {
+            prop_assert!(ulps64(got, want) <= 2, "({:e}, {:e}): {:e} vs libm {:e}", y, x, got, want);
+        }
+    }
+
+    #[test]
+    fn scalar_atan2_f32_within_1_ulp_of_rounded_f64(y in wild(), x in wild()) {
+        let (y, x) = (y as f32, x as f32);
+        let got = y.atan2_poly(x);
+        let want = f64::from(y).atan2(f64::from(x)) as f32;
+        if want.is_nan() {
+            prop_assert!(got.is_nan());
+        } else {
+            prop_assert!(ulps32(got, want) <= 1, "({:e}, {:e}): {:e} vs {:e}", y, x, got, want);
+        }
+    }
+
+    #[test]
+    fn check_answers_as_the_ordered_checks(
+        v in proptest::array::uniform9(wild()),
+        near in proptest::array::uniform9(-1e-6..1e-6f64),
+        k in kind(), f in form(), a in proptest::array::uniform3(-PI..PI),
+        which in 0usize..3,
+        tolerance in prop_oneof![Just(1e-6), Just(f64::INFINITY), Just(f64::NAN), Just(0.0), 0.0..2.0f64],
+    ) {
+        // Arbitrary matrices, and rotations moved a little in every entry
+        // (so both answers occur), and the same with one wild entry.
+        let r = k.compose_rows(f, Angles::new(a[0], a[1], a[2]));
+        let mut m: [[f64; 3]; 3] = std::array::from_fn(|i| std::array::from_fn(|j| match which {
+            0 => v[3 * i + j],
+            _ => r[i][j] + near[3 * i + j],
+        }));
+        if which == 2 {
+            m[1][2] = v[0];
+        }
+        // As text: a NaN tolerance or determinant is not == itself.
+        let (got, want) = (check_rotation(&m, tolerance), ordered_check(&m, tolerance));
+        prop_assert_eq!(format!("{got:?}"), format!("{want:?}"), "{:?}", m);
     }
 }
