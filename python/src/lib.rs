@@ -303,10 +303,12 @@ fn formula(seq: &str, form: &str, format: &str) -> PyResult<&'static str> {
 /// simd_level()
 /// --
 ///
-/// "avx2-fma" or "scalar": the code rotseq's batch path runs on this CPU.
+/// "avx512", "avx2-fma" or "scalar": the code rotseq's batch path runs on
+/// this CPU.
 #[pyfunction]
 fn simd_level() -> &'static str {
     match rotseq::batch::simd_level() {
+        rotseq::batch::SimdLevel::Avx512 => "avx512",
         rotseq::batch::SimdLevel::Avx2Fma => "avx2-fma",
         rotseq::batch::SimdLevel::Scalar => "scalar",
     }

@@ -304,4 +304,4 @@ def test_bad_sequence_form_and_dtype():
 def test_constants():
     assert rotseq.SEQUENCES == SEQUENCES
     assert rotseq.FORMS == FORMS
-    assert rotseq.simd_level() in ("avx2-fma", "scalar")
+    assert rotseq.simd_level() in ("avx512", "avx2-fma", "scalar")

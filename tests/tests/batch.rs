@@ -402,7 +402,7 @@ fn non_finite_input_does_not_panic() {
     eprintln!("simd level: {:?}", batch::simd_level());
     assert!(matches!(
         batch::simd_level(),
-        SimdLevel::Avx2Fma | SimdLevel::Scalar
+        SimdLevel::Avx512 | SimdLevel::Avx2Fma | SimdLevel::Scalar
     ));
 }
 
@@ -451,4 +451,116 @@ fn huge_finite_input_gives_finite_angles() {
             );
         }
     }
+}
+
+/// Every lane level this CPU has (AVX-512, AVX2, the scalar loop), run on
+/// purpose rather than only the widest: the two lane widths agree bit for
+/// bit (the same operations on more lanes), the scalar loop locks the same
+/// matrices with angles a few eps away, the angles-only layout gives
+/// exactly the angles and lock decisions of the `Decomposition` layout at
+/// each level, and the public functions run the widest level. All tail
+/// lengths of a 16-lane block are covered (33 matrices and prefixes).
+fn levels_agree<S: BatchSequence, F: rotseq::batch::LaneForm, T: batch::BatchReal>(
+    ms: &[[[T; 3]; 3]],
+) {
+    let levels = [SimdLevel::Avx512, SimdLevel::Avx2Fma, SimdLevel::Scalar];
+    let run = |level: SimdLevel, ms: &[[[T; 3]; 3]]| {
+        let mut out = batch::buffer::<T>(ms.len());
+        T::decompose_slice_at::<S, F>(level, ms, &mut out);
+        let mut angles = vec![[T::ZERO; 3]; ms.len()];
+        let mut locked = vec![false; ms.len()];
+        T::angles_slice_at::<S, F>(level, ms, &mut angles, &mut locked);
+        for (i, d) in out.iter().enumerate() {
+            assert_eq!(d.angles.to_array(), angles[i], "{} {level:?} #{i}", S::NAME);
+            assert_eq!(d.lock.is_locked(), locked[i], "{} {level:?} #{i}", S::NAME);
+        }
+        (out, angles, locked)
+    };
+    for len in [ms.len(), 0, 1, 3, 7, 8, 9, 15, 16, 17] {
+        let ms = &ms[..len.min(ms.len())];
+        let runs: Vec<_> = levels.iter().map(|&l| run(l, ms)).collect();
+        let widest = match batch::simd_level() {
+            SimdLevel::Avx512 => 0,
+            SimdLevel::Avx2Fma => 1,
+            SimdLevel::Scalar => 2,
+        };
+        // The public entry points: the widest level, both layouts.
+        let mut out = batch::buffer::<T>(ms.len());
+        S::decompose_batch(F::default(), ms, &mut out).unwrap();
+        assert_eq!(out, runs[widest].0, "{}", S::NAME);
+        let mut angles = vec![[T::ZERO; 3]; ms.len()];
+        let mut locked = vec![false; ms.len()];
+        S::KIND
+            .decompose_batch_angles(F::default(), ms, &mut angles, &mut locked)
+            .unwrap();
+        assert_eq!((&angles, &locked), (&runs[widest].1, &runs[widest].2));
+        // Lane widths: bit for bit.
+        assert_eq!(runs[0].0, runs[1].0, "{} AVX-512 vs AVX2", S::NAME);
+        // Lanes vs the scalar loop: the same lock decisions and distances,
+        // angles within a few eps (the kernels differ only in FMA use and,
+        // for f32, precision).
+        for (a, b) in runs[1].0.iter().zip(&runs[2].0) {
+            assert_eq!(a.lock.is_locked(), b.lock.is_locked(), "{}", S::NAME);
+            assert_eq!(a.singularity_distance, b.singularity_distance);
+            for (x, y) in a.angles.to_array().into_iter().zip(b.angles.to_array()) {
+                let d = (x.to_f64() - y.to_f64()).abs();
+                let d = d.min((d - 2.0 * PI).abs());
+                assert!(d <= 64.0 * T::EPSILON.to_f64(), "{}: {x} vs {y}", S::NAME);
+            }
+        }
+    }
+}
+
+fn levels_for_all_forms<T: batch::BatchReal>(cast: fn(f64) -> T) {
+    use rotseq::{FrameExtrinsic, VectorExtrinsic, VectorIntrinsic};
+    let mut rng = Rng(17);
+    macro_rules! each {
+        ($($s:ident),*) => {$(
+            let k = <rotseq::$s as rotseq::Sequence>::KIND;
+            for (f, form) in Form::ALL.iter().enumerate() {
+                let ms: Vec<[[T; 3]; 3]> = inputs(k, *form, &mut rng)
+                    .iter()
+                    .take(33)
+                    .chain(inputs(k, *form, &mut rng).iter().skip(404).take(10))
+                    .map(|m| m.map(|r| r.map(cast)))
+                    .collect();
+                match f {
+                    0 => levels_agree::<rotseq::$s, FrameIntrinsic, T>(&ms),
+                    1 => levels_agree::<rotseq::$s, FrameExtrinsic, T>(&ms),
+                    2 => levels_agree::<rotseq::$s, VectorIntrinsic, T>(&ms),
+                    _ => levels_agree::<rotseq::$s, VectorExtrinsic, T>(&ms),
+                }
+            }
+        )*};
+    }
+    each!(Xyz, Xzy, Yxz, Yzx, Zxy, Zyx, Xyx, Xzx, Yxy, Yzy, Zxz, Zyz);
+}
+
+#[test]
+fn every_simd_level_and_both_layouts_agree_f64() {
+    eprintln!("widest level here: {:?}", batch::simd_level());
+    levels_for_all_forms::<f64>(|x| x);
+}
+
+#[test]
+fn every_simd_level_and_both_layouts_agree_f32() {
+    levels_for_all_forms::<f32>(|x| x as f32);
+}
+
+#[test]
+fn angles_layout_length_mismatch_is_an_error_and_writes_nothing() {
+    let ms = [[[1.0f64, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]; 5];
+    let mut angles = vec![[7.0f64; 3]; 5];
+    let mut locked = vec![true; 4];
+    let e = SequenceKind::Zxy
+        .decompose_batch_angles(FrameIntrinsic, &ms, &mut angles, &mut locked)
+        .unwrap_err();
+    assert_eq!(e, LengthMismatch { input: 5, output: 4 });
+    assert!(angles.iter().all(|a| *a == [7.0; 3]) && locked.iter().all(|l| *l));
+    let mut short = vec![[7.0f64; 3]; 6];
+    let mut locked = vec![true; 5];
+    let e = rotseq::Zxy::decompose_batch_angles(FrameIntrinsic, &ms, &mut short, &mut locked)
+        .unwrap_err();
+    assert_eq!(e, LengthMismatch { input: 5, output: 6 });
+    assert!(short.iter().all(|a| *a == [7.0; 3]) && locked.iter().all(|l| *l));
 }

@@ -11,10 +11,10 @@
 //! path its scalar twin [`Real::atan2_poly`] (no FMA; f32 evaluated in
 //! f64).
 //!
-//! - Which code runs is decided once per call, at run time: AVX2 + FMA
-//!   (`is_x86_feature_detected!`, cached by std) runs 4 f64 or 8 f32
-//!   matrices per step; any other CPU runs the scalar generated functions in
-//!   a loop. No `-C target-cpu` is needed; [`simd_level`] says which path a
+//! - Which code runs is decided once per call, at run time: AVX-512 F + DQ
+//!   (`is_x86_feature_detected!`, cached by std) runs 8 f64 or 16 f32
+//!   matrices per step, else AVX2 + FMA 4 f64 or 8 f32; any other CPU runs
+//!   the scalar generated functions in a loop. No `-C target-cpu` is needed; [`simd_level`] says which path a
 //!   machine takes.
 //! - Gimbal lock is decided exactly as in the scalar path: the same
 //!   distance h = sqrt(es^2 + ec^2), computed with the same operations, at
@@ -95,6 +95,8 @@ pub fn buffer<T: BatchReal>(len: usize) -> Vec<Decomposition<T>> {
 /// Which code the batch functions run on this machine.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum SimdLevel {
+    /// AVX-512 F + DQ lanes: 8 f64 or 16 f32 per step, the polynomial atan2.
+    Avx512,
     /// AVX2 + FMA lanes: 4 f64 or 8 f32 per step, the polynomial atan2.
     Avx2Fma,
     /// The scalar generated functions in a loop, with the scalar
@@ -105,10 +107,25 @@ pub enum SimdLevel {
 /// The path the batch functions take on this CPU (detected at run time).
 pub fn simd_level() -> SimdLevel {
     #[cfg(target_arch = "x86_64")]
-    if std::is_x86_feature_detected!("avx2") && std::is_x86_feature_detected!("fma") {
-        return SimdLevel::Avx2Fma;
+    {
+        if std::is_x86_feature_detected!("avx512f") && std::is_x86_feature_detected!("avx512dq") {
+            return SimdLevel::Avx512;
+        }
+        if std::is_x86_feature_detected!("avx2") && std::is_x86_feature_detected!("fma") {
+            return SimdLevel::Avx2Fma;
+        }
     }
     SimdLevel::Scalar
+}
+
+/// Whether this CPU can run `level` (the scalar loop runs anywhere).
+#[cfg_attr(not(target_arch = "x86_64"), allow(dead_code))]
+fn available(level: SimdLevel) -> bool {
+    match (level, simd_level()) {
+        (SimdLevel::Scalar, _) | (_, SimdLevel::Avx512) => true,
+        (SimdLevel::Avx2Fma, SimdLevel::Avx2Fma) => true,
+        _ => false,
+    }
 }
 
 pub(crate) const fn identity<T: Real>() -> [[T; 3]; 3] {
@@ -151,11 +168,38 @@ mod sealed {
 /// `f32` or `f64` in the batch functions.
 pub trait BatchReal: Real + Send + Sync + sealed::Sealed {
     /// The slice loop behind [`BatchSequence::decompose_batch`] at this
-    /// precision: the AVX2 lanes where detected, else the scalar functions.
+    /// precision: the widest lanes detected, else the scalar functions.
     #[doc(hidden)]
     fn decompose_slice<S: BatchSequence, F: LaneForm>(
         input: &[[[Self; 3]; 3]],
         out: &mut [Decomposition<Self>],
+    );
+    /// The slice loop behind [`BatchSequence::decompose_batch_angles`]
+    /// (lengths already checked).
+    #[doc(hidden)]
+    fn angles_slice<S: BatchSequence, F: LaneForm>(
+        input: &[[[Self; 3]; 3]],
+        angles: &mut [[Self; 3]],
+        locked: &mut [bool],
+    );
+    /// [`BatchReal::decompose_slice`] on the lanes of `level` (what the
+    /// tests use to run every level this CPU has, not only the widest);
+    /// a level the CPU lacks runs the scalar loop. Panics if the lengths
+    /// differ.
+    #[doc(hidden)]
+    fn decompose_slice_at<S: BatchSequence, F: LaneForm>(
+        level: SimdLevel,
+        input: &[[[Self; 3]; 3]],
+        out: &mut [Decomposition<Self>],
+    );
+    /// [`BatchReal::angles_slice`] on the lanes of `level`, as
+    /// [`BatchReal::decompose_slice_at`].
+    #[doc(hidden)]
+    fn angles_slice_at<S: BatchSequence, F: LaneForm>(
+        level: SimdLevel,
+        input: &[[[Self; 3]; 3]],
+        angles: &mut [[Self; 3]],
+        locked: &mut [bool],
     );
     /// The slice loop behind the public [`atan2`] at this precision (lengths
     /// already checked): the polynomial kernel on AVX2 lanes where
@@ -163,6 +207,18 @@ pub trait BatchReal: Real + Send + Sync + sealed::Sealed {
     /// range-mapped.
     #[doc(hidden)]
     fn atan2_slice(y: &[Self], x: &[Self], out: &mut [Self]);
+}
+
+fn scalar_angles<S: Sequence, F: LaneForm, T: Real>(
+    input: &[[[T; 3]; 3]],
+    angles: &mut [[T; 3]],
+    locked: &mut [bool],
+) {
+    for ((m, a), l) in input.iter().zip(angles).zip(locked) {
+        let d = F::default().decompose::<S, T>(m);
+        *a = d.angles.to_array();
+        *l = d.lock.is_locked();
+    }
 }
 
 fn scalar_slice<S: Sequence, F: LaneForm, T: Real>(
@@ -175,31 +231,86 @@ fn scalar_slice<S: Sequence, F: LaneForm, T: Real>(
 }
 
 macro_rules! batch_real {
-    ($t:ty, $decompose:ident, $atan2_slice:ident) => {
+    (
+        $t:ty, $decompose:ident, $angles:ident, $atan2_slice:ident,
+        $decompose512:ident, $angles512:ident, $atan2_slice512:ident
+    ) => {
         impl BatchReal for $t {
             #[inline]
             fn decompose_slice<S: BatchSequence, F: LaneForm>(
                 input: &[[[$t; 3]; 3]],
                 out: &mut [Decomposition<$t>],
             ) {
-                debug_assert_eq!(input.len(), out.len());
+                Self::decompose_slice_at::<S, F>(simd_level(), input, out);
+            }
+
+            #[inline]
+            fn angles_slice<S: BatchSequence, F: LaneForm>(
+                input: &[[[$t; 3]; 3]],
+                angles: &mut [[$t; 3]],
+                locked: &mut [bool],
+            ) {
+                Self::angles_slice_at::<S, F>(simd_level(), input, angles, locked);
+            }
+
+            #[inline]
+            fn decompose_slice_at<S: BatchSequence, F: LaneForm>(
+                level: SimdLevel,
+                input: &[[[$t; 3]; 3]],
+                out: &mut [Decomposition<$t>],
+            ) {
+                assert_eq!(input.len(), out.len());
                 #[cfg(target_arch = "x86_64")]
-                if simd_level() == SimdLevel::Avx2Fma {
-                    // SAFETY: AVX2 and FMA were just detected; the callers
-                    // checked the lengths.
-                    unsafe { x86::$decompose::<S, F>(input, out) };
-                    return;
+                if available(level) {
+                    match level {
+                        // SAFETY (both): the lanes' features were detected
+                        // (`available`); the lengths are equal.
+                        SimdLevel::Avx512 => {
+                            return unsafe { x86::$decompose512::<S, F>(input, out) };
+                        }
+                        SimdLevel::Avx2Fma => {
+                            return unsafe { x86::$decompose::<S, F>(input, out) };
+                        }
+                        SimdLevel::Scalar => {}
+                    }
                 }
+                let _ = level;
                 scalar_slice::<S, F, $t>(input, out);
+            }
+
+            #[inline]
+            fn angles_slice_at<S: BatchSequence, F: LaneForm>(
+                level: SimdLevel,
+                input: &[[[$t; 3]; 3]],
+                angles: &mut [[$t; 3]],
+                locked: &mut [bool],
+            ) {
+                assert!(input.len() == angles.len() && input.len() == locked.len());
+                #[cfg(target_arch = "x86_64")]
+                if available(level) {
+                    match level {
+                        // SAFETY (both): as in `decompose_slice_at`.
+                        SimdLevel::Avx512 => {
+                            return unsafe { x86::$angles512::<S, F>(input, angles, locked) };
+                        }
+                        SimdLevel::Avx2Fma => {
+                            return unsafe { x86::$angles::<S, F>(input, angles, locked) };
+                        }
+                        SimdLevel::Scalar => {}
+                    }
+                }
+                let _ = level;
+                scalar_angles::<S, F, $t>(input, angles, locked);
             }
 
             #[inline]
             fn atan2_slice(y: &[$t], x: &[$t], out: &mut [$t]) {
                 #[cfg(target_arch = "x86_64")]
-                if simd_level() == SimdLevel::Avx2Fma {
-                    // SAFETY: as above.
-                    unsafe { x86::$atan2_slice(y, x, out) };
-                    return;
+                match simd_level() {
+                    // SAFETY (both): as above.
+                    SimdLevel::Avx512 => return unsafe { x86::$atan2_slice512(y, x, out) },
+                    SimdLevel::Avx2Fma => return unsafe { x86::$atan2_slice(y, x, out) },
+                    SimdLevel::Scalar => {}
                 }
                 for ((y, x), o) in y.iter().zip(x).zip(out) {
                     *o = y.atan2_poly(*x);
@@ -208,8 +319,14 @@ macro_rules! batch_real {
         }
     };
 }
-batch_real!(f64, decompose_f64, atan2_slice_f64);
-batch_real!(f32, decompose_f32, atan2_slice_f32);
+batch_real!(
+    f64, decompose_f64, angles_f64, atan2_slice_f64,
+    decompose_f64_512, angles_f64_512, atan2_slice_f64_512
+);
+batch_real!(
+    f32, decompose_f32, angles_f32, atan2_slice_f32,
+    decompose_f32_512, angles_f32_512, atan2_slice_f32_512
+);
 
 fn check_len(input: usize, output: usize) -> Result<(), LengthMismatch> {
     if input == output {
@@ -267,6 +384,51 @@ pub trait BatchSequence: Sequence {
         out: &mut [Decomposition<T>],
     ) -> Result<(), LengthMismatch> {
         run::<Self, F, T>(form, input, out)
+    }
+
+    /// [`BatchSequence::decompose_batch`] with angles only: `angles[i]` =
+    /// `[a1, a2, a3]` of `input[i]` and `locked[i]` whether it is at gimbal
+    /// lock (then a3 = 0, a1 holds the combination and a2 is at the singular
+    /// value; the full [`Lock`](crate::Lock) is what `decompose_batch`
+    /// reports). The same angles and lock decision as `decompose_batch`,
+    /// bit for bit, without building a 48-byte [`Decomposition`] per
+    /// matrix: 25 bytes written per f64 matrix instead of 48.
+    ///
+    /// ```
+    /// use rotseq::batch::BatchSequence;
+    /// use rotseq::{Angles, FrameIntrinsic, Sequence, Zxy};
+    ///
+    /// let ms: Vec<[[f64; 3]; 3]> = (0..10)
+    ///     .map(|i| Zxy::compose_rows(FrameIntrinsic, Angles::new(0.1 * i as f64, 0.2, -0.3)))
+    ///     .collect();
+    /// let (mut angles, mut locked) = (vec![[0.0; 3]; ms.len()], vec![false; ms.len()]);
+    /// Zxy::decompose_batch_angles(FrameIntrinsic, &ms, &mut angles, &mut locked)?;
+    /// assert!((angles[7][0] - 0.7).abs() < 1e-14 && !locked[7]);
+    /// # Ok::<(), rotseq::batch::LengthMismatch>(())
+    /// ```
+    ///
+    /// # Errors
+    /// [`LengthMismatch`] when `angles` or `locked` is not as long as
+    /// `input` (nothing written).
+    fn decompose_batch_angles<F: FormSpec, T: BatchReal>(
+        form: F,
+        input: &[[[T; 3]; 3]],
+        angles: &mut [[T; 3]],
+        locked: &mut [bool],
+    ) -> Result<(), LengthMismatch> {
+        check_len(input.len(), angles.len())?;
+        check_len(input.len(), locked.len())?;
+        match form.form() {
+            Form::FrameIntrinsic => T::angles_slice::<Self, FrameIntrinsic>(input, angles, locked),
+            Form::FrameExtrinsic => T::angles_slice::<Self, FrameExtrinsic>(input, angles, locked),
+            Form::VectorIntrinsic => {
+                T::angles_slice::<Self, VectorIntrinsic>(input, angles, locked);
+            }
+            Form::VectorExtrinsic => {
+                T::angles_slice::<Self, VectorExtrinsic>(input, angles, locked);
+            }
+        }
+        Ok(())
     }
 
     /// [`BatchSequence::decompose_batch`] split over the rayon thread pool
@@ -328,7 +490,42 @@ impl<F: FormSpec + Send + Sync, T: BatchReal> KindVisitor for Batch<'_, F, T> {
     }
 }
 
+struct BatchAngles<'a, F, T: Real> {
+    form: F,
+    input: &'a [[[T; 3]; 3]],
+    angles: &'a mut [[T; 3]],
+    locked: &'a mut [bool],
+}
+
+impl<F: FormSpec, T: BatchReal> KindVisitor for BatchAngles<'_, F, T> {
+    type Output = Result<(), LengthMismatch>;
+    #[inline]
+    fn visit<S: BatchSequence>(self) -> Self::Output {
+        S::decompose_batch_angles(self.form, self.input, self.angles, self.locked)
+    }
+}
+
 impl SequenceKind {
+    /// [`BatchSequence::decompose_batch_angles`] for the sequence chosen at
+    /// run time.
+    ///
+    /// # Errors
+    /// [`LengthMismatch`] as for the type path (nothing written).
+    pub fn decompose_batch_angles<F: FormSpec, T: BatchReal>(
+        self,
+        form: F,
+        input: &[[[T; 3]; 3]],
+        angles: &mut [[T; 3]],
+        locked: &mut [bool],
+    ) -> Result<(), LengthMismatch> {
+        self.__visit_batch(BatchAngles {
+            form,
+            input,
+            angles,
+            locked,
+        })
+    }
+
     /// [`BatchSequence::decompose_batch`] for the sequence chosen at run
     /// time: one dispatch per slice, then the same loop as the type path.
     ///
@@ -370,7 +567,7 @@ impl SequenceKind {
 }
 
 /// Four-quadrant arctangent of `y[i] / x[i]` into `out[i]`, with the
-/// kernel the batch decomposition uses: on AVX2 + FMA a branch-free
+/// kernel the batch decomposition uses: on AVX-512 or AVX2 + FMA a branch-free
 /// polynomial (one division, 11 FMA pairs, a two-float quadrant constant),
 /// elsewhere its scalar twin [`Real::atan2_poly`] (the same bound).
 ///

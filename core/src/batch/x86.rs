@@ -1,18 +1,19 @@
-//! AVX2 + FMA lanes (4 x f64, 8 x f32) and the slice loops that run the
-//! generated lane decompositions on them. Everything here is reached only
-//! after `is_x86_feature_detected!` said yes (see `super::simd_level`).
+//! AVX2 + FMA lanes (4 x f64, 8 x f32), AVX-512 lanes (8 x f64, 16 x f32)
+//! and the slice loops that run the generated lane decompositions on them.
+//! Everything here is reached only after `is_x86_feature_detected!` said
+//! yes (see `super::simd_level`).
 //!
 //! The lane methods are `#[inline(always)]` without a target feature of
 //! their own: they are always inlined into the `#[target_feature(enable =
-//! "avx2,fma")]` loops below, where the intrinsics then inline as single
-//! instructions. That is what lets one binary carry this path and the
-//! portable one without `-C target-cpu`.
+//! "avx2,fma")]` or `"avx512f,avx512dq"` loops below, where the intrinsics
+//! then inline as single instructions. That is what lets one binary carry
+//! these paths and the portable one without `-C target-cpu`.
 
 use super::atan::{self, AtanConsts};
 use super::decompose::LaneDecomposition;
 use super::lanes::{Lanes, sealed::Sealed};
 use super::{LaneForm, identity};
-use crate::decompose::finish_lane;
+use crate::decompose::{finish_lane, is_locked};
 use crate::{BatchSequence, Decomposition};
 use core::arch::x86_64::*;
 use core::ops::{Add, Div, Mul, Neg, Sub};
@@ -178,18 +179,183 @@ lanes!(
     or _mm256_or_ps, xor _mm256_xor_ps, set1 _mm256_set1_ps
 );
 
+macro_rules! lanes512 {
+    (
+        $name:ident, $vec:ty, $mask:ty, $t:ty, $n:literal, $k:expr,         add $add:ident, sub $sub:ident, mul $mul:ident, div $div:ident,
+        sqrt $sqrt:ident, max $max:ident, min $min:ident, fma $fma:ident,
+        cmp $cmp:ident, blend $blend:ident, and $and:ident, abs $abs:ident,
+        or $or:ident, xor $xor:ident, set1 $set1:ident, signs $signs:ident, cast $cast:ident
+    ) => {
+        /// AVX-512 lanes. Constructing one is sound only where AVX-512 F
+        /// and DQ were detected; this module is the only place that does.
+        #[derive(Clone, Copy)]
+        pub struct $name($vec);
+
+        impl Sealed for $name {}
+
+        impl Add for $name {
+            type Output = Self;
+            #[inline(always)]
+            fn add(self, o: Self) -> Self {
+                // SAFETY: the type exists only where AVX-512 was detected.
+                unsafe { $name($add(self.0, o.0)) }
+            }
+        }
+        impl Sub for $name {
+            type Output = Self;
+            #[inline(always)]
+            fn sub(self, o: Self) -> Self {
+                // SAFETY: as for `add`.
+                unsafe { $name($sub(self.0, o.0)) }
+            }
+        }
+        impl Mul for $name {
+            type Output = Self;
+            #[inline(always)]
+            fn mul(self, o: Self) -> Self {
+                // SAFETY: as for `add`.
+                unsafe { $name($mul(self.0, o.0)) }
+            }
+        }
+        impl Div for $name {
+            type Output = Self;
+            #[inline(always)]
+            fn div(self, o: Self) -> Self {
+                // SAFETY: as for `add`.
+                unsafe { $name($div(self.0, o.0)) }
+            }
+        }
+        impl Neg for $name {
+            type Output = Self;
+            #[inline(always)]
+            fn neg(self) -> Self {
+                // The sign bit flipped, as scalar negation (0 and NaN too).
+                // SAFETY: as for `add`.
+                unsafe { $name($xor(self.0, $set1(-0.0))) }
+            }
+        }
+
+        impl Lanes for $name {
+            type Scalar = $t;
+            // A k-register mask: one bit per lane.
+            type Mask = $mask;
+            // SAFETY (both): a SIMD vector is plain bits, as the array.
+            const ZERO: Self = $name(unsafe { core::mem::transmute::<[$t; $n], $vec>([0.0; $n]) });
+            const ONE: Self = $name(unsafe { core::mem::transmute::<[$t; $n], $vec>([1.0; $n]) });
+            #[inline(always)]
+            fn splat(x: $t) -> Self {
+                // SAFETY: as for `add`.
+                unsafe { $name($set1(x)) }
+            }
+            #[inline(always)]
+            fn sqrt(self) -> Self {
+                // SAFETY: as for `add`.
+                unsafe { $name($sqrt(self.0)) }
+            }
+            #[inline(always)]
+            fn abs(self) -> Self {
+                // SAFETY: as for `add`.
+                unsafe { $name($abs(self.0)) }
+            }
+            #[inline(always)]
+            fn max(self, o: Self) -> Self {
+                // SAFETY: as for `add`.
+                unsafe { $name($max(self.0, o.0)) }
+            }
+            #[inline(always)]
+            fn min(self, o: Self) -> Self {
+                // SAFETY: as for `add`.
+                unsafe { $name($min(self.0, o.0)) }
+            }
+            #[inline(always)]
+            fn mul_add(self, a: Self, b: Self) -> Self {
+                // SAFETY: FMA is part of AVX-512 F.
+                unsafe { $name($fma(self.0, a.0, b.0)) }
+            }
+            #[inline(always)]
+            fn gt(self, o: Self) -> $mask {
+                // SAFETY: as for `add`.
+                unsafe { $cmp::<_CMP_GT_OQ>(self.0, o.0) }
+            }
+            #[inline(always)]
+            fn le(self, o: Self) -> $mask {
+                // SAFETY: as for `add`.
+                unsafe { $cmp::<_CMP_LE_OQ>(self.0, o.0) }
+            }
+            #[inline(always)]
+            fn sign_mask(self) -> $mask {
+                // SAFETY: AVX-512 DQ was detected.
+                unsafe { $signs($cast(self.0)) }
+            }
+            #[inline(always)]
+            fn mask_xor(a: $mask, b: $mask) -> $mask {
+                a ^ b
+            }
+            #[inline(always)]
+            fn select(m: $mask, a: Self, b: Self) -> Self {
+                // mask_blend takes its second vector where the bit is set.
+                // SAFETY: as for `add`.
+                unsafe { $name($blend(m, b.0, a.0)) }
+            }
+            #[inline(always)]
+            fn with_sign_of(self, y: Self) -> Self {
+                // SAFETY: AVX-512 DQ (the float and/or) was detected.
+                unsafe { $name($or(self.0, $and(y.0, $set1(-0.0)))) }
+            }
+            #[inline(always)]
+            fn atan2_poly(self, x: Self) -> Self {
+                const K: &AtanConsts<$t> = &$k;
+                atan::atan2_poly(self, x, K)
+            }
+        }
+
+        impl $name {
+            #[inline(always)]
+            fn load(v: &[$t; $n]) -> Self {
+                // SAFETY: `v` holds exactly one vector.
+                unsafe { $name(core::mem::transmute::<[$t; $n], $vec>(*v)) }
+            }
+            #[inline(always)]
+            fn store(self) -> [$t; $n] {
+                // SAFETY: a SIMD vector is plain bits, as the array.
+                unsafe { core::mem::transmute::<$vec, [$t; $n]>(self.0) }
+            }
+        }
+    };
+}
+
+lanes512!(
+    F64x8, __m512d, __mmask8, f64, 8, atan::F64,
+    add _mm512_add_pd, sub _mm512_sub_pd, mul _mm512_mul_pd, div _mm512_div_pd,
+    sqrt _mm512_sqrt_pd, max _mm512_max_pd, min _mm512_min_pd, fma _mm512_fmadd_pd,
+    cmp _mm512_cmp_pd_mask, blend _mm512_mask_blend_pd, and _mm512_and_pd, abs _mm512_abs_pd,
+    or _mm512_or_pd, xor _mm512_xor_pd, set1 _mm512_set1_pd, signs _mm512_movepi64_mask,
+    cast _mm512_castpd_si512
+);
+lanes512!(
+    F32x16, __m512, __mmask16, f32, 16, atan::F32,
+    add _mm512_add_ps, sub _mm512_sub_ps, mul _mm512_mul_ps, div _mm512_div_ps,
+    sqrt _mm512_sqrt_ps, max _mm512_max_ps, min _mm512_min_ps, fma _mm512_fmadd_ps,
+    cmp _mm512_cmp_ps_mask, blend _mm512_mask_blend_ps, and _mm512_and_ps, abs _mm512_abs_ps,
+    or _mm512_or_ps, xor _mm512_xor_ps, set1 _mm512_set1_ps, signs _mm512_movepi32_mask,
+    cast _mm512_castps_si512
+);
+
 macro_rules! runs {
-    ($decompose:ident, $atan2_slice:ident, $name:ident, $t:ty, $n:literal) => {
-        /// The slice loop on AVX2 lanes: transposes each block of matrices
+    (
+        $feat:literal, $decompose:ident, $angles:ident, $atan2_slice:ident,
+        $name:ident, $t:ty, $n:literal
+    ) => {
+        /// The slice loop on these lanes: transposes each block of matrices
         /// into one vector per entry (entries the formulas never read are
         /// dead code after inlining), runs the generated lane function and
         /// writes one scalar `Decomposition` per matrix. The tail is padded
         /// with identity matrices.
         ///
         /// # Safety
-        /// AVX2 and FMA must be available; `input` and `out` have equal
-        /// lengths.
-        #[target_feature(enable = "avx2,fma")]
+        /// The lanes' features must be available; `input` and `out` have
+        /// equal lengths.
+        #[target_feature(enable = $feat)]
         pub(super) unsafe fn $decompose<S: BatchSequence, F: LaneForm>(
             input: &[[[$t; 3]; 3]],
             out: &mut [Decomposition<$t>],
@@ -223,13 +389,59 @@ macro_rules! runs {
             }
         }
 
-        /// The kernel over slices on AVX2 lanes (what the public
+        /// The angles-only slice loop: the same blocks, the three angle
+        /// lanes written as one `[a1, a2, a3]` per matrix and the lock
+        /// decision (the same [`is_locked`] on the same h as every other
+        /// path) as one bool, with no `Decomposition` built.
+        ///
+        /// # Safety
+        /// The lanes' features must be available; the three slices have
+        /// equal lengths.
+        #[target_feature(enable = $feat)]
+        pub(super) unsafe fn $angles<S: BatchSequence, F: LaneForm>(
+            input: &[[[$t; 3]; 3]],
+            angles: &mut [[$t; 3]],
+            locked: &mut [bool],
+        ) {
+            #[inline(always)]
+            fn block<S: BatchSequence, F: LaneForm>(
+                ms: &[[[$t; 3]; 3]; $n],
+                angles: &mut [[$t; 3]],
+                locked: &mut [bool],
+            ) {
+                let m: [[$name; 3]; 3] = core::array::from_fn(|r| {
+                    core::array::from_fn(|c| $name::load(&core::array::from_fn(|k| ms[k][r][c])))
+                });
+                let d: LaneDecomposition<$name> = F::lanes::<S, $name>(&m);
+                let (a1, a2, a3, h) = (d.a1.store(), d.a2.store(), d.a3.store(), d.h.store());
+                for (k, (a, l)) in angles.iter_mut().zip(locked.iter_mut()).enumerate() {
+                    *a = [a1[k], a2[k], a3[k]];
+                    *l = is_locked(h[k]);
+                }
+            }
+            let mut blocks = input.chunks_exact($n);
+            let mut outs = angles.chunks_exact_mut($n);
+            let mut locks = locked.chunks_exact_mut($n);
+            for ((ms, a), l) in (&mut blocks).zip(&mut outs).zip(&mut locks) {
+                let ms: &[[[$t; 3]; 3]; $n] = ms.try_into().expect("chunks_exact");
+                block::<S, F>(ms, a, l);
+            }
+            let rest = blocks.remainder();
+            if !rest.is_empty() {
+                let mut pad = [identity::<$t>(); $n];
+                pad[..rest.len()].copy_from_slice(rest);
+                block::<S, F>(&pad, outs.into_remainder(), locks.into_remainder());
+            }
+        }
+
+        /// The kernel over slices on these lanes (what the public
         /// `batch::atan2` runs here), the tail padded with (0, 1); not
         /// range-mapped, so -pi stays -pi as in libm.
         ///
         /// # Safety
-        /// AVX2 and FMA must be available; the slices have equal lengths.
-        #[target_feature(enable = "avx2,fma")]
+        /// The lanes' features must be available; the slices have equal
+        /// lengths.
+        #[target_feature(enable = $feat)]
         pub(super) unsafe fn $atan2_slice(y: &[$t], x: &[$t], out: &mut [$t]) {
             let mut ys = y.chunks_exact($n);
             let mut xs = x.chunks_exact($n);
@@ -253,5 +465,7 @@ macro_rules! runs {
     };
 }
 
-runs!(decompose_f64, atan2_slice_f64, F64x4, f64, 4);
-runs!(decompose_f32, atan2_slice_f32, F32x8, f32, 8);
+runs!("avx2,fma", decompose_f64, angles_f64, atan2_slice_f64, F64x4, f64, 4);
+runs!("avx2,fma", decompose_f32, angles_f32, atan2_slice_f32, F32x8, f32, 8);
+runs!("avx512f,avx512dq", decompose_f64_512, angles_f64_512, atan2_slice_f64_512, F64x8, f64, 8);
+runs!("avx512f,avx512dq", decompose_f32_512, angles_f32_512, atan2_slice_f32_512, F32x16, f32, 16);
