@@ -42,27 +42,31 @@ const F32_IN_F64: [f64; 12] = [
     0.0005930437556365282,
 ];
 
-/// `c[0] + c[1] s + c[2] s^2 + ...` as an Estrin tree: pairs combined with
-/// s, then pairs of pairs with s^2, and so on, so the chain is log2(len)
-/// multiply-adds long instead of len (Horner). The loops have constant
-/// bounds and unroll away.
+/// `c[0] + c[1] s + ... + c[21] s^21` as an Estrin tree: pairs combined
+/// with s, pairs of those with s^2, then s^4, s^8, s^16, so the chain is
+/// five multiply-adds long instead of 21 (Horner) and the three atan2
+/// calls of a decomposition overlap. Written out level by level: a loop
+/// over the levels was not unrolled by LLVM (it copied the coefficients to
+/// the stack and looped, about 3x the instructions).
 #[inline(always)]
-fn estrin<const N: usize>(c: &[f64; N], s: f64) -> f64 {
-    let mut t = *c;
-    let mut len = N;
-    let mut x = s;
-    while len > 1 {
-        let half = len / 2;
-        for i in 0..half {
-            t[i] = t[2 * i] + t[2 * i + 1] * x;
-        }
-        if len % 2 == 1 {
-            t[half] = t[len - 1];
-        }
-        len = len.div_ceil(2);
-        x = x * x;
-    }
-    t[0]
+fn estrin22(c: &[f64; 22], s: f64) -> f64 {
+    let (s2, p) = (s * s, |i: usize| c[i] + c[i + 1] * s);
+    let (s4, q) = (s2 * s2, |i: usize| p(i) + p(i + 2) * s2);
+    let (s8, r) = (s4 * s4, |i: usize| q(i) + q(i + 4) * s4);
+    let s16 = s8 * s8;
+    // r(0) covers c[0..8], r(8) c[8..16]; c[16..22] is q(16) + p(20) s^4.
+    let top = q(16) + p(20) * s4;
+    (r(0) + r(8) * s8) + top * s16
+}
+
+/// `c[0] + ... + c[11] s^11` as an Estrin tree (see [`estrin22`]).
+#[inline(always)]
+fn estrin12(c: &[f64; 12], s: f64) -> f64 {
+    let (s2, p) = (s * s, |i: usize| c[i] + c[i + 1] * s);
+    let (s4, q) = (s2 * s2, |i: usize| p(i) + p(i + 2) * s2);
+    let s8 = s4 * s4;
+    // q(0) covers c[0..4], q(4) c[4..8], q(8) c[8..12].
+    (q(0) + q(4) * s4) + q(8) * s8
 }
 
 /// Quadrant constants by `2 * swap + (x < 0)`: 0, pi, pi/2, pi/2, each as
@@ -70,10 +74,10 @@ fn estrin<const N: usize>(c: &[f64; N], s: f64) -> f64 {
 const HI: [f64; 4] = [0.0, F64.pi.hi, F64.half_pi.hi, F64.half_pi.hi];
 const LO: [f64; 4] = [0.0, F64.pi.lo, F64.half_pi.lo, F64.half_pi.lo];
 
-/// atan2(y, x) in f64 with polynomial `c` for atan(q) = q + q^3 P(q^2) on
+/// atan2(y, x) in f64 with `poly` = P for atan(q) = q + q^3 P(q^2) on
 /// [0, 1].
 #[inline(always)]
-fn atan2_with<const N: usize>(y: f64, x: f64, c: &[f64; N]) -> f64 {
+fn atan2_with(y: f64, x: f64, poly: impl Fn(f64) -> f64) -> f64 {
     if y.is_nan() || x.is_nan() {
         return y + x;
     }
@@ -91,7 +95,7 @@ fn atan2_with<const N: usize>(y: f64, x: f64, c: &[f64; N]) -> f64 {
     let q = num / den;
     let q = if q <= 1.0 { q } else { 1.0 };
     let s = q * q;
-    let a = q + (q * s) * estrin(c, s);
+    let a = q + (q * s) * poly(s);
     // Quadrants of (swap, x < 0): +a, pi - a, pi/2 - a, pi/2 + a.
     let x_neg = x.is_sign_negative();
     let flip = u64::from(swap ^ x_neg) << 63;
@@ -112,11 +116,11 @@ pub(crate) fn atan2_f64(y: f64, x: f64) -> f64 {
         }
         c
     };
-    atan2_with(y, x, &C)
+    atan2_with(y, x, |s| estrin22(&C, s))
 }
 
 /// The scalar polynomial atan2 of f32, computed in f64 and rounded once.
 #[inline(always)]
 pub(crate) fn atan2_f32(y: f32, x: f32) -> f32 {
-    atan2_with(f64::from(y), f64::from(x), &F32_IN_F64) as f32
+    atan2_with(f64::from(y), f64::from(x), |s| estrin12(&F32_IN_F64, s)) as f32
 }
