@@ -3,15 +3,22 @@
 //! `python3 benches/report.py` prints the BENCHMARKS.md table from
 //! criterion's medians. Groups:
 //!
-//! - `decompose/<SEQ>`: rotseq scalar (type path), rotseq batch (type path
-//!   and run-time `SequenceKind`), glam `to_euler`, nalgebra
+//! - `decompose/<SEQ>`: rotseq scalar (type path, unchecked and checked),
+//!   rotseq batch (type path and run-time `SequenceKind`, `Decomposition`
+//!   and angles-only layouts), glam `to_euler`, nalgebra
 //!   `euler_angles_ordered` (Cardan only: it panics on proper Euler) on
 //!   the same N matrices, plus for ZYX nalgebra's `euler_angles`.
-//! - `floor`: 3 libm atan2 + 1 sqrt per matrix; reading the 72 bytes; the
-//!   hand-monomorphised f64 ZXY decomposition (is generic `Real` free?).
+//! - `floor`: 3 libm atan2 + 1 sqrt per matrix; reading the 72 bytes (nine
+//!   independent accumulators, so the floor is the load rate, not the
+//!   latency of one chain of additions); reading them and writing 24 bytes
+//!   (the angles layout) or 48 (a `Decomposition`); the hand-monomorphised
+//!   f64 ZXY decomposition (is generic `Real` free?).
+//! - `big`: 4,000,000 matrices (288 MB, out of cache): batch in both
+//!   layouts, glam, and the read and read+write floors.
 //! - `compose/<SEQ>`: rotseq vs glam `from_euler`, nalgebra
 //!   `from_euler_angles` (its one sequence).
-//! - `f32`: the batch path on f32.
+//! - `f32`: the batch path (both layouts) and the scalar path on f32, and
+//!   glam's f32 `Mat3::to_euler`.
 //! - `rayon`: 1M matrices, batch on 1 thread vs 2.
 
 use criterion::{BenchmarkId, Criterion, Throughput, black_box, criterion_group, criterion_main};
@@ -40,6 +47,7 @@ fn decompose_one<S: BatchSequence>(c: &mut Criterion, ms: &[M3]) {
     let glam_ms: Vec<glam::DMat3> = ms.iter().map(to_glam).collect();
     let na_ms: Vec<nalgebra::Rotation3<f64>> = ms.iter().map(to_nalgebra).collect();
     let mut out: Vec<Decomposition<f64>> = rotseq::batch::buffer(ms.len());
+    let (mut angles, mut locked) = (vec![[0.0; 3]; ms.len()], vec![false; ms.len()]);
     let mut g = c.benchmark_group(format!("decompose/{}", S::NAME));
     g.throughput(Throughput::Elements(ms.len() as u64));
     g.bench_function("rotseq_scalar", |b| {
@@ -52,8 +60,24 @@ fn decompose_one<S: BatchSequence>(c: &mut Criterion, ms: &[M3]) {
             acc
         })
     });
+    g.bench_function("rotseq_checked", |b| {
+        b.iter(|| {
+            let mut acc = 0.0;
+            for m in black_box(ms) {
+                if let Ok(d) = S::decompose(VectorIntrinsic, m) {
+                    acc += d.angles.a1 + d.angles.a2 + d.angles.a3;
+                }
+            }
+            acc
+        })
+    });
     g.bench_function("rotseq_batch", |b| {
         b.iter(|| S::decompose_batch(VectorIntrinsic, black_box(ms), &mut out))
+    });
+    g.bench_function("rotseq_batch_angles", |b| {
+        b.iter(|| {
+            S::decompose_batch_angles(VectorIntrinsic, black_box(ms), &mut angles, &mut locked)
+        })
     });
     g.bench_function("rotseq_batch_kind", |b| {
         b.iter(|| black_box(kind).decompose_batch(Form::VectorIntrinsic, black_box(ms), &mut out))
@@ -65,6 +89,9 @@ fn decompose_one<S: BatchSequence>(c: &mut Criterion, ms: &[M3]) {
     });
     g.bench_function("floor_read_72_bytes", |b| {
         b.iter(|| read_floor(black_box(ms)))
+    });
+    g.bench_function("floor_read_write_24", |b| {
+        b.iter(|| read_write_floor(black_box(ms), &mut angles))
     });
     let order = glam_order(kind);
     g.bench_function("glam", |b| {
@@ -151,15 +178,38 @@ fn atan2_floor(ms: &[M3]) -> f64 {
     acc
 }
 
-/// The memory floor: read the 72 bytes of every matrix.
+/// The memory floor: read the 72 bytes of every matrix, into nine
+/// independent accumulators (one would measure the latency of a chain of
+/// dependent additions, 1.69 ns a matrix here, not the loads: issue 15).
 fn read_floor(ms: &[M3]) -> f64 {
-    let mut acc = 0.0;
+    let mut acc = [0.0; 9];
     for m in ms {
-        for r in m {
-            acc += r[0] + r[1] + r[2];
+        for i in 0..9 {
+            acc[i] += m[i / 3][i % 3];
         }
     }
-    acc
+    acc.iter().sum()
+}
+
+/// Read+write floor of the angles layout: read the 72 bytes, write 24
+/// (three sums of a row each, so every entry is read and no chain crosses
+/// matrices).
+fn read_write_floor(ms: &[M3], out: &mut [[f64; 3]]) {
+    for (m, o) in ms.iter().zip(out) {
+        *o = [
+            m[0][0] + m[0][1] + m[0][2],
+            m[1][0] + m[1][1] + m[1][2],
+            m[2][0] + m[2][1] + m[2][2],
+        ];
+    }
+}
+
+/// Read+write floor of the `Decomposition` layout: read 72 bytes, write 48.
+fn read_write_48_floor(ms: &[M3], out: &mut [[f64; 6]]) {
+    for (m, o) in ms.iter().zip(out) {
+        let r = [m[0][0] + m[0][1], m[0][2] + m[1][0], m[1][1] + m[1][2]];
+        *o = [r[0], r[1], r[2], m[2][0], m[2][1], m[2][2]];
+    }
 }
 
 fn floors(c: &mut Criterion, ms: &[M3]) {
@@ -167,6 +217,14 @@ fn floors(c: &mut Criterion, ms: &[M3]) {
     g.throughput(Throughput::Elements(ms.len() as u64));
     g.bench_function("atan2x3_sqrt", |b| b.iter(|| atan2_floor(black_box(ms))));
     g.bench_function("read_72_bytes", |b| b.iter(|| read_floor(black_box(ms))));
+    let mut out24 = vec![[0.0; 3]; ms.len()];
+    let mut out48 = vec![[0.0; 6]; ms.len()];
+    g.bench_function("read_write_24", |b| {
+        b.iter(|| read_write_floor(black_box(ms), &mut out24))
+    });
+    g.bench_function("read_write_48", |b| {
+        b.iter(|| read_write_48_floor(black_box(ms), &mut out48))
+    });
     g.bench_function("zxy_hand_f64", |b| {
         b.iter(|| {
             let mut acc = 0.0;
@@ -251,12 +309,95 @@ fn f32_batch(c: &mut Criterion, ms: &[M3]) {
     g.bench_function("zyz_batch", |b| {
         b.iter(|| rotseq::Zyz::decompose_batch(VectorIntrinsic, black_box(&ms32), &mut out))
     });
+    let (mut angles, mut locked) = (vec![[0.0f32; 3]; ms.len()], vec![false; ms.len()]);
+    g.bench_function("zxy_batch_angles", |b| {
+        b.iter(|| {
+            rotseq::Zxy::decompose_batch_angles(
+                VectorIntrinsic,
+                black_box(&ms32),
+                &mut angles,
+                &mut locked,
+            )
+        })
+    });
     g.bench_function("zxy_scalar", |b| {
         b.iter(|| {
             let mut acc = 0.0f32;
             for m in black_box(&ms32) {
                 let d = rotseq::Zxy::decompose_rows_unchecked(VectorIntrinsic, m);
                 acc += d.angles.a1 + d.angles.a2 + d.angles.a3;
+            }
+            acc
+        })
+    });
+    g.bench_function("zyz_scalar", |b| {
+        b.iter(|| {
+            let mut acc = 0.0f32;
+            for m in black_box(&ms32) {
+                let d = rotseq::Zyz::decompose_rows_unchecked(VectorIntrinsic, m);
+                acc += d.angles.a1 + d.angles.a2 + d.angles.a3;
+            }
+            acc
+        })
+    });
+    // glam's f32 Mat3 on the same matrices (column-major copies).
+    let glam32: Vec<glam::Mat3> = ms.iter().map(|m| to_glam(m).as_mat3()).collect();
+    for (name, order) in [
+        ("zxy_glam", glam::EulerRot::ZXY),
+        ("zyz_glam", glam::EulerRot::ZYZ),
+    ] {
+        g.bench_function(name, |b| {
+            b.iter(|| {
+                let mut acc = 0.0f32;
+                for m in black_box(&glam32) {
+                    let (x, y, z) = m.to_euler(order);
+                    acc += x + y + z;
+                }
+                acc
+            })
+        });
+    }
+    g.finish();
+}
+
+/// Out of cache: 4,000,000 matrices (288 MB in, 192 MB out as
+/// `Decomposition`s, 100 MB as angles + flags).
+fn big(c: &mut Criterion) {
+    const BIG: usize = 4_000_000;
+    let ms = rotations(BIG, 43);
+    let glam_ms: Vec<glam::DMat3> = ms.iter().map(to_glam).collect();
+    let mut out: Vec<Decomposition<f64>> = rotseq::batch::buffer(BIG);
+    let (mut angles, mut locked) = (vec![[0.0; 3]; BIG], vec![false; BIG]);
+    let mut out48 = vec![[0.0; 6]; BIG];
+    let mut g = c.benchmark_group("big");
+    g.sample_size(10);
+    g.throughput(Throughput::Elements(BIG as u64));
+    g.bench_function("zxy_batch", |b| {
+        b.iter(|| rotseq::Zxy::decompose_batch(VectorIntrinsic, black_box(&ms), &mut out))
+    });
+    g.bench_function("zxy_batch_angles", |b| {
+        b.iter(|| {
+            rotseq::Zxy::decompose_batch_angles(
+                VectorIntrinsic,
+                black_box(&ms),
+                &mut angles,
+                &mut locked,
+            )
+        })
+    });
+    g.bench_function("read_72_bytes", |b| b.iter(|| read_floor(black_box(&ms))));
+    g.bench_function("read_write_24", |b| {
+        b.iter(|| read_write_floor(black_box(&ms), &mut angles))
+    });
+    g.bench_function("read_write_48", |b| {
+        b.iter(|| read_write_48_floor(black_box(&ms), &mut out48))
+    });
+    g.bench_function("zxy_glam", |b| {
+        b.iter(|| {
+            let mut acc = 0.0;
+            for m in black_box(&glam_ms) {
+                let (x, y, z) = m.to_euler(glam::EulerRot::ZXY);
+                acc += x + y + z;
             }
             acc
         })
@@ -317,6 +458,7 @@ fn all(c: &mut Criterion) {
     each!(compose_one, &a);
     f32_batch(c, &ms);
     parallel(c);
+    big(c);
 }
 
 criterion_group! {

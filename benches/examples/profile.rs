@@ -1,10 +1,11 @@
 //! One pass of one benchmark body over the benchmark's matrices, for
 //! instruction counts where `perf stat` has no counters (virtual machines):
 //! `valgrind --tool=callgrind target/release/examples/profile scalar`
-//! (also `floor`, `glam`, `batch`), then divide by the 4096 matrices.
+//! (also `floor`, `glam`, `batch`, `angles`, `checked`, `scalar_yxz`,
+//! `checked_yxz`, `scalar32`, `glam32`), then divide by the 4096 matrices.
 
 use rotseq::batch::BatchSequence;
-use rotseq::{Sequence, VectorIntrinsic, Zxy};
+use rotseq::{Sequence, VectorIntrinsic, Yxz, Zxy};
 use std::hint::black_box;
 
 fn main() {
@@ -24,6 +25,54 @@ fn main() {
                 acc += d.angles.a1 + d.angles.a2 + d.angles.a3;
             }
         }
+        "checked" => {
+            for m in black_box(&ms) {
+                if let Ok(d) = Zxy::decompose(VectorIntrinsic, m) {
+                    acc += d.angles.a1 + d.angles.a2 + d.angles.a3;
+                }
+            }
+        }
+        "scalar_yxz" => {
+            for m in black_box(&ms) {
+                let d = Yxz::decompose_rows_unchecked(VectorIntrinsic, m);
+                acc += d.angles.a1 + d.angles.a2 + d.angles.a3;
+            }
+        }
+        "checked_yxz" => {
+            for m in black_box(&ms) {
+                if let Ok(d) = Yxz::decompose(VectorIntrinsic, m) {
+                    acc += d.angles.a1 + d.angles.a2 + d.angles.a3;
+                }
+            }
+        }
+        "scalar32" => {
+            let ms: Vec<[[f32; 3]; 3]> =
+                ms.iter().map(|m| m.map(|r| r.map(|x| x as f32))).collect();
+            let mut a = 0.0f32;
+            for m in black_box(&ms) {
+                let d = Zxy::decompose_rows_unchecked(VectorIntrinsic, m);
+                a += d.angles.a1 + d.angles.a2 + d.angles.a3;
+            }
+            acc = f64::from(a);
+        }
+        "glam32" => {
+            let g: Vec<glam::Mat3> = ms
+                .iter()
+                .map(|m| rotseq_benches::to_glam(m).as_mat3())
+                .collect();
+            let mut a = 0.0f32;
+            for m in black_box(&g) {
+                let (x, y, z) = m.to_euler(glam::EulerRot::ZXY);
+                a += x + y + z;
+            }
+            acc = f64::from(a);
+        }
+        "angles" => {
+            let (mut a, mut l) = (vec![[0.0; 3]; ms.len()], vec![false; ms.len()]);
+            Zxy::decompose_batch_angles(VectorIntrinsic, black_box(&ms), &mut a, &mut l)
+                .expect("equal lengths");
+            acc = a[17][0];
+        }
         "glam" => {
             let g: Vec<glam::DMat3> = ms.iter().map(rotseq_benches::to_glam).collect();
             for m in black_box(&g) {
@@ -36,7 +85,10 @@ fn main() {
             Zxy::decompose_batch(VectorIntrinsic, black_box(&ms), &mut out).expect("equal lengths");
             acc = out[17].angles.a1;
         }
-        _ => eprintln!("usage: profile floor|scalar|glam|batch"),
+        "none" => {}
+        _ => eprintln!(
+            "usage: profile floor|scalar|checked|scalar_yxz|checked_yxz|scalar32|glam|glam32|batch|angles|none"
+        ),
     }
     println!("{acc}");
 }

@@ -119,7 +119,11 @@ pub fn orthonormality_deviation<T: Real>(m: &[[T; 3]; 3]) -> T {
 /// ordered, out-of-line path, whose answer is returned as it is: the first
 /// problem named as before, or `Ok` where only the fast test was too
 /// strict (a trace that overflows under an infinite tolerance).
-#[inline]
+///
+/// `inline(always)`: with a plain `#[inline]` LLVM kept it out of line
+/// (callgrind: about 105 instructions a call, plus the call and the
+/// `Result` through memory).
+#[inline(always)]
 pub fn check_rotation<T: Real>(m: &[[T; 3]; 3], tolerance: T) -> Result<(), RotationError> {
     let dot = |i: usize, j: usize| m[i][0] * m[j][0] + m[i][1] * m[j][1] + m[i][2] * m[j][2];
     // `<=` is false for NaN, so a NaN anywhere refuses.

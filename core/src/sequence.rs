@@ -90,6 +90,7 @@ pub trait Sequence: Copy + Default + 'static {
     /// assert!(matches!(e, RotationError::Reflection { .. }));
     /// # Ok::<(), RotationError>(())
     /// ```
+    #[inline]
     fn decompose<F: FormSpec, T: Real, M: RotationInput<T>>(
         form: F,
         m: &M,
@@ -98,6 +99,7 @@ pub trait Sequence: Copy + Default + 'static {
     }
 
     /// [`Sequence::decompose`] with a tolerance of your choice.
+    #[inline]
     fn decompose_with_tolerance<F: FormSpec, T: Real, M: RotationInput<T>>(
         form: F,
         m: &M,

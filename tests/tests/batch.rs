@@ -159,7 +159,10 @@ fn scalar_atan2_f64_is_within_2_ulp_of_libm() {
     for &(y, x) in &pairs {
         let (got, want) = (y.atan2_poly(x), y.atan2(x));
         let u = ulps64(got, want);
-        assert!(u <= 2, "atan2_poly({y:e}, {x:e}) = {got:e}, libm {want:e}: {u} ulp");
+        assert!(
+            u <= 2,
+            "atan2_poly({y:e}, {x:e}) = {got:e}, libm {want:e}: {u} ulp"
+        );
         total += u;
         if u > worst.0 {
             worst = (u, y, x);
@@ -196,7 +199,10 @@ fn scalar_atan2_f32_is_within_1_ulp_of_the_rounded_f64() {
         let got = y.atan2_poly(x);
         let want = f64::from(y).atan2(f64::from(x)) as f32;
         let u = ulps32(got, want);
-        assert!(u <= 1, "atan2_poly({y:e}, {x:e}) = {got:e}, rounded f64 {want:e}: {u} ulp");
+        assert!(
+            u <= 1,
+            "atan2_poly({y:e}, {x:e}) = {got:e}, rounded f64 {want:e}: {u} ulp"
+        );
         off += usize::from(u > 0);
         let libm = ulps32(y.atan2(x), want);
         assert!(u <= libm.max(1), "({y:e}, {x:e}): {u} ulp, atan2f {libm}");
@@ -212,7 +218,16 @@ fn scalar_atan2_f32_is_within_1_ulp_of_the_rounded_f64() {
 /// angles and odd multiples of pi/4 for infinities.
 #[test]
 fn scalar_atan2_non_finite_follows_libm() {
-    let vals = [f64::INFINITY, f64::NEG_INFINITY, f64::NAN, 0.0, -0.0, 1.0, -2.5, f64::MAX];
+    let vals = [
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+        f64::NAN,
+        0.0,
+        -0.0,
+        1.0,
+        -2.5,
+        f64::MAX,
+    ];
     for &y in &vals {
         for &x in &vals {
             let (got, want) = (y.atan2_poly(x), y.atan2(x));
@@ -555,12 +570,24 @@ fn angles_layout_length_mismatch_is_an_error_and_writes_nothing() {
     let e = SequenceKind::Zxy
         .decompose_batch_angles(FrameIntrinsic, &ms, &mut angles, &mut locked)
         .unwrap_err();
-    assert_eq!(e, LengthMismatch { input: 5, output: 4 });
+    assert_eq!(
+        e,
+        LengthMismatch {
+            input: 5,
+            output: 4
+        }
+    );
     assert!(angles.iter().all(|a| *a == [7.0; 3]) && locked.iter().all(|l| *l));
     let mut short = vec![[7.0f64; 3]; 6];
     let mut locked = vec![true; 5];
     let e = rotseq::Zxy::decompose_batch_angles(FrameIntrinsic, &ms, &mut short, &mut locked)
         .unwrap_err();
-    assert_eq!(e, LengthMismatch { input: 5, output: 6 });
+    assert_eq!(
+        e,
+        LengthMismatch {
+            input: 5,
+            output: 6
+        }
+    );
     assert!(short.iter().all(|a| *a == [7.0; 3]) && locked.iter().all(|l| *l));
 }

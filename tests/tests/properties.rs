@@ -83,8 +83,15 @@ fn wild() -> impl Strategy<Value = f64> {
     prop_oneof![
         any::<f64>(),
         -1.5..1.5f64,
-        Just(0.0), Just(-0.0), Just(1.0), Just(-1.0), Just(f64::INFINITY),
-        Just(f64::NEG_INFINITY), Just(f64::NAN), Just(5e-324), Just(f64::MAX),
+        Just(0.0),
+        Just(-0.0),
+        Just(1.0),
+        Just(-1.0),
+        Just(f64::INFINITY),
+        Just(f64::NEG_INFINITY),
+        Just(f64::NAN),
+        Just(5e-324),
+        Just(f64::MAX),
     ]
 }
 
@@ -118,7 +125,10 @@ fn ordered_check(m: &[[f64; 3]; 3], tolerance: f64) -> Result<(), RotationError>
     if dev <= tolerance {
         Ok(())
     } else {
-        Err(RotationError::NotOrthonormal { deviation: dev, tolerance })
+        Err(RotationError::NotOrthonormal {
+            deviation: dev,
+            tolerance,
+        })
     }
 }
 

@@ -121,11 +121,10 @@ pub fn simd_level() -> SimdLevel {
 /// Whether this CPU can run `level` (the scalar loop runs anywhere).
 #[cfg_attr(not(target_arch = "x86_64"), allow(dead_code))]
 fn available(level: SimdLevel) -> bool {
-    match (level, simd_level()) {
-        (SimdLevel::Scalar, _) | (_, SimdLevel::Avx512) => true,
-        (SimdLevel::Avx2Fma, SimdLevel::Avx2Fma) => true,
-        _ => false,
-    }
+    matches!(
+        (level, simd_level()),
+        (SimdLevel::Scalar, _) | (_, SimdLevel::Avx512) | (SimdLevel::Avx2Fma, SimdLevel::Avx2Fma)
+    )
 }
 
 pub(crate) const fn identity<T: Real>() -> [[T; 3]; 3] {
@@ -320,12 +319,22 @@ macro_rules! batch_real {
     };
 }
 batch_real!(
-    f64, decompose_f64, angles_f64, atan2_slice_f64,
-    decompose_f64_512, angles_f64_512, atan2_slice_f64_512
+    f64,
+    decompose_f64,
+    angles_f64,
+    atan2_slice_f64,
+    decompose_f64_512,
+    angles_f64_512,
+    atan2_slice_f64_512
 );
 batch_real!(
-    f32, decompose_f32, angles_f32, atan2_slice_f32,
-    decompose_f32_512, angles_f32_512, atan2_slice_f32_512
+    f32,
+    decompose_f32,
+    angles_f32,
+    atan2_slice_f32,
+    decompose_f32_512,
+    angles_f32_512,
+    atan2_slice_f32_512
 );
 
 fn check_len(input: usize, output: usize) -> Result<(), LengthMismatch> {

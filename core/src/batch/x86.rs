@@ -465,7 +465,39 @@ macro_rules! runs {
     };
 }
 
-runs!("avx2,fma", decompose_f64, angles_f64, atan2_slice_f64, F64x4, f64, 4);
-runs!("avx2,fma", decompose_f32, angles_f32, atan2_slice_f32, F32x8, f32, 8);
-runs!("avx512f,avx512dq", decompose_f64_512, angles_f64_512, atan2_slice_f64_512, F64x8, f64, 8);
-runs!("avx512f,avx512dq", decompose_f32_512, angles_f32_512, atan2_slice_f32_512, F32x16, f32, 16);
+runs!(
+    "avx2,fma",
+    decompose_f64,
+    angles_f64,
+    atan2_slice_f64,
+    F64x4,
+    f64,
+    4
+);
+runs!(
+    "avx2,fma",
+    decompose_f32,
+    angles_f32,
+    atan2_slice_f32,
+    F32x8,
+    f32,
+    8
+);
+runs!(
+    "avx512f,avx512dq",
+    decompose_f64_512,
+    angles_f64_512,
+    atan2_slice_f64_512,
+    F64x8,
+    f64,
+    8
+);
+runs!(
+    "avx512f,avx512dq",
+    decompose_f32_512,
+    angles_f32_512,
+    atan2_slice_f32_512,
+    F32x16,
+    f32,
+    16
+);
