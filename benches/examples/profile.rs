@@ -86,8 +86,53 @@ fn main() {
             acc = out[17].angles.a1;
         }
         "none" => {}
+        "interleave" => {
+            // Unchecked vs checked on every sequence, interleaved, the
+            // minimum of 300 rounds each: robust to load from other
+            // processes on a shared machine (a quick check, not the bench).
+            macro_rules! pair {
+                ($s:ident) => {{
+                    let (mut best_u, mut best_c) = (f64::INFINITY, f64::INFINITY);
+                    for _ in 0..300 {
+                        let t = std::time::Instant::now();
+                        for m in black_box(&ms) {
+                            let d = rotseq::$s::decompose_rows_unchecked(VectorIntrinsic, m);
+                            acc += d.angles.a1 + d.angles.a2 + d.angles.a3;
+                        }
+                        best_u = best_u.min(t.elapsed().as_secs_f64());
+                        let t = std::time::Instant::now();
+                        for m in black_box(&ms) {
+                            if let Ok(d) = rotseq::$s::decompose(VectorIntrinsic, m) {
+                                acc += d.angles.a1 + d.angles.a2 + d.angles.a3;
+                            }
+                        }
+                        best_c = best_c.min(t.elapsed().as_secs_f64());
+                    }
+                    let n = ms.len() as f64;
+                    println!(
+                        "{}: unchecked {:.2} ns, checked {:.2} ns, ratio {:.3}",
+                        stringify!($s),
+                        best_u / n * 1e9,
+                        best_c / n * 1e9,
+                        best_c / best_u
+                    );
+                }};
+            }
+            pair!(Xyz);
+            pair!(Xzy);
+            pair!(Yxz);
+            pair!(Yzx);
+            pair!(Zxy);
+            pair!(Zyx);
+            pair!(Xyx);
+            pair!(Xzx);
+            pair!(Yxy);
+            pair!(Yzy);
+            pair!(Zxz);
+            pair!(Zyz);
+        }
         _ => eprintln!(
-            "usage: profile floor|scalar|checked|scalar_yxz|checked_yxz|scalar32|glam|glam32|batch|angles|none"
+            "usage: profile floor|scalar|checked|scalar_yxz|checked_yxz|scalar32|glam|glam32|batch|angles|interleave|none"
         ),
     }
     println!("{acc}");
