@@ -50,7 +50,9 @@ def f32(x):
     return struct.unpack("f", struct.pack("f", x))[0]
 
 
-for name, degree, rnd, bits in [("f64", 21, float, 53), ("f32", 8, f32, 24)]:
+# "f32 scalar": the scalar path's f32 kernel (core/src/atan.rs), evaluated in
+# f64, so rounded to f64 and measured in f32 units (about 0.0007).
+for name, degree, rnd, bits in [("f64", 21, float, 53), ("f32", 8, f32, 24), ("f32 scalar", 11, float, 24)]:
     cs, w = worst(fit(degree), rnd, bits)
     print(f"{name}: degree {degree}, worst approximation error {float(w):.3f} units")
     print(",\n".join(repr(float(c)) for c in cs))
