@@ -574,22 +574,22 @@ fn run_inner(args: &JointAnglesArgs) -> Result<(), Failure> {
         )
         .map_err(|e| failed(e.to_string()))?,
     };
-    if args.strict {
-        if let Some(r) = refused.first() {
-            let markers = match r.side {
-                rotseq_mocap::trial::Side::Proximal => proximal.markers(),
-                rotseq_mocap::trial::Side::Distal => &distal.markers,
-            };
-            return Err(failed(format!(
-                "frame {}: {} segment ({}): {} (--strict; {} of {} frame(s) refused, nothing written)",
-                r.frame,
-                r.side,
-                markers.join(","),
-                r.error,
-                refused.len(),
-                angles.len()
-            )));
-        }
+    if args.strict
+        && let Some(r) = refused.first()
+    {
+        let markers = match r.side {
+            rotseq_mocap::trial::Side::Proximal => proximal.markers(),
+            rotseq_mocap::trial::Side::Distal => &distal.markers,
+        };
+        return Err(failed(format!(
+            "frame {}: {} segment ({}): {} (--strict; {} of {} frame(s) refused, nothing written)",
+            r.frame,
+            r.side,
+            markers.join(","),
+            r.error,
+            refused.len(),
+            angles.len()
+        )));
     }
     if args.continuous {
         rotseq::continuity::make_continuous_trial(&mut angles);

@@ -101,6 +101,7 @@
 extern crate self as rotseq;
 
 mod angles;
+mod atan;
 pub mod batch;
 pub mod check;
 pub mod continuity;

@@ -54,10 +54,10 @@ fn expansion(input: &str) -> String {
                     if let syn::ImplItem::Fn(f) = it {
                         strip_docs(&mut f.attrs);
                     }
-                    if let syn::ImplItem::Const(c) = it {
-                        if c.ident == "FORMULAS" {
-                            c.expr = syn::parse_quote!(FORMULAS_ELIDED_IN_THIS_SNAPSHOT);
-                        }
+                    if let syn::ImplItem::Const(c) = it
+                        && c.ident == "FORMULAS"
+                    {
+                        c.expr = syn::parse_quote!(FORMULAS_ELIDED_IN_THIS_SNAPSHOT);
                     }
                 }
             }

@@ -4,7 +4,7 @@
 //! input. Accuracy only: no timing here.
 
 use rotseq::batch::{self, BatchSequence, LengthMismatch, SimdLevel};
-use rotseq::{Form, FrameIntrinsic, Lock, SequenceKind};
+use rotseq::{Form, FrameIntrinsic, Lock, Real, SequenceKind};
 use rotseq_tests::plain::{M3, angle_diff, max_diff};
 use rotseq_tests::{Rng, all_forms, compose, near_lock_with_noise, singular_middles};
 use std::f64::consts::PI;
@@ -147,6 +147,104 @@ fn atan2_f32_is_within_2_ulp_of_libm() {
         worst = worst.max(u);
     }
     eprintln!("atan2 f32: worst {worst} ulp over {} pairs", y.len());
+}
+
+/// The scalar kernel the decomposition uses ([`Real::atan2_poly`]) on the
+/// same dense and adversarial pairs: within 2 ulp of libm, every pair.
+#[test]
+fn scalar_atan2_f64_is_within_2_ulp_of_libm() {
+    let mut worst = (0, 0.0, 0.0);
+    let mut total = 0u64;
+    let pairs = pairs64();
+    for &(y, x) in &pairs {
+        let (got, want) = (y.atan2_poly(x), y.atan2(x));
+        let u = ulps64(got, want);
+        assert!(
+            u <= 2,
+            "atan2_poly({y:e}, {x:e}) = {got:e}, libm {want:e}: {u} ulp"
+        );
+        total += u;
+        if u > worst.0 {
+            worst = (u, y, x);
+        }
+    }
+    eprintln!(
+        "scalar atan2 f64: worst {} ulp at ({:e}, {:e}), mean {:.4} ulp over {} pairs",
+        worst.0,
+        worst.1,
+        worst.2,
+        total as f64 / pairs.len() as f64,
+        pairs.len()
+    );
+}
+
+/// f32's scalar kernel runs in f64 and rounds once: within 1 ulp of the
+/// correctly rounded value (f64 libm rounded to f32, itself within
+/// 2^-53 relative of exact before that rounding), and not worse than
+/// glibc's `atan2f` anywhere by more than one ulp.
+#[test]
+fn scalar_atan2_f32_is_within_1_ulp_of_the_rounded_f64() {
+    let mut pairs: Vec<(f32, f32)> = pairs64()
+        .into_iter()
+        .map(|(y, x)| (y as f32, x as f32))
+        .filter(|(y, x)| y.is_finite() && x.is_finite())
+        .collect();
+    for &y in &[0.0f32, -0.0, f32::MIN_POSITIVE, 1e-45, -1e-45, 1.0, -1.0] {
+        for &x in &[0.0f32, -0.0, f32::MIN_POSITIVE, 1e-45, -1e-45, 1.0, -1.0] {
+            pairs.push((y, x));
+        }
+    }
+    let (mut off, mut off_libm) = (0usize, 0usize);
+    for &(y, x) in &pairs {
+        let got = y.atan2_poly(x);
+        let want = f64::from(y).atan2(f64::from(x)) as f32;
+        let u = ulps32(got, want);
+        assert!(
+            u <= 1,
+            "atan2_poly({y:e}, {x:e}) = {got:e}, rounded f64 {want:e}: {u} ulp"
+        );
+        off += usize::from(u > 0);
+        let libm = ulps32(y.atan2(x), want);
+        assert!(u <= libm.max(1), "({y:e}, {x:e}): {u} ulp, atan2f {libm}");
+        off_libm += usize::from(libm > 0);
+    }
+    eprintln!(
+        "scalar atan2 f32: {off} of {} pairs 1 ulp off the rounded f64 value (atan2f: {off_libm})",
+        pairs.len()
+    );
+}
+
+/// Non-finite arguments give what libm gives: NaN for NaN, and the axis
+/// angles and odd multiples of pi/4 for infinities.
+#[test]
+fn scalar_atan2_non_finite_follows_libm() {
+    let vals = [
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+        f64::NAN,
+        0.0,
+        -0.0,
+        1.0,
+        -2.5,
+        f64::MAX,
+    ];
+    for &y in &vals {
+        for &x in &vals {
+            let (got, want) = (y.atan2_poly(x), y.atan2(x));
+            if want.is_nan() {
+                assert!(got.is_nan(), "({y}, {x}): {got}");
+            } else {
+                assert!(ulps64(got, want) <= 1, "({y}, {x}): {got}, libm {want}");
+            }
+            let (y, x) = (y as f32, x as f32);
+            let (got, want) = (y.atan2_poly(x), y.atan2(x));
+            if want.is_nan() {
+                assert!(got.is_nan(), "f32 ({y}, {x}): {got}");
+            } else {
+                assert!(ulps32(got, want) <= 1, "f32 ({y}, {x}): {got}, libm {want}");
+            }
+        }
+    }
 }
 
 /// Random, near-lock-with-noise (M = A (A^T T) in floating point, T within
@@ -319,7 +417,7 @@ fn non_finite_input_does_not_panic() {
     eprintln!("simd level: {:?}", batch::simd_level());
     assert!(matches!(
         batch::simd_level(),
-        SimdLevel::Avx2Fma | SimdLevel::Scalar
+        SimdLevel::Avx512 | SimdLevel::Avx2Fma | SimdLevel::Scalar
     ));
 }
 
@@ -368,4 +466,128 @@ fn huge_finite_input_gives_finite_angles() {
             );
         }
     }
+}
+
+/// Every lane level this CPU has (AVX-512, AVX2, the scalar loop), run on
+/// purpose rather than only the widest: the two lane widths agree bit for
+/// bit (the same operations on more lanes), the scalar loop locks the same
+/// matrices with angles a few eps away, the angles-only layout gives
+/// exactly the angles and lock decisions of the `Decomposition` layout at
+/// each level, and the public functions run the widest level. All tail
+/// lengths of a 16-lane block are covered (33 matrices and prefixes).
+fn levels_agree<S: BatchSequence, F: rotseq::batch::LaneForm, T: batch::BatchReal>(
+    ms: &[[[T; 3]; 3]],
+) {
+    let levels = [SimdLevel::Avx512, SimdLevel::Avx2Fma, SimdLevel::Scalar];
+    let run = |level: SimdLevel, ms: &[[[T; 3]; 3]]| {
+        let mut out = batch::buffer::<T>(ms.len());
+        T::decompose_slice_at::<S, F>(level, ms, &mut out);
+        let mut angles = vec![[T::ZERO; 3]; ms.len()];
+        let mut locked = vec![false; ms.len()];
+        T::angles_slice_at::<S, F>(level, ms, &mut angles, &mut locked);
+        for (i, d) in out.iter().enumerate() {
+            assert_eq!(d.angles.to_array(), angles[i], "{} {level:?} #{i}", S::NAME);
+            assert_eq!(d.lock.is_locked(), locked[i], "{} {level:?} #{i}", S::NAME);
+        }
+        (out, angles, locked)
+    };
+    for len in [ms.len(), 0, 1, 3, 7, 8, 9, 15, 16, 17] {
+        let ms = &ms[..len.min(ms.len())];
+        let runs: Vec<_> = levels.iter().map(|&l| run(l, ms)).collect();
+        let widest = match batch::simd_level() {
+            SimdLevel::Avx512 => 0,
+            SimdLevel::Avx2Fma => 1,
+            SimdLevel::Scalar => 2,
+        };
+        // The public entry points: the widest level, both layouts.
+        let mut out = batch::buffer::<T>(ms.len());
+        S::decompose_batch(F::default(), ms, &mut out).unwrap();
+        assert_eq!(out, runs[widest].0, "{}", S::NAME);
+        let mut angles = vec![[T::ZERO; 3]; ms.len()];
+        let mut locked = vec![false; ms.len()];
+        S::KIND
+            .decompose_batch_angles(F::default(), ms, &mut angles, &mut locked)
+            .unwrap();
+        assert_eq!((&angles, &locked), (&runs[widest].1, &runs[widest].2));
+        // Lane widths: bit for bit.
+        assert_eq!(runs[0].0, runs[1].0, "{} AVX-512 vs AVX2", S::NAME);
+        // Lanes vs the scalar loop: the same lock decisions and distances,
+        // angles within a few eps (the kernels differ only in FMA use and,
+        // for f32, precision).
+        for (a, b) in runs[1].0.iter().zip(&runs[2].0) {
+            assert_eq!(a.lock.is_locked(), b.lock.is_locked(), "{}", S::NAME);
+            assert_eq!(a.singularity_distance, b.singularity_distance);
+            for (x, y) in a.angles.to_array().into_iter().zip(b.angles.to_array()) {
+                let d = (x.to_f64() - y.to_f64()).abs();
+                let d = d.min((d - 2.0 * PI).abs());
+                assert!(d <= 64.0 * T::EPSILON.to_f64(), "{}: {x} vs {y}", S::NAME);
+            }
+        }
+    }
+}
+
+fn levels_for_all_forms<T: batch::BatchReal>(cast: fn(f64) -> T) {
+    use rotseq::{FrameExtrinsic, VectorExtrinsic, VectorIntrinsic};
+    let mut rng = Rng(17);
+    macro_rules! each {
+        ($($s:ident),*) => {$(
+            let k = <rotseq::$s as rotseq::Sequence>::KIND;
+            for (f, form) in Form::ALL.iter().enumerate() {
+                let ms: Vec<[[T; 3]; 3]> = inputs(k, *form, &mut rng)
+                    .iter()
+                    .take(33)
+                    .chain(inputs(k, *form, &mut rng).iter().skip(404).take(10))
+                    .map(|m| m.map(|r| r.map(cast)))
+                    .collect();
+                match f {
+                    0 => levels_agree::<rotseq::$s, FrameIntrinsic, T>(&ms),
+                    1 => levels_agree::<rotseq::$s, FrameExtrinsic, T>(&ms),
+                    2 => levels_agree::<rotseq::$s, VectorIntrinsic, T>(&ms),
+                    _ => levels_agree::<rotseq::$s, VectorExtrinsic, T>(&ms),
+                }
+            }
+        )*};
+    }
+    each!(Xyz, Xzy, Yxz, Yzx, Zxy, Zyx, Xyx, Xzx, Yxy, Yzy, Zxz, Zyz);
+}
+
+#[test]
+fn every_simd_level_and_both_layouts_agree_f64() {
+    eprintln!("widest level here: {:?}", batch::simd_level());
+    levels_for_all_forms::<f64>(|x| x);
+}
+
+#[test]
+fn every_simd_level_and_both_layouts_agree_f32() {
+    levels_for_all_forms::<f32>(|x| x as f32);
+}
+
+#[test]
+fn angles_layout_length_mismatch_is_an_error_and_writes_nothing() {
+    let ms = [[[1.0f64, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]; 5];
+    let mut angles = vec![[7.0f64; 3]; 5];
+    let mut locked = vec![true; 4];
+    let e = SequenceKind::Zxy
+        .decompose_batch_angles(FrameIntrinsic, &ms, &mut angles, &mut locked)
+        .unwrap_err();
+    assert_eq!(
+        e,
+        LengthMismatch {
+            input: 5,
+            output: 4
+        }
+    );
+    assert!(angles.iter().all(|a| *a == [7.0; 3]) && locked.iter().all(|l| *l));
+    let mut short = vec![[7.0f64; 3]; 6];
+    let mut locked = vec![true; 5];
+    let e = rotseq::Zxy::decompose_batch_angles(FrameIntrinsic, &ms, &mut short, &mut locked)
+        .unwrap_err();
+    assert_eq!(
+        e,
+        LengthMismatch {
+            input: 5,
+            output: 6
+        }
+    );
+    assert!(short.iter().all(|a| *a == [7.0; 3]) && locked.iter().all(|l| *l));
 }

@@ -441,19 +441,19 @@ pub(super) fn read_points<R: Read + Seek>(
     // More than 65535 frames do not fit the header's 16-bit last frame:
     // writers then set it to 65535 and give the count in POINT:FRAMES (a
     // float, or a 16-bit word read unsigned).
-    if last == 65535 {
-        if let Some(p) = find("POINT", "FRAMES") {
-            let n = match p.kind {
-                4 if p.data.len() >= 4 => {
-                    let v = proc_.f32([p.data[0], p.data[1], p.data[2], p.data[3]]);
-                    (v.is_finite() && v >= 0.0 && v.fract() == 0.0).then_some(v as u64)
-                }
-                2 if p.data.len() >= 2 => Some(u64::from(proc_.u16([p.data[0], p.data[1]]))),
-                _ => None,
-            };
-            if let Some(n) = n.filter(|&n| n > expected) {
-                expected = n;
+    if last == 65535
+        && let Some(p) = find("POINT", "FRAMES")
+    {
+        let n = match p.kind {
+            4 if p.data.len() >= 4 => {
+                let v = proc_.f32([p.data[0], p.data[1], p.data[2], p.data[3]]);
+                (v.is_finite() && v >= 0.0 && v.fract() == 0.0).then_some(v as u64)
             }
+            2 if p.data.len() >= 2 => Some(u64::from(proc_.u16([p.data[0], p.data[1]]))),
+            _ => None,
+        };
+        if let Some(n) = n.filter(|&n| n > expected) {
+            expected = n;
         }
     }
     let scale = float_word(7);
