@@ -119,3 +119,92 @@ fn central_differences_match_the_analytic_w_in_all_48_forms_to_second_order() {
         worst[0], worst[1]
     );
 }
+
+/// A trial's angles through both pi wraps of a1 and a3 and away from lock:
+/// the Euler middle angle stays in [0.5, 1.3], the Cardan one in
+/// [-0.3, 0.9].
+fn trial_angles(k: SequenceKind, t: f64) -> Angles<f64> {
+    let a2 = if k.is_euler() {
+        0.9 + 0.4 * (0.7 * t + 0.2).sin()
+    } else {
+        0.3 + 0.6 * (0.7 * t + 0.2).sin()
+    };
+    Angles::new(
+        2.5 + 1.3 * (1.1 * t).sin(),
+        a2,
+        -2.8 + 2.0 * (0.9 * t).cos(),
+    )
+}
+
+#[test]
+fn matrix_velocity_agrees_with_the_rate_formulas_on_finite_difference_rates() {
+    // The two routes a user has to a joint's angular velocity over a trial:
+    // central differences of the matrices (this crate's velocity, no rate
+    // formula involved), and the engine's rate formulas w = E (da1, da2,
+    // da3) applied to central differences of the decomposed, continuous
+    // angles. Both are second order in the step, so they agree to O(h^2).
+    let (h, n) = (0.01, 401);
+    let times: Vec<f64> = (0..n).map(|i| i as f64 * h).collect();
+    let tilt = Unit::new_normalize(Vector3::new(1.0, 2.0, -0.5));
+    let mut worst = 0.0f64;
+    for k in SequenceKind::ALL {
+        for f in Form::ALL {
+            // The distal segment's orientation relative to the proximal one
+            // (Q): T^T in the frame forms, A in the vector forms.
+            let rel: Vec<Matrix3<f64>> = times
+                .iter()
+                .map(|&t| {
+                    let m = k.compose(f, trial_angles(k, t));
+                    if matches!(f, Form::FrameIntrinsic | Form::FrameExtrinsic) {
+                        m.transpose()
+                    } else {
+                        m
+                    }
+                })
+                .collect();
+            let prox: Vec<_> = times
+                .iter()
+                .map(|&t| Some(Rotation3::from_axis_angle(&tilt, 0.8 * t)))
+                .collect();
+            let dist: Vec<_> = prox
+                .iter()
+                .zip(&rel)
+                .map(|(p, r)| Some(p.unwrap() * Rotation3::from_matrix_unchecked(*r)))
+                .collect();
+            let w = joint_angular_velocity(&prox, &dist, &times).unwrap();
+            // The angles as a trial gives them: decomposed, then continuous.
+            let mut d: Vec<_> = rel
+                .iter()
+                .map(|r| {
+                    let m = if matches!(f, Form::FrameIntrinsic | Form::FrameExtrinsic) {
+                        r.transpose()
+                    } else {
+                        *r
+                    };
+                    k.decompose(f, &m).unwrap()
+                })
+                .collect();
+            rotseq::continuity::make_continuous(&mut d);
+            for i in 1..n - 1 {
+                let a = d[i].angles;
+                let (p, q) = (d[i - 1].angles, d[i + 1].angles);
+                let rates = Angles::new(
+                    (q.a1 - p.a1) / (2.0 * h),
+                    (q.a2 - p.a2) / (2.0 * h),
+                    (q.a3 - p.a3) / (2.0 * h),
+                );
+                let e = k.angular_velocity(f, a, rates);
+                let w = w[i].expect("interior frame");
+                // Moving coordinates are the distal segment's, fixed the
+                // proximal one's (docs/CONVENTIONS.md, rates).
+                let dm = (Vector3::from(e.moving) - w.distal).norm();
+                let df = (Vector3::from(e.fixed) - w.proximal).norm();
+                worst = worst.max(dm).max(df);
+                assert!(dm < 5e-4 && df < 5e-4, "{k} {f} frame {i}: {dm} {df}");
+            }
+        }
+    }
+    eprintln!(
+        "matrix velocity vs rate formulas on finite-difference rates: worst {worst:.3e} rad/s at 100 Hz"
+    );
+}
