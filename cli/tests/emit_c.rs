@@ -8,11 +8,15 @@
 //! with `SequenceKind::decompose_rows_unchecked` / `compose_rows` on the
 //! same input, in f64 and in f32: the same lock flag, angles within 4 eps,
 //! and a recomposition error within the Rust guarantee (4 eps plus the
-//! input's deviation from orthonormality).
+//! input's deviation from orthonormality). The rate functions likewise
+//! against `SequenceKind::angular_velocity` / `angle_rates_from_moving` on
+//! random, near-lock, at-lock, overflowing and non-finite inputs: the same
+//! outcome (0 / Ok, 1 / Singular, 2 / NonFinite, the rates untouched when
+//! not 0) and values within 4 eps relative to the largest component.
 
 mod common;
 
-use rotseq::{Angles, Form, Lock, Real, SequenceKind};
+use rotseq::{Angles, Form, Lock, RatesError, Real, SequenceKind};
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -127,13 +131,21 @@ fn driver(cases: &[(SequenceKind, Form)]) -> String {
          typedef int (*dec_d)(const double (*)[3], double *);\n\
          typedef void (*com_d)(const double *, double (*)[3]);\n\
          typedef int (*dec_f)(const float (*)[3], float *);\n\
-         typedef void (*com_f)(const float *, float (*)[3]);\n",
+         typedef void (*com_f)(const float *, float (*)[3]);\n\
+         typedef void (*vel_d)(const double *, const double *, double *, double *);\n\
+         typedef int (*rat_d)(const double *, const double *, double *);\n\
+         typedef void (*vel_f)(const float *, const float *, float *, float *);\n\
+         typedef int (*rat_f)(const float *, const float *, float *);\n",
     );
     for (ty, suffix, op) in [
         ("dec_d", "", "decompose"),
         ("com_d", "", "compose"),
         ("dec_f", "_f", "decompose"),
         ("com_f", "_f", "compose"),
+        ("vel_d", "", "angular_velocity"),
+        ("rat_d", "", "angle_rates"),
+        ("vel_f", "_f", "angular_velocity"),
+        ("rat_f", "_f", "angle_rates"),
     ] {
         writeln!(s, "static const {ty} T_{ty}[] = {{").unwrap();
         for &(k, f) in cases {
@@ -167,6 +179,28 @@ fn driver(cases: &[(SequenceKind, Form)]) -> String {
             if (scanf("%f %f %f", &a[0], &a[1], &a[2]) != 3) return 2;
             T_com_f[k](a, m);
             for (i = 0; i < 9; i++) printf(i < 8 ? "%.9g " : "%.9g\n", (double)m[i / 3][i % 3]);
+        } else if (op == 'v' || op == 'r') {
+            /* angles and rates (v) or omega_moving (r); rates start as 7 to show "untouched". */
+            double a[3], x[3], wm[3], wf[3], r[3] = {7, 7, 7};
+            if (scanf("%lf %lf %lf %lf %lf %lf", &a[0], &a[1], &a[2], &x[0], &x[1], &x[2]) != 6) return 2;
+            if (op == 'v') {
+                T_vel_d[k](a, x, wm, wf);
+                printf("%.17g %.17g %.17g %.17g %.17g %.17g\n", wm[0], wm[1], wm[2], wf[0], wf[1], wf[2]);
+            } else {
+                i = T_rat_d[k](a, x, r);
+                printf("%d %.17g %.17g %.17g\n", i, r[0], r[1], r[2]);
+            }
+        } else if (op == 'u' || op == 'q') {
+            float a[3], x[3], wm[3], wf[3], r[3] = {7, 7, 7};
+            if (scanf("%f %f %f %f %f %f", &a[0], &a[1], &a[2], &x[0], &x[1], &x[2]) != 6) return 2;
+            if (op == 'u') {
+                T_vel_f[k](a, x, wm, wf);
+                printf("%.9g %.9g %.9g %.9g %.9g %.9g\n", (double)wm[0], (double)wm[1], (double)wm[2],
+                       (double)wf[0], (double)wf[1], (double)wf[2]);
+            } else {
+                i = T_rat_f[k](a, x, r);
+                printf("%d %.9g %.9g %.9g\n", i, (double)r[0], (double)r[1], (double)r[2]);
+            }
         } else {
             return 3;
         }
@@ -341,6 +375,180 @@ where
     w
 }
 
+/// The rate inputs of one form: (angles, rates or omega) pairs: random,
+/// near lock (the middle angle 1e-1 ... 1e-16 from each singular value),
+/// at the singular values as f64 rounds them (where Euler's sin(0) is
+/// exactly 0 and the rest are tiny but not 0), huge angular velocities
+/// next to lock (dividing overflows), and NaN / infinite components.
+fn rate_inputs(k: SequenceKind, rng: &mut Rng) -> Vec<[f64; 6]> {
+    use std::f64::consts::PI;
+    let mut v = Vec::new();
+    let vec3 = |rng: &mut Rng, a2: f64| {
+        [
+            rng.unit() * PI,
+            a2,
+            rng.unit() * PI,
+            rng.unit() * 3.0,
+            rng.unit() * 3.0,
+            rng.unit() * 3.0,
+        ]
+    };
+    for _ in 0..100 {
+        let a2 = if is_euler(k) {
+            (rng.unit() + 1.0) * PI / 2.0
+        } else {
+            rng.unit() * PI / 2.0
+        };
+        v.push(vec3(rng, a2));
+    }
+    let locks: [f64; 2] = if is_euler(k) {
+        [0.0, PI]
+    } else {
+        [PI / 2.0, -PI / 2.0]
+    };
+    for at in locks {
+        for e in 1..=16 {
+            let offset = 10f64.powi(-e) * if at > 0.0 { -1.0 } else { 1.0 };
+            v.push(vec3(rng, at + offset));
+        }
+        for _ in 0..5 {
+            v.push(vec3(rng, at));
+        }
+        let mut huge = vec3(rng, at);
+        huge[3..].iter_mut().for_each(|x| *x *= 1e300);
+        v.push(huge);
+    }
+    for bad in [f64::NAN, f64::INFINITY] {
+        for pos in 0..6 {
+            let mut x = vec3(rng, 0.5);
+            x[pos] = bad;
+            v.push(x);
+        }
+    }
+    v
+}
+
+/// Worst numbers of the rate functions over all inputs of one precision.
+#[derive(Default, Debug)]
+struct RateWorst {
+    velocity_rel_eps: f64,
+    rates_rel_eps: f64,
+    singular: usize,
+    non_finite: usize,
+    n: usize,
+}
+
+/// The largest |c - r| / (eps * max(|r|_inf, tiny)) over three components.
+fn rel_eps(c: &[f64], r: &[f64], eps: f64) -> f64 {
+    let scale = r
+        .iter()
+        .fold(0.0f64, |m, x| m.max(x.abs()))
+        .max(f64::MIN_POSITIVE);
+    c.iter()
+        .zip(r)
+        .fold(0.0f64, |m, (x, y)| m.max((x - y).abs() / (eps * scale)))
+}
+
+/// Compares the driver's rate functions in precision T with the Rust ones.
+fn compare_rates<T: Real + std::str::FromStr + std::fmt::Debug>(
+    exe: &Path,
+    cases: &[(SequenceKind, Form)],
+    all: &[Vec<[f64; 6]>],
+    vop: char,
+    rop: char,
+) -> RateWorst
+where
+    <T as std::str::FromStr>::Err: std::fmt::Debug,
+{
+    let eps = T::EPSILON.to_f64();
+    let conv = |x: &[f64; 6]| x.map(T::from_f64);
+    let mut input = String::new();
+    for (i, xs) in all.iter().enumerate() {
+        for op in [vop, rop] {
+            for x in xs {
+                write!(input, "{op} {i}").unwrap();
+                for y in conv(x) {
+                    write!(input, " {y:?}").unwrap();
+                }
+                input.push('\n');
+            }
+        }
+    }
+    let lines = run(exe, &input);
+    let mut it = lines.iter();
+    let parse = |line: &str| -> Vec<f64> {
+        line.split(' ')
+            .map(|x| x.parse::<T>().unwrap().to_f64())
+            .collect()
+    };
+    let mut w = RateWorst::default();
+    for (i, xs) in all.iter().enumerate() {
+        let (k, f) = cases[i];
+        for x in xs {
+            let x = conv(x);
+            let angles = Angles::new(x[0], x[1], x[2]);
+            let c = parse(it.next().expect("one line per velocity"));
+            let r = k.angular_velocity(f, angles, Angles::new(x[3], x[4], x[5]));
+            let r: Vec<f64> = r
+                .moving
+                .iter()
+                .chain(&r.fixed)
+                .map(|v| v.to_f64())
+                .collect();
+            if x.iter().all(|v| v.is_finite()) {
+                let d = rel_eps(&c[..3], &r[..3], eps).max(rel_eps(&c[3..], &r[3..], eps));
+                w.velocity_rel_eps = w.velocity_rel_eps.max(d);
+                assert!(
+                    d <= 4.0,
+                    "{k} {f:?}: angular velocity differs by {d} eps at {x:?}: C {c:?}, Rust {r:?}"
+                );
+            }
+        }
+        for x in xs {
+            let x = conv(x);
+            let angles = Angles::new(x[0], x[1], x[2]);
+            let line = it.next().expect("one line per angle-rate call");
+            let (flag, c) = line.split_once(' ').unwrap();
+            let c = parse(c);
+            w.n += 1;
+            match k.angle_rates_from_moving(f, angles, [x[3], x[4], x[5]]) {
+                Ok(r) => {
+                    assert_eq!(
+                        flag, "0",
+                        "{k} {f:?}: C flags {flag} where Rust succeeds at {x:?}"
+                    );
+                    let r = [r.rates.a1, r.rates.a2, r.rates.a3].map(|v| v.to_f64());
+                    let d = rel_eps(&c, &r, eps);
+                    w.rates_rel_eps = w.rates_rel_eps.max(d);
+                    assert!(
+                        d <= 4.0,
+                        "{k} {f:?}: angle rates differ by {d} eps at {x:?}: C {c:?}, Rust {r:?}"
+                    );
+                }
+                Err(e) => {
+                    let want = match e {
+                        RatesError::Singular { .. } => {
+                            w.singular += 1;
+                            "1"
+                        }
+                        RatesError::NonFinite => {
+                            w.non_finite += 1;
+                            "2"
+                        }
+                    };
+                    assert_eq!(
+                        flag, want,
+                        "{k} {f:?}: C flags {flag} where Rust gives {e:?} at {x:?}"
+                    );
+                    assert_eq!(c, [7.0; 3], "{k} {f:?}: C wrote the rates on {e:?}");
+                }
+            }
+        }
+    }
+    assert!(it.next().is_none(), "the driver wrote extra lines");
+    w
+}
+
 #[test]
 fn emitted_c_matches_the_rust_functions() {
     let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("emit_c");
@@ -372,6 +580,10 @@ fn emitted_c_matches_the_rust_functions() {
     );
     let mut rng = Rng(0x5eed_e417);
     let all: Vec<Vec<M>> = cases.iter().map(|&(k, f)| inputs(k, f, &mut rng)).collect();
+    let rate_all: Vec<Vec<[f64; 6]>> = cases
+        .iter()
+        .map(|&(k, _)| rate_inputs(k, &mut rng))
+        .collect();
     for exe in [&c, &cpp] {
         let w64 = compare::<f64>(exe, &cases, &all, 'd', 'c');
         let w32 = compare::<f32>(exe, &cases, &all, 'f', 'g');
@@ -381,6 +593,21 @@ fn emitted_c_matches_the_rust_functions() {
         }
         eprintln!(
             "{}: f64 {w64:?}\n{}: f32 {w32:?}",
+            exe.display(),
+            exe.display()
+        );
+        let r64 = compare_rates::<f64>(exe, &cases, &rate_all, 'v', 'r');
+        let r32 = compare_rates::<f32>(exe, &cases, &rate_all, 'u', 'q');
+        // Every outcome is present: singular (Euler's exact sin(0), the
+        // overflowing huge velocities), non-finite, and ordinary.
+        for r in [&r64, &r32] {
+            assert!(
+                r.singular > 0 && r.non_finite > 0 && r.singular + r.non_finite < r.n,
+                "{r:?}"
+            );
+        }
+        eprintln!(
+            "{}: rates f64 {r64:?}\n{}: rates f32 {r32:?}",
             exe.display(),
             exe.display()
         );

@@ -165,7 +165,11 @@ fn cofactor(m: &Mat3, i: usize, j: usize) -> Poly {
     let cs: Vec<usize> = (0..3).filter(|&k| k != j).collect();
     let e = |a: usize, b: usize| &m.rows[rs[a]][cs[b]];
     let p = e(0, 0).mul(e(1, 1)).sub(&e(0, 1).mul(e(1, 0)));
-    pass::simplify(&if (i + j).is_multiple_of(2) { p } else { p.neg() })
+    pass::simplify(&if (i + j).is_multiple_of(2) {
+        p
+    } else {
+        p.neg()
+    })
 }
 
 /// The inverse of `e`, whose determinant is `sign * lock`, applied to the

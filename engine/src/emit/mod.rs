@@ -31,6 +31,11 @@ pub enum Atom {
     Sin(usize),
     /// `c1`, `c2`, `c3`: the cosine.
     Cos(usize),
+    /// `d1`, `d2`, `d3`: the rate of angle a(i+1), in the rate functions.
+    Rate(usize),
+    /// `w1`, `w2`, `w3`: component i of the angular velocity given to the
+    /// angle-rate function (moving coordinates).
+    Omega(usize),
 }
 
 /// One signed product `coef * atom * atom ...` of an [`Expr`].
@@ -186,6 +191,121 @@ pub struct Plan {
     /// The derivation in the text format (`tIJ = ...`, the three angle
     /// lines, the two lock lines), for the comment blocks.
     pub formulas: Vec<String>,
+    /// The rate functions, from the engine's rate derivation.
+    pub rates: RatePlan,
+}
+
+/// The rate functions of one form: the angular velocity from the angle
+/// rates, and the angle rates from the angular velocity in moving
+/// coordinates with the singular factor as the one divisor, as the
+/// generated Rust `angular_velocity_*` / `angle_rates_from_moving_*` compute
+/// them (`rotseq::__private::finish_angle_rates` for the last step).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct RatePlan {
+    /// w_m = E_m (d1, d2, d3), in `s1..c3` and `d1..d3`.
+    pub omega_moving: [Expr; 3],
+    /// w_f = E_f (d1, d2, d3).
+    pub omega_fixed: [Expr; 3],
+    /// The part of each rate with no divisor, in `s1..c3` and `w1..w3`.
+    pub whole: [Expr; 3],
+    /// The part of each rate divided by the lock factor.
+    pub over: [Expr; 3],
+    /// The lock factor: `c2` (Cardan) or `s2` (Euler), signed as the
+    /// inverse divides by it.
+    pub lock: Atom,
+    /// The engine's text rendering of the rates: the six angular-velocity
+    /// lines, the three angle-rate lines and the singular line (the
+    /// acceleration lines left out: not emitted).
+    pub formulas: Vec<String>,
+}
+
+impl RatePlan {
+    fn new(d: &Derivation) -> Result<RatePlan, DeriveError> {
+        use crate::symbolic::{Symbol, VelocityFrame};
+        let r = &d.rates;
+        let atom = |f: &Factor| match f {
+            Factor::Sin(a) => Some(Atom::Sin(a.single()?.index())),
+            Factor::Cos(a) => Some(Atom::Cos(a.single()?.index())),
+            Factor::Sym(Symbol::Rate(a)) => Some(Atom::Rate(a.index())),
+            Factor::Sym(Symbol::Omega(VelocityFrame::Moving, i)) => {
+                Some(Atom::Omega(usize::from(*i)))
+            }
+            Factor::Sym(_) | Factor::Entry(..) => None,
+        };
+        let exprs = |ps: &[Poly; 3]| -> Result<[Expr; 3], DeriveError> {
+            Ok([
+                Expr::from_poly(&ps[0], &atom)?,
+                Expr::from_poly(&ps[1], &atom)?,
+                Expr::from_poly(&ps[2], &atom)?,
+            ])
+        };
+        let lock = atom(&r.lock_factor).ok_or_else(|| {
+            DeriveError(format!("no code for the lock factor {:?}", r.lock_factor))
+        })?;
+        let text = text::rates(d, &Names::standard());
+        // The text rendering: 6 angular-velocity lines, 3 angle-rate lines,
+        // 3 acceleration lines, the singular line.
+        let lines: Vec<&str> = text.lines().collect();
+        if lines.len() != 13 {
+            return Err(DeriveError(format!(
+                "{}: the rate text has {} lines, not 13",
+                d.sequence,
+                lines.len()
+            )));
+        }
+        let formulas = lines[..9]
+            .iter()
+            .chain(&lines[12..])
+            .map(|l| l.to_string())
+            .collect();
+        Ok(RatePlan {
+            omega_moving: exprs(&r.omega_moving)?,
+            omega_fixed: exprs(&r.omega_fixed)?,
+            whole: exprs(&r.from_moving.whole)?,
+            over: exprs(&r.from_moving.over)?,
+            lock,
+            formulas,
+        })
+    }
+
+    /// The comment lines above the angular-velocity function.
+    pub fn velocity_doc(&self, p: &Plan) -> Vec<String> {
+        let mut v = vec![
+            format!(
+                "{}, {}: the angular velocity from the angle rates (d/dt of a1, a2, a3 = phi, theta, psi),",
+                p.sequence.name(),
+                p.form.label()
+            ),
+            "in moving (body) and fixed (space) coordinates, w = E (dphi, dtheta, dpsi):".into(),
+        ];
+        v.extend(self.formulas[..6].iter().map(|l| format!("  {l}")));
+        v
+    }
+
+    /// The comment lines above the angle-rate function; `singular` says
+    /// what the function does at the singularity in its language.
+    pub fn rates_doc(&self, p: &Plan, singular: &str) -> Vec<String> {
+        let mut v = vec![
+            format!(
+                "{}, {}: the angle rates (dphi, dtheta, dpsi) from the angular velocity in moving",
+                p.sequence.name(),
+                p.form.label()
+            ),
+            "coordinates (omega_moving_x, _y, _z = w1, w2, w3 in the code), the singular factor kept".into(),
+            "as the one divisor:".into(),
+        ];
+        v.extend(self.formulas[6..].iter().map(|l| format!("  {l}")));
+        v.push(
+            "Singular (as rotseq's angle_rates_from_moving): when the factor is exactly 0, or when"
+                .into(),
+        );
+        v.push(
+            "dividing by it overflows (a rate not finite); computed otherwise, however close (the error grows like eps / factor)."
+                .into(),
+        );
+        v.push(singular.into());
+        v
+    }
 }
 
 impl Plan {
@@ -266,6 +386,7 @@ impl Plan {
             compose,
             locks,
             formulas,
+            rates: RatePlan::new(d)?,
         })
     }
 

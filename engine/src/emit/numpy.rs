@@ -21,6 +21,8 @@ fn atom(a: Atom) -> String {
         Atom::Cn3 => "cn3".into(),
         Atom::Sin(i) => format!("s{}", i + 1),
         Atom::Cos(i) => format!("c{}", i + 1),
+        Atom::Rate(i) => format!("d{}", i + 1),
+        Atom::Omega(i) => format!("w{}", i + 1),
     }
 }
 
@@ -114,6 +116,70 @@ fn compose(out: &mut String, p: &Plan) {
     out.push_str("    return m\n\n\n");
 }
 
+fn trig(out: &mut String) {
+    out.push_str("    with np.errstate(invalid=\"ignore\"):\n");
+    for i in 0..3 {
+        out.push_str(&format!(
+            "        s{n} = np.sin(a[..., {i}])\n        c{n} = np.cos(a[..., {i}])\n",
+            n = i + 1
+        ));
+    }
+}
+
+fn angular_velocity(out: &mut String, p: &Plan) {
+    let r = &p.rates;
+    out.push_str(&format!(
+        "def {}_angular_velocity(angles, rates):\n",
+        p.stem
+    ));
+    docstring(
+        out,
+        &r.velocity_doc(p),
+        &[
+            "angles, rates: arrays of shape (..., 3), broadcast together; float32 kept when both are.\n    Returns (omega_moving, omega_fixed), each (..., 3).",
+        ],
+    );
+    out.push_str("    a, d = _pair(angles, rates)\n    dt = a.dtype\n");
+    trig(out);
+    for i in 0..3 {
+        out.push_str(&format!("    d{n} = d[..., {i}]\n", n = i + 1));
+    }
+    for (name, es) in [("wm", &r.omega_moving), ("wf", &r.omega_fixed)] {
+        for (i, e) in es.iter().enumerate() {
+            out.push_str(&format!("    {name}{i} = {}\n", expr(e)));
+        }
+    }
+    out.push_str("    return _stack3(wm0, wm1, wm2, a), _stack3(wf0, wf1, wf2, a)\n\n\n");
+}
+
+fn angle_rates(out: &mut String, p: &Plan) {
+    let r = &p.rates;
+    out.push_str(&format!(
+        "def {}_angle_rates(angles, omega_moving):\n",
+        p.stem
+    ));
+    docstring(
+        out,
+        &r.rates_doc(p, "Returns (rates, singular): rates (..., 3), NaN where singular or where an input is NaN or infinite;"),
+        &["angles, omega_moving: arrays of shape (..., 3), broadcast together; float32 kept when both are.\n    singular (...) bool: True where rotseq returns RatesError::Singular (False for NaN/inf input)."],
+    );
+    out.push_str("    a, w = _pair(angles, omega_moving)\n    dt = a.dtype\n");
+    for i in 0..3 {
+        out.push_str(&format!("    w{n} = w[..., {i}]\n", n = i + 1));
+    }
+    trig(out);
+    out.push_str(&format!("    lock = {}\n", atom(r.lock)));
+    out.push_str("    with np.errstate(divide=\"ignore\", invalid=\"ignore\", over=\"ignore\"):\n");
+    for (name, es) in [("whole", &r.whole), ("over", &r.over)] {
+        for (i, e) in es.iter().enumerate() {
+            out.push_str(&format!("        {name}{i} = {}\n", expr(e)));
+        }
+    }
+    out.push_str(
+        "        rates = _stack3(whole0 + over0 / lock, whole1 + over1 / lock, whole2 + over2 / lock, a)\n         \x20   finite = np.all(np.isfinite(a), axis=-1) & np.all(np.isfinite(w), axis=-1)\n         \x20   singular = finite & ((lock == 0) | ~np.all(np.isfinite(rates), axis=-1))\n         \x20   rates[~finite | singular] = np.nan\n         \x20   return rates, singular\n\n\n",
+    );
+}
+
 const PRELUDE: &str = r#"import numpy as np
 
 
@@ -135,6 +201,20 @@ def _angles(a):
     if a.ndim < 1 or a.shape[-1] != 3:
         raise ValueError(f"expected an array of shape (..., 3), got {a.shape}")
     return a
+
+
+def _pair(x, y):
+    # Two (..., 3) arrays in one type (float32 when both are), broadcast together.
+    x, y = np.asarray(x), np.asarray(y)
+    dt = np.float32 if x.dtype == np.float32 and y.dtype == np.float32 else np.float64
+    x, y = _angles(x.astype(dt, copy=False)), _angles(y.astype(dt, copy=False))
+    return np.broadcast_arrays(x, y)
+
+
+def _stack3(p, q, r, like):
+    # A constant component (a scalar) takes the shape of the others.
+    shape = like.shape[:-1]
+    return np.stack([np.broadcast_to(v, shape) for v in (p, q, r)], axis=-1).astype(like.dtype)
 
 
 def _const(n, dt):
@@ -163,7 +243,9 @@ pub fn module(plans: &[Plan], version: &str) -> String {
         String::new(),
         "For each sequence <seq> (xyz, ..., zyz) and form <form> (frame_intrinsic, ...):".into(),
         "  <seq>_<form>_decompose(m) -> (angles, locked), m of shape (..., 3, 3);".into(),
-        "  <seq>_<form>_compose(angles) -> m, angles of shape (..., 3).".into(),
+        "  <seq>_<form>_compose(angles) -> m, angles of shape (..., 3);".into(),
+        "  <seq>_<form>_angular_velocity(angles, rates) -> (omega_moving, omega_fixed), (..., 3) each;".into(),
+        "  <seq>_<form>_angle_rates(angles, omega_moving) -> (rates, singular).".into(),
         "Vectorised: no Python loop over matrices. float32 input stays float32 (threshold 2 eps of"
             .into(),
         "float32), anything else is computed in float64.".into(),
@@ -176,7 +258,11 @@ pub fn module(plans: &[Plan], version: &str) -> String {
         decompose(&mut out, p);
         compose(&mut out, p);
         names.push(format!("{}_decompose", p.stem));
+        angular_velocity(&mut out, p);
+        angle_rates(&mut out, p);
         names.push(format!("{}_compose", p.stem));
+        names.push(format!("{}_angular_velocity", p.stem));
+        names.push(format!("{}_angle_rates", p.stem));
     }
     out.push_str("__all__ = [\n");
     for n in names {
