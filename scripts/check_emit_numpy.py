@@ -19,6 +19,18 @@ decimals) and `rotseq compose`. Checked, in float64:
 In float32 (no f32 path in the CLI): the same recomposition guarantee with
 float32's eps, the float32 input as the reference.
 
+The rate functions have no CLI counterpart; their reference is independent
+of the engine's rate derivation: the angular velocity by central
+differences (step FD_STEP) of a composed matrix along the angle rates,
+read off the definitions of docs/CONVENTIONS.md ([w_m]x = T dT^T and
+[w_f]x = dT^T T in frame forms, [w_m]x = A^T dA and [w_f]x = dA A^T in
+vector forms). Checked: the emitted angular velocity within FD_TOL of it
+(relative to the largest rate); the emitted angle rates from the
+finite-difference w_m within FD_TOL / |lock factor| of the rates; singular
+exactly where rotseq's angle_rates_from_moving is (Euler's sin(0) = 0, an
+overflowing division), rates NaN there and for NaN input (not singular);
+float32 in, float32 out, within 8 eps32 of the float64 answer (relative).
+
 Usage: python3 scripts/check_emit_numpy.py path/to/rotseq
 The helpers are shared with scripts/check_emit_octave.py.
 """
@@ -37,6 +49,10 @@ FORMS = [("frame_intrinsic", []), ("frame_extrinsic", ["--extrinsic"]),
          ("vector_intrinsic", ["--vector"]), ("vector_extrinsic", ["--vector", "--extrinsic"])]
 EPS64 = np.finfo(np.float64).eps
 EPS32 = np.finfo(np.float32).eps
+# Central differences: truncation ~ FD_STEP^2 |rates|^3 / 6, rounding
+# ~ eps / FD_STEP; with rates up to 3 the sum measures 1.5e-9 at most.
+FD_STEP = 1e-5
+FD_TOL = 1e-8
 
 
 def cases():
@@ -143,6 +159,91 @@ def check_f32_recomposition(label, w, m32, angles32, back):
                  f"on {m32[i].tolist()}: angles {angles32[i].tolist()}")
 
 
+def rate_inputs(seq, rng, n=100):
+    """(angles, rates) pairs: random, and near each singular value (1e-1 ... 1e-8 from it)."""
+    euler = seq[0] == seq[2]
+    a = rng.uniform(-np.pi, np.pi, (n, 3))
+    a[:, 1] = rng.uniform(0, np.pi, n) if euler else rng.uniform(-np.pi / 2, np.pi / 2, n)
+    near = []
+    for at in ([0.0, np.pi] if euler else [np.pi / 2, -np.pi / 2]):
+        b = rng.uniform(-np.pi, np.pi, (8, 3))
+        b[:, 1] = at - np.sign(at or 1.0) * 10.0 ** -np.arange(1, 9)
+        near.append(b)
+    a = np.concatenate([a] + near)
+    return a, rng.uniform(-3, 3, a.shape)
+
+
+def lock_factor(seq, angles):
+    """cos(a2) (Cardan) or sin(a2) (Euler): |det E|, CONVENTIONS.md."""
+    return np.sin(angles[:, 1]) if seq[0] == seq[2] else np.cos(angles[:, 1])
+
+
+def fd_omega(compose, form, angles, rates):
+    """(w_m, w_f) by central differences of compose along the rates."""
+    m = compose(angles)
+    dm = (compose(angles + FD_STEP * rates) - compose(angles - FD_STEP * rates)) / (2 * FD_STEP)
+    mt, dmt = np.swapaxes(m, -1, -2), np.swapaxes(dm, -1, -2)
+    if form.startswith("frame"):
+        sm, sf = m @ dmt, dmt @ m
+    else:
+        sm, sf = mt @ dm, dm @ mt
+    unskew = lambda s: np.stack([s[:, 2, 1], s[:, 0, 2], s[:, 1, 0]], axis=-1)
+    return unskew(sm), unskew(sf)
+
+
+class RateWorst:
+    """Worst rate numbers over all forms."""
+
+    def __init__(self):
+        self.velocity = self.rates = self.f32 = 0.0
+        self.n = self.singular = 0
+
+    def __str__(self):
+        return (f"{self.n} inputs: angular velocity vs central differences {self.velocity:.3g} (relative), "
+                f"angle rates from the differenced w_m {self.rates:.3g} (relative, times |lock factor|), "
+                f"float32 vs float64 {self.f32:.3g} eps32; {self.singular} singular as expected")
+
+
+def check_rates(label, w, seq, angles, rates, wm, wf, fd, back):
+    """wm, wf: the emitted angular velocity; fd: the differenced (w_m, w_f);
+    back: the emitted angle rates from fd's w_m."""
+    scale = np.abs(rates).max(axis=-1)
+    dv = np.maximum(np.abs(wm - fd[0]).max(axis=-1), np.abs(wf - fd[1]).max(axis=-1)) / scale
+    dr = np.abs(back - rates).max(axis=-1) * np.abs(lock_factor(seq, angles)) / scale
+    w.velocity = max(w.velocity, dv.max())
+    w.rates = max(w.rates, dr.max())
+    w.n += len(angles)
+    for name, d in [("angular velocity", dv), ("angle rates", dr)]:
+        if not d.max() <= FD_TOL:
+            i = int(np.nanargmax(d))
+            sys.exit(f"FAIL {label}: {name} {d[i]:.3g} from the central differences at "
+                     f"angles {angles[i].tolist()}, rates {rates[i].tolist()}")
+
+
+def singular_inputs(seq, rng):
+    """(angles, omega, expected singular): Euler at sin(0) = 0 exactly, huge w next to
+    lock (the division overflows), NaN / inf components (not singular), one ordinary."""
+    euler = seq[0] == seq[2]
+    a = rng.uniform(-np.pi, np.pi, (4, 3))
+    a[:, 1] = [0.0 if euler else np.pi / 2, 1e-300 if euler else np.pi / 2, 0.5, 0.5]
+    w = rng.uniform(-3, 3, (4, 3))
+    w[1] *= 1e300
+    w[2, 0] = np.nan
+    w[3, 1] = np.inf
+    # Cardan: cos(pi/2) is 6e-17, not 0: not singular, rates huge but finite.
+    return a, w, np.array([euler, True, False, False])
+
+
+def check_singular(label, w, angles, omega, want, rates, singular):
+    if not np.array_equal(singular, want):
+        sys.exit(f"FAIL {label}: singular {singular.tolist()}, expected {want.tolist()}")
+    bad = np.isnan(rates).any(axis=-1)
+    want_nan = want | ~np.isfinite(omega).all(axis=-1)
+    if not (np.array_equal(bad, want_nan) and np.isnan(rates[want_nan]).all()):
+        sys.exit(f"FAIL {label}: rates {rates.tolist()} not NaN exactly where singular or non-finite")
+    w.singular += int(want.sum())
+
+
 def load_module(rotseq, folder):
     path = os.path.join(folder, "rotseq_emitted.py")
     with open(path, "w") as f:
@@ -156,7 +257,7 @@ def load_module(rotseq, folder):
 def main():
     rotseq = sys.argv[1] if len(sys.argv) > 1 else "target/debug/rotseq"
     rng = np.random.default_rng(13)
-    w64, w32 = Worst(), Worst()
+    w64, w32, wr = Worst(), Worst(), RateWorst()
     with tempfile.TemporaryDirectory() as folder:
         mod = load_module(rotseq, folder)
         for seq, form, flags in cases():
@@ -183,9 +284,39 @@ def main():
             a32, _ = decompose(m32)
             assert a32.dtype == np.float32
             check_f32_recomposition(label, w32, m32, a32, rust_compose(rotseq, seq, flags, a32))
+
+            velocity = getattr(mod, f"{stem}_angular_velocity")
+            angle_rates = getattr(mod, f"{stem}_angle_rates")
+            angles, rates = rate_inputs(seq, rng)
+            wm, wf = velocity(angles, rates)
+            fd = fd_omega(compose, form, angles, rates)
+            back, singular = angle_rates(angles, fd[0])
+            assert wm.shape == angles.shape and wm.dtype == np.float64 and not singular.any()
+            check_rates(label, wr, seq, angles, rates, wm, wf, fd, back)
+            # Batch shape and broadcasting: the same answers element for element.
+            half = len(angles) // 2
+            wm2, _ = velocity(angles[:2 * half].reshape(2, half, 3), rates[:2 * half].reshape(2, half, 3))
+            r1, _ = angle_rates(angles[0], wm[:3])
+            if not (np.array_equal(wm2.reshape(-1, 3), wm[:2 * half])
+                    and np.array_equal(r1[0], angle_rates(angles[:1], wm[:1])[0][0])):
+                sys.exit(f"FAIL {label}: batch or broadcast rates differ")
+            a, om, want = singular_inputs(seq, rng)
+            check_singular(label, wr, a, om, want, *angle_rates(a, om))
+            # float32 stays float32, close to the float64 answer.
+            wm32, _ = velocity(angles.astype(np.float32), rates.astype(np.float32))
+            r32, _ = angle_rates(angles.astype(np.float32), wm.astype(np.float32))
+            assert wm32.dtype == np.float32 and r32.dtype == np.float32
+            keep = np.abs(lock_factor(seq, angles)) > 0.1
+            d32 = max((np.abs(wm32 - wm).max(axis=-1) / np.abs(rates).max(axis=-1)).max(),
+                      (np.abs(r32 - rates)[keep].max(axis=-1) * np.abs(lock_factor(seq, angles[keep]))
+                       / np.abs(rates[keep]).max(axis=-1)).max()) / EPS32
+            wr.f32 = max(wr.f32, d32)
+            if d32 > 8:
+                sys.exit(f"FAIL {label}: float32 rates {d32:.3g} eps32 from float64")
     print(f"numpy float64, all 48 forms: {w64}")
     print(f"numpy float32, all 48 forms: {w32.n} matrices: recomposition error beyond the input's "
           f"deviation {w32.excess:.3g} eps (float32)")
+    print(f"numpy rates, all 48 forms: {wr}")
 
 
 if __name__ == "__main__":

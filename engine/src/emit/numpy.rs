@@ -176,7 +176,13 @@ fn angle_rates(out: &mut String, p: &Plan) {
         }
     }
     out.push_str(
-        "        rates = _stack3(whole0 + over0 / lock, whole1 + over1 / lock, whole2 + over2 / lock, a)\n         \x20   finite = np.all(np.isfinite(a), axis=-1) & np.all(np.isfinite(w), axis=-1)\n         \x20   singular = finite & ((lock == 0) | ~np.all(np.isfinite(rates), axis=-1))\n         \x20   rates[~finite | singular] = np.nan\n         \x20   return rates, singular\n\n\n",
+        concat!(
+            "        rates = _stack3(whole0 + over0 / lock, whole1 + over1 / lock, whole2 + over2 / lock, a)\n",
+            "    finite = np.all(np.isfinite(a), axis=-1) & np.all(np.isfinite(w), axis=-1)\n",
+            "    singular = finite & ((lock == 0) | ~np.all(np.isfinite(rates), axis=-1))\n",
+            "    rates[~finite | singular] = np.nan\n",
+            "    return rates, singular\n\n\n",
+        ),
     );
 }
 
