@@ -3,7 +3,10 @@
 GNU Octave, against the Rust functions, for all 12 sequences x 4 forms: the
 same inputs and comparisons as scripts/check_emit_numpy.py (lock flags,
 angles within 4 eps, the recomposition guarantee, compose within 4 eps, and
-the float32 / `single` recomposition guarantee). One Octave run does all 48
+the float32 / `single` recomposition guarantee), and the rate functions
+against central differences of `rotseq compose` (the same checks as the
+NumPy script: independent of the engine's rate derivation, FD_TOL, the
+singular cases, single within 8 eps32 of double). One Octave run does all 48
 forms: Python writes the inputs as text with 17 significant digits (exact
 for float64), Octave writes its answers likewise.
 
@@ -18,9 +21,11 @@ import tempfile
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from check_emit_numpy import (EPS64, Worst, cases, check_answers,  # noqa: E402
-                              check_f32_recomposition, inputs, run,
-                              rust_compose, rust_decompose)
+from check_emit_numpy import (EPS32, EPS64, RateWorst, Worst, cases,  # noqa: E402
+                              check_answers, check_f32_recomposition,
+                              check_rates, check_singular, fd_omega, inputs,
+                              lock_factor, rate_inputs, run, rust_compose,
+                              rust_decompose, singular_inputs)
 
 # Per form: read N x 9 row-major rows, decompose in double and single,
 # compose the Rust angles; write angles and flags, and compose's 9 entries.
@@ -36,20 +41,33 @@ r = dlmread('{d}/ang_{i}.txt', ' ');
 c = rotseq_{stem}_compose(r);
 c = reshape(permute(c, [2 1 3]), 9, [])';
 f = fopen('{d}/com_{i}.txt', 'w'); fprintf(f, [repmat('%.17g ', 1, 8), '%.17g\\n'], c'); fclose(f);
+x = dlmread('{d}/rin_{i}.txt', ' ');
+[wm, wf] = rotseq_{stem}_angular_velocity(x(:, 1:3), x(:, 4:6));
+[r, s] = rotseq_{stem}_angle_rates(x(:, 1:3), x(:, 7:9));
+f = fopen('{d}/rout_{i}.txt', 'w'); fprintf(f, [repmat('%.17g ', 1, 9), '%d\\n'], [wm, wf, r, double(s)]'); fclose(f);
+[wm, wf] = rotseq_{stem}_angular_velocity(single(x(:, 1:3)), single(x(:, 4:6)));
+[r, s] = rotseq_{stem}_angle_rates(single(x(:, 1:3)), single(x(:, 7:9)));
+if ~strcmp(class(wm), 'single') || ~strcmp(class(r), 'single'), error('single in, double out'); end
+f = fopen('{d}/rout32_{i}.txt', 'w'); fprintf(f, [repmat('%.9g ', 1, 9), '%d\\n'], double([wm, wf, r, double(s)])'); fclose(f);
+x = dlmread('{d}/sin_{i}.txt', ' ');
+[r, s] = rotseq_{stem}_angle_rates(x(:, 1:3), x(:, 4:6));
+f = fopen('{d}/sout_{i}.txt', 'w'); fprintf(f, '%.17g %.17g %.17g %d\\n', [r, double(s)]'); fclose(f);
 """
 
 
 def write_rows(path, rows, digits=17):
     with open(path, "w") as f:
         for r in rows:
-            f.write(" ".join(f"{float(x):.{digits}g}" for x in r) + "\n")
+            # Octave's dlmread spells non-finite numbers NaN and Inf.
+            f.write(" ".join(f"{float(x):.{digits}g}".replace("nan", "NaN").replace("inf", "Inf")
+                             for x in r) + "\n")
 
 
 def main():
     rotseq = sys.argv[1] if len(sys.argv) > 1 else "target/debug/rotseq"
     octave = sys.argv[2] if len(sys.argv) > 2 else "octave"
     rng = np.random.default_rng(13)
-    w64, w32 = Worst(), Worst()
+    w64, w32, wr = Worst(), Worst(), RateWorst()
     with tempfile.TemporaryDirectory() as d:
         mdir = os.path.join(d, "m")
         run(rotseq, ["emit", "matlab", "--out", mdir], "")
@@ -61,14 +79,22 @@ def main():
             write_rows(os.path.join(d, f"in_{i}.txt"), ms.reshape(-1, 9))
             write_rows(os.path.join(d, f"ang_{i}.txt"), ra)
             script.append(OCTAVE_FORM.format(d=d, i=i, stem=f"{seq.lower()}_{form}"))
-            data.append((ms, ra, rl))
+            # Rates: angles, rates, and the differenced w_m angle_rates gets
+            # (in double, and rounded to single for the single check).
+            angles, rates = rate_inputs(seq, rng)
+            com = lambda a, seq=seq, flags=flags: rust_compose(rotseq, seq, flags, a)
+            fd = fd_omega(com, form, angles, rates)
+            write_rows(os.path.join(d, f"rin_{i}.txt"), np.hstack([angles, rates, fd[0]]))
+            sa, sw, want = singular_inputs(seq, rng)
+            write_rows(os.path.join(d, f"sin_{i}.txt"), np.hstack([sa, sw]))
+            data.append((ms, ra, rl, angles, rates, fd, sa, sw, want))
         with open(os.path.join(d, "check.m"), "w") as f:
             f.write("\n".join(script))
         subprocess.run([octave, "--no-gui", "--no-window-system", "--quiet", "--norc",
                         os.path.join(d, "check.m")], check=True, capture_output=True, text=True)
         for i, (seq, form, flags) in enumerate(cases()):
             label = f"{seq} {form} (Octave)"
-            ms, ra, rl = data[i]
+            ms, ra, rl, rang, rates, fd, sa, sw, want = data[i]
             out = np.loadtxt(os.path.join(d, f"dec_{i}.txt"), ndmin=2)
             angles, locked = out[:, :3], out[:, 3] == 1
             check_answers(label, w64, ms, angles, locked, ra, rl, rust_compose(rotseq, seq, flags, angles))
@@ -82,9 +108,29 @@ def main():
             # %.9g round-trips float32: a32 is exactly what Octave computed.
             check_f32_recomposition(label, w32, ms.astype(np.float32), a32,
                                     rust_compose(rotseq, seq, flags, a32))
+            out = np.loadtxt(os.path.join(d, f"rout_{i}.txt"), ndmin=2)
+            if out[:, 9].any():
+                sys.exit(f"FAIL {label}: singular away from the singularity")
+            check_rates(label, wr, seq, rang, rates, out[:, :3], out[:, 3:6], fd, out[:, 6:9])
+            out = np.loadtxt(os.path.join(d, f"sout_{i}.txt"), ndmin=2)
+            check_singular(label, wr, sa, sw, want, out[:, :3], out[:, 3] == 1)
+            # single: the same velocity, and the rates from the differenced w_m
+            # in single, against double (relative, times |lock| for the rates).
+            o64 = np.loadtxt(os.path.join(d, f"rout_{i}.txt"), ndmin=2)
+            o32 = np.loadtxt(os.path.join(d, f"rout32_{i}.txt"), ndmin=2)
+            scale = np.abs(rates).max(axis=-1)
+            keep = np.abs(lock_factor(seq, rang)) > 0.1
+            dv = (np.abs(o32[:, :6] - o64[:, :6]).max(axis=-1) / scale).max()
+            dr = (np.abs(o32[keep, 6:9] - o64[keep, 6:9]).max(axis=-1)
+                  * np.abs(lock_factor(seq, rang[keep])) / scale[keep]).max()
+            d32 = max(dv, dr) / EPS32
+            wr.f32 = max(wr.f32, d32)
+            if d32 > 8:
+                sys.exit(f"FAIL {label}: single rates {d32:.3g} eps32 from double")
     print(f"octave double, all 48 forms: {w64}")
     print(f"octave single, all 48 forms: {w32.n} matrices: recomposition error beyond the input's "
           f"deviation {w32.excess:.3g} eps (float32)")
+    print(f"octave rates, all 48 forms: {wr}")
 
 
 if __name__ == "__main__":
