@@ -1,4 +1,4 @@
-//! `rotseq emit`: the derived compose and decompose as a C header, a NumPy module or MATLAB/Octave files.
+//! `rotseq emit`: the derived compose, decompose and rate functions as a C header, a NumPy module or MATLAB/Octave files.
 
 use clap::{Args, Subcommand, ValueEnum};
 use rotseq_engine::emit::{Plan, c, matlab, numpy};
@@ -10,20 +10,24 @@ use std::process::ExitCode;
 
 /// `emit --help`.
 pub const ABOUT: &str = "\
-Emit the derived compose and decompose functions for another language, from
+Emit the derived compose, decompose and rate functions for another language, from
 the same derivation the Rust code is generated from: the same steps (a2 by
 atan2 over sqrt of its pair, a3 from its pair, a1 from the residual), the
 same lock threshold (2 eps) and lock policy (a3 = 0, a1 the combination),
-the same ranges. See docs/EMIT.md.
+the same ranges; the angular velocity and the angle rates from the engine's
+rate derivation, singular where rotseq's angle_rates_from_moving is (the
+singular factor exactly 0, or a rate overflowing). See docs/EMIT.md.
 
   c       one C99 / C++11 header, <math.h> only, static inline, double and
-          float (_f): rotseq_<seq>_<form>_decompose / _compose
+          float (_f): rotseq_<seq>_<form>_decompose / _compose /
+          _angular_velocity / _angle_rates (0 ok, 1 singular, 2 NaN input)
   numpy   one Python module, vectorised over (..., 3, 3) and (..., 3):
-          <seq>_<form>_decompose(m) -> (angles, locked), <seq>_<form>_compose
-  matlab  one .m file per function in --out DIR, vectorised over 3x3xN:
-          rotseq_<seq>_<form>_decompose(m) -> [angles (Nx3), locked (Nx1)]
-
-The angle-rate functions are not emitted yet.";
+          <seq>_<form>_decompose(m) -> (angles, locked), <seq>_<form>_compose,
+          _angular_velocity(angles, rates) -> (omega_moving, omega_fixed),
+          _angle_rates(angles, omega_moving) -> (rates, singular)
+  matlab  one .m file per function in --out DIR, vectorised over 3x3xN
+          and Nx3: rotseq_<seq>_<form>_decompose(m) -> [angles, locked],
+          _compose, _angular_velocity, _angle_rates -> [rates, singular]";
 
 /// The language.
 #[derive(Debug, Subcommand)]

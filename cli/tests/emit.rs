@@ -68,7 +68,8 @@ fn matlab_writes_one_file_per_function_and_no_temporaries() {
         .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
         .collect();
     names.sort();
-    assert_eq!(names.len(), 8, "{names:?}");
+    // decompose, compose, angular_velocity, angle_rates for each of 4 forms.
+    assert_eq!(names.len(), 16, "{names:?}");
     assert!(
         names
             .iter()
@@ -76,6 +77,10 @@ fn matlab_writes_one_file_per_function_and_no_temporaries() {
     );
     let f = std::fs::read_to_string(dir.join("rotseq_zyz_frame_intrinsic_decompose.m")).unwrap();
     assert!(f.starts_with("function [angles, locked] = rotseq_zyz_frame_intrinsic_decompose(m)\n"));
+    let f = std::fs::read_to_string(dir.join("rotseq_zyz_vector_extrinsic_angle_rates.m")).unwrap();
+    assert!(f.starts_with(
+        "function [rates, singular] = rotseq_zyz_vector_extrinsic_angle_rates(angles, omega_moving)\n"
+    ));
     // A folder that cannot be created: a one-line error, status 1.
     let blocker = dir.join("rotseq_zyz_frame_intrinsic_compose.m").join("sub");
     let out = run(&["emit", "matlab", "--out", blocker.to_str().unwrap()], b"");

@@ -172,9 +172,14 @@ fn trig(out: &mut String) {
     }
 }
 
-/// A column of n entries: a constant component is a scalar.
-fn column(v: &str) -> String {
-    format!("{v} .* ones(n, 1, cls)")
+/// The expression as a column of n entries: a constant one (no factor)
+/// would be a scalar, so it is spread over the rows.
+fn column(e: &Expr) -> String {
+    if e.0.iter().all(|p| p.atoms.is_empty()) {
+        format!("({}) .* ones(n, 1, cls)", expr(e))
+    } else {
+        expr(e)
+    }
 }
 
 fn angular_velocity(p: &Plan, version: &str) -> File {
@@ -204,7 +209,7 @@ fn angular_velocity(p: &Plan, version: &str) -> File {
     }
     for (v, es) in [("wm", &r.omega_moving), ("wf", &r.omega_fixed)] {
         for (i, e) in es.iter().enumerate() {
-            out.push_str(&format!("  {v}{i} = {};\n", column(&expr(e))));
+            out.push_str(&format!("  {v}{i} = {};\n", column(e)));
         }
     }
     out.push_str("  omega_moving = [wm0, wm1, wm2];\n  omega_fixed = [wf0, wf1, wf2];\nend\n");
@@ -242,7 +247,7 @@ fn angle_rates(p: &Plan, version: &str) -> File {
     out.push_str(&format!("  lock = {};\n", atom(r.lock)));
     for (v, es) in [("whole", &r.whole), ("over", &r.over)] {
         for (i, e) in es.iter().enumerate() {
-            out.push_str(&format!("  {v}{i} = {};\n", column(&expr(e))));
+            out.push_str(&format!("  {v}{i} = {};\n", column(e)));
         }
     }
     out.push_str(

@@ -272,11 +272,11 @@ impl RatePlan {
     pub fn velocity_doc(&self, p: &Plan) -> Vec<String> {
         let mut v = vec![
             format!(
-                "{}, {}: the angular velocity from the angle rates (d/dt of a1, a2, a3 = phi, theta, psi),",
+                "{}, {}: the angular velocity from the angle rates.",
                 p.sequence.name(),
                 p.form.label()
             ),
-            "in moving (body) and fixed (space) coordinates, w = E (dphi, dtheta, dpsi):".into(),
+            "w = E (dphi, dtheta, dpsi) in moving (body) and fixed (space) coordinates, (phi, theta, psi) = (a1, a2, a3):".into(),
         ];
         v.extend(self.formulas[..6].iter().map(|l| format!("  {l}")));
         v
@@ -287,12 +287,11 @@ impl RatePlan {
     pub fn rates_doc(&self, p: &Plan, singular: &str) -> Vec<String> {
         let mut v = vec![
             format!(
-                "{}, {}: the angle rates (dphi, dtheta, dpsi) from the angular velocity in moving",
+                "{}, {}: the angle rates from the angular velocity in moving coordinates.",
                 p.sequence.name(),
                 p.form.label()
             ),
-            "coordinates (omega_moving_x, _y, _z = w1, w2, w3 in the code), the singular factor kept".into(),
-            "as the one divisor:".into(),
+            "(dphi, dtheta, dpsi) from omega_moving (w1, w2, w3 in the code), the singular factor the one divisor:".into(),
         ];
         v.extend(self.formulas[6..].iter().map(|l| format!("  {l}")));
         v.push(

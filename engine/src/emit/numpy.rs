@@ -160,7 +160,7 @@ fn angle_rates(out: &mut String, p: &Plan) {
     ));
     docstring(
         out,
-        &r.rates_doc(p, "Returns (rates, singular): rates (..., 3), NaN where singular or where an input is NaN or infinite;"),
+        &r.rates_doc(p, "Returns (rates, singular): rates (..., 3), NaN where singular or where an input is NaN or infinite."),
         &["angles, omega_moving: arrays of shape (..., 3), broadcast together; float32 kept when both are.\n    singular (...) bool: True where rotseq returns RatesError::Singular (False for NaN/inf input)."],
     );
     out.push_str("    a, w = _pair(angles, omega_moving)\n    dt = a.dtype\n");
