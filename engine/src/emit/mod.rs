@@ -510,6 +510,20 @@ mod tests {
     }
 
     #[test]
+    fn rate_plan_reads_the_rate_derivation() {
+        let d = Derivation::new(Sequence::parse("XYZ").unwrap(), Form::FrameIntrinsic).unwrap();
+        let r = Plan::new(&d).unwrap().rates;
+        assert_eq!(r.lock, Atom::Cos(1));
+        // dtheta has no divisor: nothing of it is over cos(theta).
+        assert!(r.over[1].0.is_empty() && !r.whole[1].0.is_empty());
+        assert_eq!(r.formulas.len(), 10);
+        assert!(r.formulas[6].starts_with("dphi = "), "{:?}", r.formulas);
+        assert_eq!(r.formulas[9], "singular when cos(theta) = 0");
+        let d = Derivation::new(Sequence::parse("ZXZ").unwrap(), Form::VectorExtrinsic).unwrap();
+        assert_eq!(Plan::new(&d).unwrap().rates.lock, Atom::Sin(1));
+    }
+
+    #[test]
     fn render_orders_signs_like_the_rust_generator() {
         let e = Expr(vec![
             Product {
