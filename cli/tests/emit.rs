@@ -28,11 +28,14 @@ fn selection_picks_sequences_and_forms() {
         .lines()
         .filter(|l| l.starts_with("static inline") && !l.contains("atan2_in_range"))
         .collect();
-    assert_eq!(defs.len(), 8, "{defs:#?}");
+    // 2 forms x (decompose, compose, angular_velocity, angle_rates) x (double, float).
+    assert_eq!(defs.len(), 16, "{defs:#?}");
     for name in [
         "rotseq_zxy_vector_extrinsic_decompose(",
         "rotseq_zxy_vector_extrinsic_compose_f(",
         "rotseq_xyx_vector_extrinsic_decompose_f(",
+        "rotseq_xyx_vector_extrinsic_angle_rates_f(",
+        "rotseq_zxy_vector_extrinsic_angular_velocity(",
     ] {
         assert!(defs.iter().any(|d| d.contains(name)), "{name} missing");
     }
@@ -40,7 +43,7 @@ fn selection_picks_sequences_and_forms() {
     let py = text(&all.stdout);
     assert_eq!(
         py.matches("\ndef ").count() - py.matches("\ndef _").count(),
-        96
+        192
     );
 }
 
