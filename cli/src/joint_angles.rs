@@ -505,16 +505,21 @@ fn segment_name(spec: &Segment) -> String {
     }
 }
 
+/// The input file's name as the plots' captions show it.
+fn file_label(args: &JointAnglesArgs) -> String {
+    args.file.file_name().map_or_else(
+        || args.file.display().to_string(),
+        |f| f.to_string_lossy().into_owned(),
+    )
+}
+
 fn title(
     args: &JointAnglesArgs,
     conv: &Convention,
     proximal: &Proximal,
     distal: &Segment,
 ) -> String {
-    let file = args.file.file_name().map_or_else(
-        || args.file.display().to_string(),
-        |f| f.to_string_lossy().into_owned(),
-    );
+    let file = file_label(args);
     let what = match conv.preset.and_then(Preset::find) {
         Some(p) => format!("{} ({}), {}", p.name, conv.kind, p.joint),
         None => format!("{} sequence", conv.kind),
@@ -746,10 +751,7 @@ fn velocity_title(
     proximal: &Proximal,
     distal: &Segment,
 ) -> String {
-    let file = args.file.file_name().map_or_else(
-        || args.file.display().to_string(),
-        |f| f.to_string_lossy().into_owned(),
-    );
+    let file = file_label(args);
     let what = match conv.preset.and_then(Preset::find) {
         Some(p) => p.joint.to_string(),
         None => {
@@ -788,10 +790,7 @@ fn write_comparison(
         }
     }
     if let Some(path) = &args.plot {
-        let file = args.file.file_name().map_or_else(
-            || args.file.display().to_string(),
-            |f| f.to_string_lossy().into_owned(),
-        );
+        let file = file_label(args);
         let prox = match proximal {
             Proximal::Segment(p) => segment_name(p),
             Proximal::Reference(_) => proximal.name().unwrap_or_default().to_string(),

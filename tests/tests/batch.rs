@@ -6,29 +6,12 @@
 use rotseq::batch::{self, BatchSequence, LengthMismatch, SimdLevel};
 use rotseq::{Form, FrameIntrinsic, Lock, Real, SequenceKind};
 use rotseq_tests::plain::{M3, angle_diff, max_diff};
-use rotseq_tests::{Rng, all_forms, compose, near_lock_with_noise, singular_middles};
+use rotseq_tests::{
+    Rng, all_forms, compose, near_lock_with_noise, singular_middles, ulps32, ulps64,
+};
 use std::f64::consts::PI;
 
 const EPS: f64 = f64::EPSILON;
-
-/// Distance in units in the last place, through the ordered integer
-/// images of the floats (so 0.0 and -0.0 are 0 apart, and the count is
-/// exact across binades and signs).
-fn ulps64(a: f64, b: f64) -> u64 {
-    let key = |x: f64| {
-        let i = x.to_bits() as i64;
-        if i < 0 { i64::MIN - i } else { i }
-    };
-    key(a).abs_diff(key(b))
-}
-
-fn ulps32(a: f32, b: f32) -> u32 {
-    let key = |x: f32| {
-        let i = x.to_bits() as i32;
-        if i < 0 { i32::MIN - i } else { i }
-    };
-    key(a).abs_diff(key(b))
-}
 
 /// Dense and adversarial (y, x) pairs: a fine sweep of the angle at many
 /// radii, random pairs over wide exponent ranges, and the edges (signed

@@ -8,6 +8,7 @@
 use proptest::prelude::*;
 use rotseq::{Angles, Form, Lock, Real, RotationError, SequenceKind, check_rotation};
 use rotseq_tests::plain::{angle_diff, max_diff};
+use rotseq_tests::{ulps32, ulps64};
 use std::f64::consts::{FRAC_PI_2, PI};
 
 fn kind() -> impl Strategy<Value = SequenceKind> {
@@ -60,22 +61,6 @@ proptest! {
             Err(e) => prop_assert!(!e.to_string().is_empty()),
         }
     }
-}
-
-fn ulps64(a: f64, b: f64) -> u64 {
-    let key = |x: f64| {
-        let i = x.to_bits() as i64;
-        if i < 0 { i64::MIN - i } else { i }
-    };
-    key(a).abs_diff(key(b))
-}
-
-fn ulps32(a: f32, b: f32) -> u32 {
-    let key = |x: f32| {
-        let i = x.to_bits() as i32;
-        if i < 0 { i32::MIN - i } else { i }
-    };
-    key(a).abs_diff(key(b))
 }
 
 /// Any float, with the special values and the edges over-weighted.
