@@ -100,8 +100,9 @@ fn atan2_f64_is_within_2_ulp_of_libm() {
     );
 }
 
-#[test]
-fn atan2_f32_is_within_2_ulp_of_libm() {
+/// The f64 pairs rounded to f32 (finite ones), with signed zeros, the
+/// smallest normal and subnormal values and +-1 against each other.
+fn pairs32() -> Vec<(f32, f32)> {
     let mut pairs: Vec<(f32, f32)> = pairs64()
         .into_iter()
         .map(|(y, x)| (y as f32, x as f32))
@@ -112,6 +113,12 @@ fn atan2_f32_is_within_2_ulp_of_libm() {
             pairs.push((y, x));
         }
     }
+    pairs
+}
+
+#[test]
+fn atan2_f32_is_within_2_ulp_of_libm() {
+    let pairs = pairs32();
     let (y, x): (Vec<f32>, Vec<f32>) = pairs.into_iter().unzip();
     let mut out = vec![0.0; y.len()];
     batch::atan2(&y, &x, &mut out).unwrap();
@@ -167,16 +174,7 @@ fn scalar_atan2_f64_is_within_2_ulp_of_libm() {
 /// glibc's `atan2f` anywhere by more than one ulp.
 #[test]
 fn scalar_atan2_f32_is_within_1_ulp_of_the_rounded_f64() {
-    let mut pairs: Vec<(f32, f32)> = pairs64()
-        .into_iter()
-        .map(|(y, x)| (y as f32, x as f32))
-        .filter(|(y, x)| y.is_finite() && x.is_finite())
-        .collect();
-    for &y in &[0.0f32, -0.0, f32::MIN_POSITIVE, 1e-45, -1e-45, 1.0, -1.0] {
-        for &x in &[0.0f32, -0.0, f32::MIN_POSITIVE, 1e-45, -1e-45, 1.0, -1.0] {
-            pairs.push((y, x));
-        }
-    }
+    let pairs = pairs32();
     let (mut off, mut off_libm) = (0usize, 0usize);
     for &(y, x) in &pairs {
         let got = y.atan2_poly(x);

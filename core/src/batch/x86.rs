@@ -18,26 +18,19 @@ use crate::{BatchSequence, Decomposition};
 use core::arch::x86_64::*;
 use core::ops::{Add, Div, Mul, Neg, Sub};
 
-macro_rules! lanes {
-    (
-        $name:ident, $vec:ty, $t:ty, $n:literal, $k:expr,
-        add $add:ident, sub $sub:ident, mul $mul:ident, div $div:ident,
-        sqrt $sqrt:ident, max $max:ident, min $min:ident, fma $fma:ident,
-        cmp $cmp:ident, blend $blend:ident, and $and:ident, andnot $andnot:ident,
-        or $or:ident, xor $xor:ident, set1 $set1:ident
-    ) => {
-        /// AVX2 lanes. Constructing one is sound only where AVX2 and FMA
-        /// were detected; this module is the only place that does.
-        #[derive(Clone, Copy)]
-        pub struct $name($vec);
-
+/// The arithmetic every lane type shares: `+ - * /` lane by lane and
+/// negation as a sign-bit flip (what scalar negation does, also for 0 and
+/// NaN, unlike 0 - x). Both the AVX2 and the AVX-512 types use it.
+macro_rules! lane_arith {
+    ($name:ident, $add:ident, $sub:ident, $mul:ident, $div:ident, $xor:ident, $set1:ident) => {
         impl Sealed for $name {}
 
         impl Add for $name {
             type Output = Self;
             #[inline(always)]
             fn add(self, o: Self) -> Self {
-                // SAFETY: the type exists only where AVX2 was detected.
+                // SAFETY: the type exists only where its instruction set
+                // was detected.
                 unsafe { $name($add(self.0, o.0)) }
             }
         }
@@ -69,12 +62,27 @@ macro_rules! lanes {
             type Output = Self;
             #[inline(always)]
             fn neg(self) -> Self {
-                // Flipping the sign bit is what scalar negation does (also
-                // for 0 and NaN), unlike 0 - x.
                 // SAFETY: as for `add`.
                 unsafe { $name($xor(self.0, $set1(-0.0))) }
             }
         }
+    };
+}
+
+macro_rules! lanes {
+    (
+        $name:ident, $vec:ty, $t:ty, $n:literal, $k:expr,
+        add $add:ident, sub $sub:ident, mul $mul:ident, div $div:ident,
+        sqrt $sqrt:ident, max $max:ident, min $min:ident, fma $fma:ident,
+        cmp $cmp:ident, blend $blend:ident, and $and:ident, andnot $andnot:ident,
+        or $or:ident, xor $xor:ident, set1 $set1:ident
+    ) => {
+        /// AVX2 lanes. Constructing one is sound only where AVX2 and FMA
+        /// were detected; this module is the only place that does.
+        #[derive(Clone, Copy)]
+        pub struct $name($vec);
+
+        lane_arith!($name, $add, $sub, $mul, $div, $xor, $set1);
 
         impl Lanes for $name {
             type Scalar = $t;
@@ -181,7 +189,8 @@ lanes!(
 
 macro_rules! lanes512 {
     (
-        $name:ident, $vec:ty, $mask:ty, $t:ty, $n:literal, $k:expr,         add $add:ident, sub $sub:ident, mul $mul:ident, div $div:ident,
+        $name:ident, $vec:ty, $mask:ty, $t:ty, $n:literal, $k:expr,
+        add $add:ident, sub $sub:ident, mul $mul:ident, div $div:ident,
         sqrt $sqrt:ident, max $max:ident, min $min:ident, fma $fma:ident,
         cmp $cmp:ident, blend $blend:ident, and $and:ident, abs $abs:ident,
         or $or:ident, xor $xor:ident, set1 $set1:ident, signs $signs:ident, cast $cast:ident
@@ -191,49 +200,7 @@ macro_rules! lanes512 {
         #[derive(Clone, Copy)]
         pub struct $name($vec);
 
-        impl Sealed for $name {}
-
-        impl Add for $name {
-            type Output = Self;
-            #[inline(always)]
-            fn add(self, o: Self) -> Self {
-                // SAFETY: the type exists only where AVX-512 was detected.
-                unsafe { $name($add(self.0, o.0)) }
-            }
-        }
-        impl Sub for $name {
-            type Output = Self;
-            #[inline(always)]
-            fn sub(self, o: Self) -> Self {
-                // SAFETY: as for `add`.
-                unsafe { $name($sub(self.0, o.0)) }
-            }
-        }
-        impl Mul for $name {
-            type Output = Self;
-            #[inline(always)]
-            fn mul(self, o: Self) -> Self {
-                // SAFETY: as for `add`.
-                unsafe { $name($mul(self.0, o.0)) }
-            }
-        }
-        impl Div for $name {
-            type Output = Self;
-            #[inline(always)]
-            fn div(self, o: Self) -> Self {
-                // SAFETY: as for `add`.
-                unsafe { $name($div(self.0, o.0)) }
-            }
-        }
-        impl Neg for $name {
-            type Output = Self;
-            #[inline(always)]
-            fn neg(self) -> Self {
-                // The sign bit flipped, as scalar negation (0 and NaN too).
-                // SAFETY: as for `add`.
-                unsafe { $name($xor(self.0, $set1(-0.0))) }
-            }
-        }
+        lane_arith!($name, $add, $sub, $mul, $div, $xor, $set1);
 
         impl Lanes for $name {
             type Scalar = $t;
