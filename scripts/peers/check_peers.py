@@ -48,6 +48,7 @@ import shutil
 import subprocess
 import sys
 import tempfile
+import time
 import warnings
 
 import numpy as np
@@ -389,7 +390,9 @@ def main():
     args = [a for a in sys.argv[1:] if not a.startswith("--")]
     rotseq = args[0] if args else "target/debug/rotseq"
     rng = np.random.default_rng(12)
+    t0 = time.monotonic()
     cases = [Cases(rotseq, seq, form, rng) for seq in SEQS for form in FORMS]
+    print(f"  rotseq's matrices and angles, 48 forms: {time.monotonic() - t0:.1f} s")
     limits = {"compose": TOL_M, "decompose": TOL_A, "lock rebuilt": TOL_M}
     passed, failed, skipped = 0, 0, []
     with tempfile.TemporaryDirectory() as tmp:
@@ -398,6 +401,7 @@ def main():
                  ("three.js", three_ready, lambda node: check_three(rotseq, cases, node)),
                  ("Kinetics Toolkit", ktk_module, lambda ktk: check_ktk(rotseq, cases, ktk))]
         for name, ready, check in peers:
+            t0 = time.monotonic()
             tool, why = ready()
             if tool is None:
                 print(f"!!!!!!!! SKIPPED: {name}: {why}: its map row was NOT checked.")
@@ -405,6 +409,7 @@ def main():
                 continue
             try:
                 check(tool).report(limits)
+                print(f"  {name}: {time.monotonic() - t0:.1f} s")
                 passed += 1
             except AssertionError as e:
                 print(f"FAILED: {name}: {e}")
