@@ -250,7 +250,7 @@ def check_three(rotseq, cases, node):
     # 0.9999999, within 4.5e-4 rad of lock, where the matrix still fixes
     # all three angles: 1e-4 rad from lock its angles rebuild the matrix
     # only to about 2e-4, what the map says.
-    near_worst = 0.0
+    near_worst = ours_worst = 0.0
     for c in cases:
         if c.seq[0] == c.seq[2] or c.form != (True, False):
             continue
@@ -263,8 +263,10 @@ def check_three(rotseq, cases, node):
         rows = json.loads(p.stdout)["results"]
         got = np.array([[row["xyz"["XYZ".index(ch)]] for ch in c.seq] for row in rows])
         near_worst = max(near_worst, np.abs(compose(rotseq, c.seq, c.form, got) - m).max())
+        ours, _ = decompose(rotseq, c.seq, c.form, m)
+        ours_worst = max(ours_worst, np.abs(compose(rotseq, c.seq, c.form, ours) - m).max())
     print(f"  (three.js r{out['revision']}; 1e-4 rad from lock its angles rebuild the matrix "
-          f"to {near_worst:.1e})")
+          f"to {near_worst:.1e}, rotseq's to {ours_worst:.1e})")
     assert 1e-4 < near_worst < 3e-4, f"three.js's lock branch moved: {near_worst:.2e} at 1e-4 rad"
     return r
 
