@@ -5,6 +5,7 @@ mod emit;
 mod formula;
 mod joint_angles;
 mod joint_trials;
+mod number;
 mod output;
 mod parse;
 mod plot;

@@ -136,7 +136,68 @@ fn parse_field(word: &str, field: usize) -> Result<f64, LineError> {
 ///
 /// Fields are checked in order: the first bad field among the first `N`
 /// is reported; fields past the `N`th are only counted.
+///
+/// A valid line is read in one pass ([`fast_numbers`]); any line that pass
+/// does not accept is read again by the rules in full
+/// ([`checked_numbers`]), which finds the error. The test
+/// `fast_path_agrees_with_the_rules` compares the two on random lines.
 pub fn parse_numbers<const N: usize>(line: &[u8]) -> Result<[f64; N], LineError> {
+    match fast_numbers::<N>(line) {
+        Some(values) => Ok(values),
+        None => checked_numbers::<N>(line),
+    }
+}
+
+/// The common case in one pass over the bytes: exactly `N` fields, each a
+/// finite number, separated by whitespace with at most one comma, no comma
+/// before the first and at most one after the last. `None` for anything
+/// else, valid or not (then [`checked_numbers`] decides).
+///
+/// Every byte it accepts is ASCII (separators, and what fast-float2 reads
+/// as a number), so a line it accepts is valid UTF-8; fast-float2 reads the
+/// same grammar as `str::parse::<f64>` to the same values (measured in
+/// `fast_path_agrees_with_the_rules`).
+fn fast_numbers<const N: usize>(line: &[u8]) -> Option<[f64; N]> {
+    let mut values = [0.0; N];
+    let mut rest = line;
+    let mut count = 0;
+    loop {
+        let mut commas = 0;
+        while let Some((&b, tail)) = rest.split_first() {
+            if b == b',' {
+                commas += 1;
+            } else if !b.is_ascii_whitespace() {
+                break;
+            }
+            rest = tail;
+        }
+        if commas > usize::from(count > 0) {
+            return None;
+        }
+        if rest.is_empty() {
+            return (count == N).then_some(values);
+        }
+        if count == N {
+            return None;
+        }
+        let (value, used) = fast_float2::parse_partial::<f64, _>(rest).ok()?;
+        rest = &rest[used..];
+        // The field must end at a separator: `1.5x` is not `1.5`.
+        if rest
+            .first()
+            .is_some_and(|&b| b != b',' && !b.is_ascii_whitespace())
+            || !value.is_finite()
+        {
+            return None;
+        }
+        values[count] = value;
+        count += 1;
+    }
+}
+
+/// [`parse_numbers`] by the rules in full: split at commas, then at
+/// whitespace, each field parsed with `str::parse::<f64>`.
+fn checked_numbers<const N: usize>(line: &[u8]) -> Result<[f64; N], LineError> {
     let text = std::str::from_utf8(line).map_err(|e| LineError::InvalidUtf8 {
         byte: e.valid_up_to() + 1,
     })?;
@@ -307,6 +368,144 @@ mod tests {
             parse_numbers::<3>(b"1 2 \xff"),
             Err(LineError::InvalidUtf8 { byte: 5 })
         );
+    }
+
+    /// xorshift64: reproducible random lines without a dependency.
+    struct Rng(u64);
+
+    impl Rng {
+        fn next(&mut self) -> u64 {
+            self.0 ^= self.0 << 13;
+            self.0 ^= self.0 >> 7;
+            self.0 ^= self.0 << 17;
+            self.0
+        }
+        fn pick<'a>(&mut self, from: &[&'a str]) -> &'a str {
+            from[(self.next() % from.len() as u64) as usize]
+        }
+    }
+
+    /// The one-pass reading must give what the rules give, value for value
+    /// (bit for bit) and error for error, on lines mixing every separator
+    /// and field the rules name: numbers in `{}`, `{:e}` and `{:E}` form,
+    /// signs, `.5`, `5.`, huge and tiny exponents, 800 digits, `inf`,
+    /// `nan`, words, non-ASCII and invalid UTF-8.
+    fn agree<const N: usize>(rng: &mut Rng, lines: usize) -> usize {
+        let fixed = [
+            "0",
+            "-0",
+            "+0",
+            "1",
+            "+2",
+            "-0.5",
+            ".5",
+            "5.",
+            "-.5e-3",
+            "1e-3",
+            "1E5",
+            "1e",
+            "1e+",
+            ".",
+            "+",
+            "-",
+            "e5",
+            "1.e1",
+            "1e999",
+            "-1e999",
+            "1e-999",
+            "inf",
+            "-inf",
+            "Infinity",
+            "infinit",
+            "NaN",
+            "nan",
+            "+nan",
+            "1_0",
+            "0x10",
+            "1.2.3",
+            "abc",
+            "#",
+            "é",
+            "\u{a0}",
+            "1d5",
+            "١",
+            "00001",
+            "9007199254740993",
+            "2.4703282292062328e-324",
+        ];
+        let long = format!("0.{}", "1".repeat(800));
+        let seps = [
+            " ", ",", ", ", " ,", " , ", "\t", ",,", ", ,", "  ", "\r", "\x0b",
+        ];
+        let mut fast = 0;
+        for _ in 0..lines {
+            let mut line = String::new();
+            if rng.next().is_multiple_of(8) {
+                line.push_str(rng.pick(&[",", " ", "\t", " ,"]));
+            }
+            let fields = N - 1 + (rng.next() % 3) as usize;
+            for i in 0..fields {
+                if i > 0 {
+                    line.push_str(if rng.next().is_multiple_of(4) {
+                        rng.pick(&seps)
+                    } else {
+                        ","
+                    });
+                }
+                let v = f64::from_bits(rng.next());
+                let unit = (rng.next() >> 11) as f64 / (1u64 << 53) as f64 - 0.5;
+                let field = match rng.next() % 16 {
+                    0 => format!("{v}"),
+                    1 => format!("{v:e}"),
+                    2 => format!("{unit:E}"),
+                    3 => rng.pick(&fixed).to_string(),
+                    4 if rng.next().is_multiple_of(8) => long.clone(),
+                    _ => format!("{}", unit * 10f64.powi((rng.next() % 7) as i32 - 3)),
+                };
+                line.push_str(&field);
+            }
+            line.push_str(rng.pick(&["", "", "\n", "\r\n", ",", ", \n", ",,", " "]));
+            let mut bytes = line.into_bytes();
+            if rng.next().is_multiple_of(64) {
+                let at = (rng.next() as usize) % (bytes.len() + 1);
+                bytes.insert(at, 0xff);
+            }
+            let expected = checked_numbers::<N>(&bytes);
+            let got = parse_numbers::<N>(&bytes);
+            // Values bit for bit; errors by their text (NaN != NaN).
+            let bits = |r: &Result<[f64; N], LineError>| {
+                format!("{:?}", r.clone().map(|v| v.map(f64::to_bits)))
+            };
+            assert_eq!(
+                bits(&got),
+                bits(&expected),
+                "{:?}",
+                String::from_utf8_lossy(&bytes)
+            );
+            fast += usize::from(fast_numbers::<N>(&bytes).is_some());
+        }
+        fast
+    }
+
+    #[test]
+    fn fast_path_agrees_with_the_rules() {
+        let mut rng = Rng(0x2545_F491_4F6C_DD1D);
+        let lines = 200_000;
+        let fast3 = agree::<3>(&mut rng, lines);
+        let fast9 = agree::<9>(&mut rng, lines);
+        // Not vacuous: many lines take the fast path, many do not.
+        for fast in [fast3, fast9] {
+            assert!(fast > lines / 50 && fast < lines / 2, "{fast3} {fast9}");
+        }
+        // The usual line is read in one pass.
+        let row = b"0.7005725319569264,-0.5067632567377198,-0.5023834482624218,\
+0.3772865995281008,-0.3345251801911644,0.8635668622837444,\
+-0.6056838690967294,-0.7945337660783517,-0.04316416658951081\n";
+        assert!(fast_numbers::<9>(row).is_some());
+        assert!(fast_numbers::<3>(b"1 2 3\r\n").is_some());
+        assert!(fast_numbers::<3>(b"1,2,3,").is_some());
+        assert!(fast_numbers::<3>(b",1,2,3").is_none());
+        assert!(fast_numbers::<3>(b"1,,2,3").is_none());
     }
 
     #[test]

@@ -5,9 +5,10 @@
 //! a line longer than [`MAX_LINE_BYTES`] is reported as malformed and
 //! skipped over without being stored.
 
+use crate::number;
 use crate::parse::{self, LineError};
 use rotseq::continuity::Continuous;
-use rotseq::{Angles, Form, Real, SequenceKind};
+use rotseq::{Angles, Form, Lock, Real, SequenceKind};
 use std::fmt::{self, Display};
 use std::fs::File;
 use std::io::{self, BufRead, BufReader, ErrorKind, Write};
@@ -18,8 +19,11 @@ use std::path::{Path, PathBuf};
 /// malformed ([`LineError::TooLong`]).
 pub const MAX_LINE_BYTES: usize = 1 << 20;
 
-/// A buffer that has grown past this capacity is shrunk back after the
-/// line that grew it.
+/// The read buffer of every input, bytes.
+const INPUT_BUFFER: usize = 128 * 1024;
+
+/// A line buffer that has grown past this capacity is shrunk back after
+/// the line that grew it.
 const KEEP_CAPACITY: usize = 64 * 1024;
 
 /// How the loop treats input.
@@ -102,52 +106,123 @@ impl<E: Display> Display for RecordError<E> {
     }
 }
 
-/// One line as read by [`read_line`].
-enum Fetched {
+/// One line as read by [`LineReader::next`].
+enum Fetched<'a> {
     /// End of input.
     Eof,
-    /// A line is in the buffer (its `\n`, if any, still attached).
-    Line,
+    /// A line (its `\n`, if any, still attached).
+    Line(&'a [u8]),
     /// The line was longer than the limit; it has been consumed, not kept.
     TooLong,
 }
 
-/// Reads one line into `buf` (cleared first), keeping at most `max + 1`
-/// bytes of it; a longer line is consumed up to and including its `\n` and
-/// reported as [`Fetched::TooLong`].
-fn read_line<R: BufRead>(input: &mut R, buf: &mut Vec<u8>, max: usize) -> io::Result<Fetched> {
-    buf.clear();
-    let limit = max as u64 + 1;
-    let n = io::Read::take(&mut *input, limit).read_until(b'\n', buf)?;
-    if n == 0 {
-        return Ok(Fetched::Eof);
-    }
-    if buf.last() == Some(&b'\n') || (n as u64) < limit {
-        return Ok(Fetched::Line);
-    }
-    // Hit the limit without a line ending: drop the rest of the line.
-    buf.clear();
+/// Lines out of a [`BufRead`] without copying them: a line that lies whole
+/// in the reader's buffer (all but about one in a buffer's worth) is lent
+/// from there; only a line that straddles a refill is gathered in
+/// `carry`, up to `max + 1` bytes, so memory stays bounded.
+struct LineReader<R> {
+    input: R,
+    /// The straddling line, when there is one.
+    carry: Vec<u8>,
+    /// Bytes of the reader's buffer lent out by the last `next`, to be
+    /// consumed by the next call.
+    lent: usize,
+    /// The longest line accepted, without its `\n`.
+    max: usize,
+}
+
+/// The reader's buffer, refilled if empty (retrying interrupted reads).
+fn fill<R: BufRead>(input: &mut R) -> io::Result<&[u8]> {
     loop {
-        let available = match input.fill_buf() {
-            Ok(b) => b,
-            Err(e) if e.kind() == ErrorKind::Interrupted => continue,
+        match input.fill_buf() {
+            Err(e) if e.kind() == ErrorKind::Interrupted => {}
+            // Borrowed again so that the loop can retry (an NLL limitation).
+            Ok(_) => return input.fill_buf(),
             Err(e) => return Err(e),
-        };
-        if available.is_empty() {
-            break;
         }
-        match available.iter().position(|&b| b == b'\n') {
-            Some(i) => {
-                input.consume(i + 1);
-                break;
+    }
+}
+
+impl<R: BufRead> LineReader<R> {
+    fn new(input: R, max: usize) -> Self {
+        LineReader {
+            input,
+            carry: Vec::new(),
+            lent: 0,
+            max,
+        }
+    }
+
+    /// The next line, keeping at most `max + 1` bytes of it; a longer line
+    /// is consumed up to and including its `\n` and reported as
+    /// [`Fetched::TooLong`].
+    fn next(&mut self) -> io::Result<Fetched<'_>> {
+        self.input.consume(std::mem::take(&mut self.lent));
+        if self.carry.capacity() > KEEP_CAPACITY {
+            self.carry = Vec::new();
+        }
+        self.carry.clear();
+        let max = self.max;
+        let available = fill(&mut self.input)?;
+        if available.is_empty() {
+            return Ok(Fetched::Eof);
+        }
+        match memchr::memchr(b'\n', available) {
+            Some(i) if i <= max => {
+                self.lent = i + 1;
+                return Ok(Fetched::Line(&fill(&mut self.input)?[..=i]));
             }
-            None => {
-                let len = available.len();
-                input.consume(len);
+            Some(i) => {
+                self.input.consume(i + 1);
+                return Ok(Fetched::TooLong);
+            }
+            None => {}
+        }
+        // The line continues past the buffer: gather it.
+        loop {
+            let available = fill(&mut self.input)?;
+            if available.is_empty() {
+                return Ok(Fetched::Line(&self.carry));
+            }
+            let (take, done) = match memchr::memchr(b'\n', available) {
+                Some(i) => (i + 1, true),
+                None => (available.len(), false),
+            };
+            // Without its `\n`, the line may hold `max` bytes.
+            if self.carry.len() + take - usize::from(done) > max {
+                self.input.consume(take);
+                if !done {
+                    self.skip_line()?;
+                }
+                return Ok(Fetched::TooLong);
+            }
+            self.carry.extend_from_slice(&available[..take]);
+            self.input.consume(take);
+            if done {
+                return Ok(Fetched::Line(&self.carry));
             }
         }
     }
-    Ok(Fetched::TooLong)
+
+    /// Consumes the rest of a line, up to and including its `\n`.
+    fn skip_line(&mut self) -> io::Result<()> {
+        loop {
+            let available = fill(&mut self.input)?;
+            if available.is_empty() {
+                return Ok(());
+            }
+            match memchr::memchr(b'\n', available) {
+                Some(i) => {
+                    self.input.consume(i + 1);
+                    return Ok(());
+                }
+                None => {
+                    let len = available.len();
+                    self.input.consume(len);
+                }
+            }
+        }
+    }
 }
 
 /// Whether an output error means that the reader went away.
@@ -182,7 +257,7 @@ fn output_failed<D: Write>(diagnostics: &mut D, e: &io::Error) -> Outcome {
 /// by `K line(s) skipped`. A broken pipe on `output` stops the loop
 /// quietly.
 pub fn run<const N: usize, R, W, D, F, E>(
-    mut input: R,
+    input: R,
     mut output: W,
     mut diagnostics: D,
     options: Options<'_>,
@@ -195,12 +270,12 @@ where
     F: FnMut([f64; N], &mut Vec<u8>) -> Result<(), E>,
     E: Display,
 {
-    let mut buf = Vec::new();
+    let mut lines = LineReader::new(input, options.max_line_bytes);
     let mut record = Vec::new();
     let mut line_no: u64 = 0;
     let mut skipped: u64 = 0;
     loop {
-        let read = match read_line(&mut input, &mut buf, options.max_line_bytes) {
+        let read = match lines.next() {
             Ok(r) => r,
             Err(e) => {
                 if let Err(e) = output.flush() {
@@ -224,12 +299,12 @@ where
                     limit: options.max_line_bytes,
                 }))
             }
-            Fetched::Line => {
+            Fetched::Line(line) => {
                 line_no += 1;
-                if parse::is_skippable(&buf) {
+                if parse::is_skippable(line) {
                     Ok(false)
                 } else {
-                    match parse::parse_numbers::<N>(&buf) {
+                    match parse::parse_numbers::<N>(line) {
                         Err(e) => Err(RecordError::Line(e)),
                         Ok(values) => {
                             record.clear();
@@ -241,9 +316,6 @@ where
                 }
             }
         };
-        if buf.capacity() > KEEP_CAPACITY {
-            buf = Vec::new();
-        }
         match result {
             Ok(false) => {}
             Ok(true) => {
@@ -362,6 +434,8 @@ impl Decomposer {
         } = self.conversion;
         let tolerance = self.tolerance;
         let continuity = &mut self.continuity;
+        // The label of nearly every line, made once rather than per line.
+        let free = Lock::<f64>::Free.label();
         run::<9, _, _, _, _, _>(input, output, diagnostics, options, |v, out| {
             let m = [[v[0], v[1], v[2]], [v[3], v[4], v[5]], [v[6], v[7], v[8]]];
             let mut d = kind.decompose_with_tolerance(form, &m, tolerance)?;
@@ -373,7 +447,10 @@ impl Decomposer {
             } else {
                 d.angles.to_array()
             };
-            write_record(out, &angles, Some(&d.lock.label()));
+            match d.lock {
+                Lock::Free => write_record(out, &angles, Some(&free)),
+                locked => write_record(out, &angles, Some(&locked.label())),
+            }
             Ok::<(), rotseq::RotationError>(())
         })
     }
@@ -414,7 +491,10 @@ pub fn open_inputs(files: &[PathBuf]) -> Result<Vec<Input>, String> {
                 Ok(file) if file.metadata().is_ok_and(|m| m.is_dir()) => {
                     Err(format!("{name}: is a directory"))
                 }
-                Ok(file) => Ok(Input::File(BufReader::with_capacity(64 * 1024, file), name)),
+                Ok(file) => Ok(Input::File(
+                    BufReader::with_capacity(INPUT_BUFFER, file),
+                    name,
+                )),
                 Err(e) => Err(format!("opening {name}: {e}")),
             }
         })
@@ -433,7 +513,9 @@ pub fn run_inputs<D: Write>(
     for input in inputs {
         let outcome = match input {
             Input::Stdin => {
-                let mut stdin = io::stdin().lock();
+                // The lock's own buffer is 8 KiB; a larger one means fewer
+                // reads and fewer lines gathered across a refill.
+                let mut stdin = BufReader::with_capacity(INPUT_BUFFER, io::stdin().lock());
                 each(&mut stdin, &mut diagnostics, options)
             }
             Input::File(mut reader, name) => each(
@@ -455,20 +537,15 @@ pub fn run_inputs<D: Write>(
 /// The default `--tolerance` of decompose.
 pub const DEFAULT_TOLERANCE: f64 = <f64 as Real>::DEFAULT_TOLERANCE;
 
-/// Writes `values` with `{}` (shortest round-trip form), `,`-separated,
-/// then `,label` if given, then `\n`.
+/// Writes `values` as `{}` would (shortest round-trip form, `-0` as `0`:
+/// [`number::write_shortest`]), `,`-separated, then `,label` if given, then
+/// `\n`.
 fn write_record(out: &mut Vec<u8>, values: &[f64], label: Option<&str>) {
-    use std::io::Write as _;
-    for (i, v) in values.iter().enumerate() {
+    for (i, &v) in values.iter().enumerate() {
         if i > 0 {
             out.push(b',');
         }
-        // -0.0 (from the rounding of a product, or an input -0) prints as
-        // 0: adding +0.0 turns -0.0 into +0.0 and leaves every other value,
-        // NaN aside, as it is.
-        let v = *v + 0.0;
-        // Writing into a Vec cannot fail.
-        let _ = write!(out, "{v}");
+        number::write_shortest(out, v);
     }
     if let Some(label) = label {
         out.push(b',');

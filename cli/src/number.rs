@@ -1,0 +1,267 @@
+//! Numbers out: every `f64` the stream commands write, in the shortest
+//! decimal form that parses back to the same value, in the notation of
+//! Rust's `{}` (`Display`): plain digits, never an exponent (`1e-7` is
+//! written `0.0000001`), no trailing `.0` (`1.0` is `1`), and `-0` written
+//! as `0`.
+//!
+//! Why not `write!(out, "{v}")`: that spent 990 instructions a value (a
+//! third of `rotseq decompose`'s time); zmij's digits cost 220. zmij writes
+//! them in its own notation (`1.0`, `1e-7`, `1.5e+300`), so this module
+//! moves the decimal point to where `{}` puts it. The digits are the same
+//! as `{}`'s (both are the shortest that round-trip and, of those, the
+//! nearest to the exact value) except on an exact tie between two nearest
+//! candidates, where the two round differently: those values, and any
+//! value of magnitude at least 2^26 (where a tie or an interval boundary
+//! could be a short decimal), are written with `{}` itself. The test
+//! `same_as_display_on_millions` compares the two on random and adversarial
+//! values.
+
+use std::io::Write as _;
+
+/// From this magnitude (2^26) on, a value is left to `{}`: below it, the
+/// half-way points between neighbouring `f64`s have at least 28 binary
+/// fraction digits, so their exact decimal expansion is at least 20 digits
+/// long and never one of the (at most 17-digit) candidates.
+const DISPLAY_FROM: f64 = (1u64 << 26) as f64;
+
+/// Appends `v` as `{}` would write `v + 0.0` (so `-0` is `0`).
+pub fn write_shortest(out: &mut Vec<u8>, v: f64) {
+    // Adding +0.0 turns -0.0 into +0.0 and leaves every other value, NaN
+    // aside, as it is.
+    let v = v + 0.0;
+    if v.is_nan() || v.abs() >= DISPLAY_FROM {
+        // Large, infinite or NaN (never produced from valid input): `{}`.
+        let _ = write!(out, "{v}");
+        return;
+    }
+    let mut buffer = zmij::Buffer::new();
+    let text = buffer.format_finite(v).as_bytes();
+    // An exponent (`e-7`, `e+300`) is among the last five bytes.
+    let tail = text.len().saturating_sub(5);
+    let Some(exp_at) = text[tail..]
+        .iter()
+        .position(|&b| b == b'e')
+        .map(|i| tail + i)
+    else {
+        // Plain notation: the same as `{}` but for `.0` after an integer.
+        let plain = text.strip_suffix(b".0").unwrap_or(text);
+        if exact_digits(v).is_some_and(|exact| exact > significant_digits(plain)) {
+            let _ = write!(out, "{v}");
+        } else {
+            out.extend_from_slice(plain);
+        }
+        return;
+    };
+    // `[-]D[.DDD]e[+-]X`: the digits, then the point moved X places.
+    let (mantissa, exponent) = (&text[..exp_at], &text[exp_at + 1..]);
+    let (negative, mantissa) = match mantissa.split_first() {
+        Some((b'-', rest)) => (true, rest),
+        _ => (false, mantissa),
+    };
+    let mut digits = [0u8; 20];
+    let mut n = 0;
+    for &b in mantissa {
+        if b != b'.' {
+            digits[n] = b;
+            n += 1;
+        }
+    }
+    let digits = &digits[..n];
+    if exact_digits(v).is_some_and(|exact| exact > n) {
+        let _ = write!(out, "{v}");
+        return;
+    }
+    let (exp_negative, exp_digits) = match exponent.split_first() {
+        Some((b'-', rest)) => (true, rest),
+        Some((b'+', rest)) => (false, rest),
+        _ => (false, exponent),
+    };
+    let magnitude = exp_digits
+        .iter()
+        .fold(0i32, |acc, &d| acc * 10 + i32::from(d - b'0'));
+    // Digits before the decimal point: one in zmij's mantissa, moved by X.
+    let point = 1 + if exp_negative { -magnitude } else { magnitude };
+    if negative {
+        out.push(b'-');
+    }
+    if point <= 0 {
+        out.extend_from_slice(b"0.");
+        out.resize(out.len() + point.unsigned_abs() as usize, b'0');
+        out.extend_from_slice(digits);
+    } else if point as usize >= n {
+        out.extend_from_slice(digits);
+        out.resize(out.len() + point as usize - n, b'0');
+    } else {
+        let (whole, fraction) = digits.split_at(point as usize);
+        out.extend_from_slice(whole);
+        out.push(b'.');
+        out.extend_from_slice(fraction);
+    }
+}
+
+/// How many significant digits plain notation holds (`0.00123`: 3).
+fn significant_digits(plain: &[u8]) -> usize {
+    let digits = plain.iter().filter(|b| b.is_ascii_digit()).count();
+    let leading = plain
+        .iter()
+        .take_while(|&&b| b == b'0' || b == b'.' || b == b'-')
+        .filter(|&&b| b == b'0')
+        .count();
+    digits - leading
+}
+
+/// The length of the exact decimal expansion of `v` (finite, below
+/// [`DISPLAY_FROM`]) when a tie is possible, else `None`.
+///
+/// `v` lies exactly half-way between two `n`-digit decimals (where zmij
+/// and `{}` may round to different ones) only if its exact expansion has
+/// n + 1 <= 18 digits. An integer below 2^26 is written exactly by both;
+/// j binary fraction digits give an expansion at least as long as 5^j, and
+/// 5^28 already has 20 digits; so only 1 <= j <= 27 is looked at. The
+/// caller leaves `v` to `{}` when the expansion is longer than its digits.
+fn exact_digits(v: f64) -> Option<usize> {
+    let bits = v.to_bits();
+    let biased = ((bits >> 52) & 0x7ff) as i32;
+    let fraction = bits & ((1u64 << 52) - 1);
+    // v = significand * 2^exponent exactly.
+    let (significand, exponent) = if biased == 0 {
+        (fraction, -1074)
+    } else {
+        (fraction | (1u64 << 52), biased - 1075)
+    };
+    if significand == 0 {
+        return None;
+    }
+    let zeros = significand.trailing_zeros();
+    let fraction_digits = -(exponent + zeros as i32);
+    if !(1..=27).contains(&fraction_digits) {
+        return None;
+    }
+    // The exact decimal digits: odd * 5^j (< 2^53 * 5^27 < 2^116).
+    let exact = u128::from(significand >> zeros) * 5u128.pow(fraction_digits as u32);
+    Some(exact.ilog10() as usize + 1)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn display(v: f64) -> String {
+        format!("{}", v + 0.0)
+    }
+
+    fn ours(v: f64) -> String {
+        let mut out = Vec::new();
+        write_shortest(&mut out, v);
+        String::from_utf8(out).unwrap()
+    }
+
+    /// xorshift64: reproducible values without a dependency.
+    struct Rng(u64);
+
+    impl Rng {
+        fn next(&mut self) -> u64 {
+            self.0 ^= self.0 << 13;
+            self.0 ^= self.0 >> 7;
+            self.0 ^= self.0 << 17;
+            self.0
+        }
+    }
+
+    #[test]
+    fn examples_in_display_notation() {
+        // Expected strings written out by hand from the rules above.
+        for (v, s) in [
+            (0.0, "0"),
+            (-0.0, "0"),
+            (1.0, "1"),
+            (-2.0, "-2"),
+            (0.1, "0.1"),
+            (1e-7, "0.0000001"),
+            (-1.5e-10, "-0.00000000015"),
+            (6.123233995736766e-17, "0.00000000000000006123233995736766"),
+            (123456.75, "123456.75"),
+            (1e15, "1000000000000000"),
+            (1e21, "1000000000000000000000"),
+            (5e-324, &format!("0.{}5", "0".repeat(323))),
+            (f64::NAN, "NaN"),
+            (f64::INFINITY, "inf"),
+        ] {
+            assert_eq!(ours(v), s, "{v:e}");
+        }
+    }
+
+    #[test]
+    fn ties_are_rounded_as_display_rounds_them() {
+        // 1658206780088562.25 is half-way between ...562.2 and ...562.3,
+        // the two nearest 17-digit candidates: `{}` writes .3 where zmij
+        // and ryu write .2 (found by the comparison below).
+        // (Exact: the spacing of f64 there is 0.25.)
+        let v = 1_658_206_780_088_562.0 + 0.25;
+        assert_eq!(ours(v), "1658206780088562.3");
+        assert_eq!(ours(-v), "-1658206780088562.3");
+        // Below 2^26: 0.5 + 2^-27 = 0.500000007450580596923828125 has 27
+        // exact digits, more than its 17 shortest ones, so it is left to
+        // `{}` (no tie here).
+        let w = 0.5 + (-27f64).exp2();
+        assert_eq!(exact_digits(w), Some(27));
+        assert_eq!(ours(w), display(w));
+        assert_eq!(exact_digits(0.5), Some(1));
+        assert_eq!(exact_digits(22.5), Some(3));
+        assert_eq!(exact_digits(0.1), None);
+        assert_eq!(exact_digits(3.0), None);
+    }
+
+    /// Every class of value where notation or rounding could differ:
+    /// random bit patterns (all magnitudes, subnormals), random values in
+    /// [-1, 1) and in degrees, powers of ten and their neighbours, the 1e15
+    /// to 1e17 range where 17 digits meet the integers, integers, halves
+    /// and quarters, the smallest and largest normals and subnormals.
+    #[test]
+    fn same_as_display_on_millions() {
+        let mut rng = Rng(0x9E37_79B9_7F4A_7C15);
+        let mut checked = 0u64;
+        let mut check = |v: f64| {
+            assert_eq!(ours(v), display(v), "{v:e} (bits {:#x})", v.to_bits());
+            checked += 1;
+        };
+        for _ in 0..1_000_000 {
+            let v = f64::from_bits(rng.next());
+            check(v);
+            let unit = (rng.next() >> 11) as f64 / (1u64 << 53) as f64;
+            check(2.0 * unit - 1.0);
+            check(360.0 * unit - 180.0);
+        }
+        for e in -325..=308 {
+            let p = 10f64.powi(e);
+            for v in [p, format!("1e{e}").parse().unwrap()] {
+                let bits = v.to_bits();
+                for d in 0..8 {
+                    check(f64::from_bits(bits.wrapping_add(d)));
+                    check(-f64::from_bits(bits.wrapping_sub(d)));
+                }
+            }
+        }
+        for i in 0..100_000u64 {
+            let x = i as f64;
+            for v in [
+                x,
+                x + 0.5,
+                x / 4.0,
+                x / 1024.0,
+                1e15 + x / 4.0,
+                1e16 + 2.0 * x,
+                1e17 - 16.0 * x,
+                (1u64 << 53) as f64 - x,
+                DISPLAY_FROM - x / 8.0,
+                f64::from_bits(i),
+                f64::from_bits(0x0010_0000_0000_0000 + i - 50_000),
+                f64::from_bits(0x7fef_ffff_ffff_ffff - i),
+            ] {
+                check(v);
+                check(-v);
+            }
+        }
+        assert!(checked > 4_000_000);
+    }
+}
