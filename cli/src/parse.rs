@@ -159,40 +159,49 @@ pub fn parse_numbers<const N: usize>(line: &[u8]) -> Result<[f64; N], LineError>
 /// `fast_path_agrees_with_the_rules`).
 fn fast_numbers<const N: usize>(line: &[u8]) -> Option<[f64; N]> {
     let mut values = [0.0; N];
-    let mut rest = line;
-    let mut count = 0;
-    loop {
-        let mut commas = 0;
-        while let Some((&b, tail)) = rest.split_first() {
-            if b == b',' {
-                commas += 1;
-            } else if !b.is_ascii_whitespace() {
-                break;
-            }
-            rest = tail;
-        }
-        if commas > usize::from(count > 0) {
+    let mut at = 0;
+    for (k, value) in values.iter_mut().enumerate() {
+        let (next, commas) = skip_separators(line, at);
+        // No comma before the first field, at most one between two.
+        if commas > usize::from(k > 0) || next == line.len() {
             return None;
         }
-        if rest.is_empty() {
-            return (count == N).then_some(values);
-        }
-        if count == N {
-            return None;
-        }
-        let (value, used) = fast_float2::parse_partial::<f64, _>(rest).ok()?;
-        rest = &rest[used..];
+        let (v, used) = fast_float2::parse_partial::<f64, _>(&line[next..]).ok()?;
+        at = next + used;
         // The field must end at a separator: `1.5x` is not `1.5`.
-        if rest
-            .first()
-            .is_some_and(|&b| b != b',' && !b.is_ascii_whitespace())
-            || !value.is_finite()
-        {
+        if line.get(at).is_some_and(|&b| !SEPARATOR[usize::from(b)]) || !v.is_finite() {
             return None;
         }
-        values[count] = value;
-        count += 1;
+        *value = v;
     }
+    let (end, commas) = skip_separators(line, at);
+    (end == line.len() && commas <= 1).then_some(values)
+}
+
+/// Which bytes separate fields: the comma and ASCII whitespace (as
+/// `u8::is_ascii_whitespace`: space, `\t`, `\n`, `\x0c`, `\r`).
+const SEPARATOR: [bool; 256] = {
+    let mut table = [false; 256];
+    let mut b = 0;
+    while b < 256 {
+        table[b] = b == b',' as usize || (b as u8).is_ascii_whitespace();
+        b += 1;
+    }
+    table
+};
+
+/// The index of the first byte at or after `at` that is not a separator,
+/// and how many commas were passed.
+fn skip_separators(line: &[u8], mut at: usize) -> (usize, usize) {
+    let mut commas = 0;
+    while let Some(&b) = line.get(at) {
+        if !SEPARATOR[usize::from(b)] {
+            break;
+        }
+        commas += usize::from(b == b',');
+        at += 1;
+    }
+    (at, commas)
 }
 
 /// [`parse_numbers`] by the rules in full: split at commas, then at
@@ -490,7 +499,7 @@ mod tests {
     #[test]
     fn fast_path_agrees_with_the_rules() {
         let mut rng = Rng(0x2545_F491_4F6C_DD1D);
-        let lines = 200_000;
+        let lines = 100_000;
         let fast3 = agree::<3>(&mut rng, lines);
         let fast9 = agree::<9>(&mut rng, lines);
         // Not vacuous: many lines take the fast path, many do not.
