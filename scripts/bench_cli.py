@@ -11,7 +11,7 @@ the whole files, one process at a time (single core), output to /dev/null:
 
 Reported per command: lines/s from the fastest wall time and from the
 fastest CPU time (user + sys) of the rounds, and the peak resident set
-(ru_maxrss of each process, from wait4). On a shared machine wall time
+(the process's VmHWM, largest of the rounds). On a shared machine wall time
 suffers from the other load; CPU time much less, and the instruction counts
 of --callgrind (valgrind, 100 000 lines) not at all. With --baseline
 (another rotseq binary, e.g. one built from an older commit) the two are run
@@ -52,15 +52,39 @@ def write_angles(path, lines):
             )
 
 
+def peak_kib(pid):
+    """VmHWM (peak resident set) of a running process, KiB, or 0."""
+    try:
+        with open(f"/proc/{pid}/status") as f:
+            for line in f:
+                if line.startswith("VmHWM:"):
+                    return int(line.split()[1])
+    except OSError:
+        pass
+    return 0
+
+
 def run(cmd, out=subprocess.DEVNULL):
-    """Runs cmd; returns (wall s, cpu s, peak RSS KiB)."""
+    """Runs cmd; returns (wall s, cpu s, peak RSS KiB).
+
+    The peak is the process's own VmHWM, polled while it runs: ru_maxrss
+    would also count this Python process, whose memory the child holds
+    between fork and exec.
+    """
     start = time.perf_counter()
     p = subprocess.Popen(cmd, stdout=out)
-    _, status, usage = os.wait4(p.pid, 0)
+    peak = 0
+    while True:
+        pid, status, usage = os.wait4(p.pid, os.WNOHANG)
+        if pid:
+            break
+        peak = max(peak, peak_kib(p.pid))
+        time.sleep(0.005)
     wall = time.perf_counter() - start
-    if os.waitstatus_to_exitcode(status) != 0:
+    p.returncode = os.waitstatus_to_exitcode(status)
+    if p.returncode != 0:
         sys.exit(f"{' '.join(cmd)} failed")
-    return wall, usage.ru_utime + usage.ru_stime, usage.ru_maxrss
+    return wall, usage.ru_utime + usage.ru_stime, peak
 
 
 def digest(cmd):

@@ -9,9 +9,10 @@
 //! - One trailing comma (optionally followed by whitespace) is tolerated,
 //!   as spreadsheets write it; a leading comma or two commas with only
 //!   whitespace between them make an empty field, which is an error.
-//! - Fields are parsed with Rust's `f64` parser (`1`, `-0.5`, `.5`, `1e-3`,
-//!   `+2`); `nan`, `inf`, `infinity` and values that overflow to infinity
-//!   are refused as non-finite.
+//! - Fields are read as Rust's `f64` parser (`str::parse`) reads them
+//!   (`1`, `-0.5`, `.5`, `1e-3`, `+2`), to the same values; `nan`, `inf`,
+//!   `infinity` and values that overflow to infinity are refused as
+//!   non-finite.
 //! - A trailing `\r` (Windows line ending) is whitespace like any other.
 //! - A line that is blank after trimming, or whose first non-whitespace
 //!   character is `#`, is skipped. Comments after the numbers are not

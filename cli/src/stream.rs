@@ -648,6 +648,67 @@ mod tests {
         assert!(err.contains("reflection"), "{err}");
     }
 
+    /// Lines that straddle a refill of the reader's buffer (gathered in
+    /// `carry`) must read as lines that do not: the same output and the
+    /// same diagnostics for every buffer size, with lines just under, at
+    /// and over the limit, blank lines, CRLF and a last line without `\n`.
+    #[test]
+    fn lines_across_buffer_refills_read_the_same() {
+        let row = "1 0 0 0 1 0 0 0 1";
+        let mut input = String::new();
+        // A `\r` counts towards the limit; the `\n` does not.
+        for (pad, end) in [
+            (0, "\n"),
+            (1, "\r\n"),
+            (30, "\r\n"),
+            (82, "\r\n"),
+            (83, "\n"),
+            (84, "\n"),
+            (90, "\r\n"),
+            (200, "\n"),
+        ] {
+            input += &" ".repeat(pad);
+            input += row;
+            input += end;
+            input += "\n# comment\n";
+        }
+        input += "0 0 1 0 1 0 -1 0 0";
+        let max = 100;
+        let read = |reader: &mut dyn BufRead| {
+            let (mut out, mut err) = (Vec::new(), Vec::new());
+            let conversion = Conversion {
+                kind: SequenceKind::Xyz,
+                form: Form::FrameIntrinsic,
+                degrees: false,
+            };
+            let o = Decomposer::new(conversion, DEFAULT_TOLERANCE, false).run(
+                reader,
+                &mut out,
+                &mut err,
+                Options {
+                    skip_invalid: true,
+                    max_line_bytes: max,
+                    source: None,
+                },
+            );
+            assert!(matches!(o, Outcome::Finished));
+            (
+                String::from_utf8(out).unwrap(),
+                String::from_utf8(err).unwrap(),
+            )
+        };
+        let (out, err) = read(&mut Cursor::new(input.as_bytes()));
+        // 82 + 17 + `\r` and 83 + 17 are exactly the limit; the three
+        // longer lines are skipped (the first is line 16), and the summary.
+        assert_eq!(out.lines().count(), 6, "{out}");
+        assert_eq!(err.lines().count(), 4, "{err}");
+        assert!(err.starts_with("skipped: line 16: line is longer than 100 bytes\n"));
+        for capacity in 1..=130 {
+            let mut small = std::io::BufReader::with_capacity(capacity, input.as_bytes());
+            assert_eq!(read(&mut small), (out.clone(), err.clone()), "{capacity}");
+        }
+    }
+
     #[test]
     fn long_lines_are_malformed_and_consumed() {
         let mut input = b"1 0 0 0 1 0 0 0 1\n".to_vec();
