@@ -7,8 +7,11 @@
 use libfuzzer_sys::fuzz_target;
 use std::io::Cursor;
 
-// The CLI is a binary crate; its two input modules are plain std code and
-// are compiled into the fuzz target as they are.
+// The CLI is a binary crate; its three stream modules are compiled into the
+// fuzz target as they are.
+#[path = "../../cli/src/number.rs"]
+#[allow(dead_code)]
+mod number;
 #[path = "../../cli/src/parse.rs"]
 #[allow(dead_code)]
 mod parse;
@@ -31,6 +34,7 @@ fuzz_target!(|data: &[u8]| {
         let options = stream::Options {
             skip_invalid: skip,
             max_line_bytes: 64,
+            source: None,
         };
         let conversion = stream::Conversion {
             kind: rotseq::SequenceKind::Zxz,
@@ -38,9 +42,7 @@ fuzz_target!(|data: &[u8]| {
             degrees: skip,
         };
         let (mut out, mut err) = (Vec::new(), Vec::new());
-        let o = stream::decompose(
-            conversion,
-            1e-6,
+        let o = stream::Decomposer::new(conversion, 1e-6, false).run(
             Cursor::new(data),
             &mut out,
             &mut err,
