@@ -1,9 +1,12 @@
 //! The streaming loops of `rotseq compose` and `rotseq decompose`: one
 //! record per input line, constant memory, errors reported by line number.
 //!
-//! Memory stays bounded whatever the input: one line buffer is reused, and
-//! a line longer than [`MAX_LINE_BYTES`] is reported as malformed and
-//! skipped over without being stored.
+//! Memory stays bounded whatever the input: lines are read in place in the
+//! input's buffer ([`INPUT_BUFFER`] bytes), one reused buffer gathers a
+//! line that straddles a refill, and a line longer than [`MAX_LINE_BYTES`]
+//! is reported as malformed and skipped over without being stored
+//! (measured: about 4 MiB peak resident set for 100 000 or 3 000 000
+//! lines, `python3 scripts/bench_cli.py`).
 
 use crate::number;
 use crate::parse::{self, LineError};
