@@ -36,13 +36,11 @@ pub fn write_shortest(out: &mut Vec<u8>, v: f64) {
     }
     let mut buffer = zmij::Buffer::new();
     let text = buffer.format_finite(v).as_bytes();
-    // An exponent (`e-7`, `e+300`) is among the last five bytes.
-    let tail = text.len().saturating_sub(5);
-    let Some(exp_at) = text[tail..]
-        .iter()
-        .position(|&b| b == b'e')
-        .map(|i| tail + i)
-    else {
+    // An exponent (`e-7`, `e+21`, `e-324`) starts 3 to 5 bytes from the
+    // end; looking only there saves a scan of the digits.
+    let len = text.len();
+    let e_at = |k: usize| len.checked_sub(k).filter(|&i| text[i] == b'e');
+    let Some(exp_at) = e_at(4).or_else(|| e_at(3)).or_else(|| e_at(5)) else {
         // Plain notation: the same as `{}` but for `.0` after an integer.
         let plain = text.strip_suffix(b".0").unwrap_or(text);
         if exact_digits(v).is_some_and(|exact| exact > significant_digits(plain)) {
@@ -119,6 +117,8 @@ fn significant_digits(plain: &[u8]) -> usize {
 /// j binary fraction digits give an expansion at least as long as 5^j, and
 /// 5^28 already has 20 digits; so only 1 <= j <= 27 is looked at. The
 /// caller leaves `v` to `{}` when the expansion is longer than its digits.
+// Inlined: called for every value, and a call costs as much as its body.
+#[inline(always)]
 fn exact_digits(v: f64) -> Option<usize> {
     let bits = v.to_bits();
     let biased = ((bits >> 52) & 0x7ff) as i32;
