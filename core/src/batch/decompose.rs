@@ -50,15 +50,23 @@ pub fn middle_lanes<L: Lanes, const SINE_LIKE: bool>(mid: L, es: L, ec: L) -> La
     // `h > t` is false for NaN: such lanes are locked, as in `is_locked`.
     let free = h.gt(L::splat(L::Scalar::LOCK_THRESHOLD));
     let small = h.le(L::ONE);
-    let r = L::ONE / h;
+    // As in the scalar path: the pair itself for a rotation, scaled by 1/h
+    // where h > 1, with the same operations so lanes and scalar agree bit
+    // for bit. h > 1 needs input off a rotation (or a rounding at a2 near
+    // its free extreme), so the division (it shares the divider with the
+    // three atan2 quotients and the sqrt) runs only for blocks with such a
+    // lane.
+    let (sin3, cos3) = if L::all(small) {
+        (es, ec)
+    } else {
+        let r = L::ONE / h;
+        (L::select(small, es, es * r), L::select(small, ec, ec * r))
+    };
     LaneMiddle {
         a2,
         a3: L::select(free, atan2_lanes_in_range(es, ec), L::ZERO),
-        // As in the scalar path: the pair itself for a rotation, scaled by
-        // 1/h where h > 1, with the same operations so lanes and scalar
-        // agree bit for bit.
-        sin3: L::select(free, L::select(small, es, es * r), L::ZERO),
-        cos3: L::select(free, L::select(small, ec, ec * r), L::ONE),
+        sin3: L::select(free, sin3, L::ZERO),
+        cos3: L::select(free, cos3, L::ONE),
         h,
         mid,
         sine_like: SINE_LIKE,

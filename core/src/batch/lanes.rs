@@ -60,6 +60,8 @@ pub trait Lanes:
     fn sign_mask(self) -> Self::Mask;
     /// Either mask but not both.
     fn mask_xor(a: Self::Mask, b: Self::Mask) -> Self::Mask;
+    /// Whether `m` holds in every lane.
+    fn all(m: Self::Mask) -> bool;
     /// `a` where `m`, else `b`.
     fn select(m: Self::Mask, a: Self, b: Self) -> Self;
     /// `self` (non-negative) with the sign bit of `y`.

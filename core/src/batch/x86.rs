@@ -75,7 +75,7 @@ macro_rules! lanes {
         add $add:ident, sub $sub:ident, mul $mul:ident, div $div:ident,
         sqrt $sqrt:ident, max $max:ident, min $min:ident, fma $fma:ident,
         cmp $cmp:ident, blend $blend:ident, and $and:ident, andnot $andnot:ident,
-        or $or:ident, xor $xor:ident, set1 $set1:ident
+        or $or:ident, xor $xor:ident, set1 $set1:ident, movemask $movemask:ident
     ) => {
         /// AVX2 lanes. Constructing one is sound only where AVX2 and FMA
         /// were detected; this module is the only place that does.
@@ -141,6 +141,11 @@ macro_rules! lanes {
                 unsafe { $xor(a, b) }
             }
             #[inline(always)]
+            fn all(m: $vec) -> bool {
+                // SAFETY: as for `add`.
+                unsafe { $movemask(m) == (1 << $n) - 1 }
+            }
+            #[inline(always)]
             fn select(m: $vec, a: Self, b: Self) -> Self {
                 // SAFETY: as for `add`.
                 unsafe { $name($blend(b.0, a.0, m)) }
@@ -177,14 +182,14 @@ lanes!(
     add _mm256_add_pd, sub _mm256_sub_pd, mul _mm256_mul_pd, div _mm256_div_pd,
     sqrt _mm256_sqrt_pd, max _mm256_max_pd, min _mm256_min_pd, fma _mm256_fmadd_pd,
     cmp _mm256_cmp_pd, blend _mm256_blendv_pd, and _mm256_and_pd, andnot _mm256_andnot_pd,
-    or _mm256_or_pd, xor _mm256_xor_pd, set1 _mm256_set1_pd
+    or _mm256_or_pd, xor _mm256_xor_pd, set1 _mm256_set1_pd, movemask _mm256_movemask_pd
 );
 lanes!(
     F32x8, __m256, f32, 8, atan::F32,
     add _mm256_add_ps, sub _mm256_sub_ps, mul _mm256_mul_ps, div _mm256_div_ps,
     sqrt _mm256_sqrt_ps, max _mm256_max_ps, min _mm256_min_ps, fma _mm256_fmadd_ps,
     cmp _mm256_cmp_ps, blend _mm256_blendv_ps, and _mm256_and_ps, andnot _mm256_andnot_ps,
-    or _mm256_or_ps, xor _mm256_xor_ps, set1 _mm256_set1_ps
+    or _mm256_or_ps, xor _mm256_xor_ps, set1 _mm256_set1_ps, movemask _mm256_movemask_ps
 );
 
 macro_rules! lanes512 {
@@ -259,6 +264,10 @@ macro_rules! lanes512 {
                 a ^ b
             }
             #[inline(always)]
+            fn all(m: $mask) -> bool {
+                m == <$mask>::MAX
+            }
+            #[inline(always)]
             fn select(m: $mask, a: Self, b: Self) -> Self {
                 // mask_blend takes its second vector where the bit is set.
                 // SAFETY: as for `add`.
@@ -308,6 +317,227 @@ lanes512!(
     cast _mm512_castps_si512
 );
 
+// Reading a block of matrices as one vector per entry. Element e of
+// matrix k is element 9k + e of the block read flat; gathering lane by
+// lane costs one shuffle per element (about half the loop's shuffles), so
+// instead each vector is built from 128-bit pieces of consecutive entries
+// (inserts from memory run on the blend ports) and one in-lane transpose
+// step puts each entry in its own vector. Entries a form never reads are
+// dead code after inlining, pieces included.
+
+/// Two f64 at `p + i` (`_mm_loadu_pd`, which inlines only into a caller
+/// with the lanes' features; so do the helpers below, all always inlined).
+///
+/// # Safety
+/// `p + i` and `p + i + 1` are readable; the lanes' features are present.
+#[inline(always)]
+unsafe fn piece64(p: *const f64, i: usize) -> __m128d {
+    // SAFETY: as the caller promised.
+    unsafe { _mm_loadu_pd(p.add(i)) }
+}
+
+/// Four f32 at `p + i`.
+///
+/// # Safety
+/// `p + i .. p + i + 4` are readable; the lanes' features are present.
+#[inline(always)]
+unsafe fn piece32(p: *const f32, i: usize) -> __m128 {
+    // SAFETY: as the caller promised.
+    unsafe { _mm_loadu_ps(p.add(i)) }
+}
+
+/// The entry vectors, row-major, from the pairs starting at entries 0, 2,
+/// 4, 6 and 7 (a macro, not a closure: a closure would not inline into the
+/// lanes' target features).
+macro_rules! entries_by_pair {
+    ($p:expr, $w:ident) => {{
+        let p = $p;
+        [
+            [$w(p[0][0]), $w(p[0][1]), $w(p[1][0])],
+            [$w(p[1][1]), $w(p[2][0]), $w(p[2][1])],
+            [$w(p[3][0]), $w(p[3][1]), $w(p[4][1])],
+        ]
+    }};
+}
+
+/// The entry vectors, row-major, from the quads starting at entries 0, 4
+/// and 5.
+macro_rules! entries_by_quad {
+    ($q:expr, $w:ident) => {{
+        let q = $q;
+        [
+            [$w(q[0][0]), $w(q[0][1]), $w(q[0][2])],
+            [$w(q[0][3]), $w(q[1][0]), $w(q[1][1])],
+            [$w(q[1][2]), $w(q[1][3]), $w(q[2][3])],
+        ]
+    }};
+}
+
+impl F64x4 {
+    /// The vectors of entries s and s + 1 of 4 matrices: `[m0, m2]` and
+    /// `[m1, m3]` pieces, unpacked low and high.
+    #[inline(always)]
+    fn pair(p: *const f64, s: usize) -> [__m256d; 2] {
+        // SAFETY: the block holds 36 f64 and 9k + s + 1 < 36 for k < 4,
+        // s <= 7; AVX2 as for `add`.
+        unsafe {
+            let a = _mm256_insertf128_pd::<1>(_mm256_castpd128_pd256(piece64(p, s)), piece64(p, 18 + s));
+            let b = _mm256_insertf128_pd::<1>(
+                _mm256_castpd128_pd256(piece64(p, 9 + s)),
+                piece64(p, 27 + s),
+            );
+            [_mm256_unpacklo_pd(a, b), _mm256_unpackhi_pd(a, b)]
+        }
+    }
+
+    /// Entry vectors of a block of 4 matrices.
+    #[inline(always)]
+    fn block(ms: &[[[f64; 3]; 3]; 4]) -> [[Self; 3]; 3] {
+        let p = ms.as_ptr().cast::<f64>();
+        let pairs = [
+            Self::pair(p, 0),
+            Self::pair(p, 2),
+            Self::pair(p, 4),
+            Self::pair(p, 6),
+            Self::pair(p, 7),
+        ];
+        entries_by_pair!(pairs, F64x4)
+    }
+}
+
+impl F64x8 {
+    /// `[m(k), m(k + 2), m(k + 4), m(k + 6)]` pieces of entries s, s + 1.
+    #[inline(always)]
+    fn half(p: *const f64, k: usize, s: usize) -> __m512d {
+        // SAFETY: the block holds 72 f64 and 9(k + 6) + s + 1 < 72 for
+        // k < 2, s <= 7; AVX-512 F + DQ as for `add`.
+        unsafe {
+            let v = _mm512_castpd128_pd512(piece64(p, 9 * k + s));
+            let v = _mm512_insertf64x2::<1>(v, piece64(p, 9 * (k + 2) + s));
+            let v = _mm512_insertf64x2::<2>(v, piece64(p, 9 * (k + 4) + s));
+            _mm512_insertf64x2::<3>(v, piece64(p, 9 * (k + 6) + s))
+        }
+    }
+
+    /// The vectors of entries s and s + 1 of 8 matrices.
+    #[inline(always)]
+    fn pair(p: *const f64, s: usize) -> [__m512d; 2] {
+        let (a, b) = (Self::half(p, 0, s), Self::half(p, 1, s));
+        // SAFETY: as for `add`.
+        unsafe { [_mm512_unpacklo_pd(a, b), _mm512_unpackhi_pd(a, b)] }
+    }
+
+    /// Entry vectors of a block of 8 matrices.
+    #[inline(always)]
+    fn block(ms: &[[[f64; 3]; 3]; 8]) -> [[Self; 3]; 3] {
+        let p = ms.as_ptr().cast::<f64>();
+        let pairs = [
+            Self::pair(p, 0),
+            Self::pair(p, 2),
+            Self::pair(p, 4),
+            Self::pair(p, 6),
+            Self::pair(p, 7),
+        ];
+        entries_by_pair!(pairs, F64x8)
+    }
+}
+
+impl F32x8 {
+    /// `[m(i), m(i + 4)]` pieces of entries s..s + 4.
+    #[inline(always)]
+    fn piece2(p: *const f32, i: usize, s: usize) -> __m256 {
+        // SAFETY: the block holds 72 f32 and 9(i + 4) + s + 3 < 72 for
+        // i < 4, s <= 5; AVX2 as for `add`.
+        unsafe {
+            _mm256_insertf128_ps::<1>(
+                _mm256_castps128_ps256(piece32(p, 9 * i + s)),
+                piece32(p, 9 * (i + 4) + s),
+            )
+        }
+    }
+
+    /// The vectors of entries s..s + 4 of 8 matrices: `[m(i), m(i + 4)]`
+    /// pieces for i < 4, then a 4 x 4 transpose in each 128-bit lane.
+    #[inline(always)]
+    fn quad(p: *const f32, s: usize) -> [__m256; 4] {
+        // SAFETY: as for `add`.
+        unsafe {
+            let (v0, v1) = (Self::piece2(p, 0, s), Self::piece2(p, 1, s));
+            let (v2, v3) = (Self::piece2(p, 2, s), Self::piece2(p, 3, s));
+            let (t0, t1) = (_mm256_unpacklo_ps(v0, v1), _mm256_unpackhi_ps(v0, v1));
+            let (t2, t3) = (_mm256_unpacklo_ps(v2, v3), _mm256_unpackhi_ps(v2, v3));
+            let (t0, t1, t2, t3) = (
+                _mm256_castps_pd(t0),
+                _mm256_castps_pd(t1),
+                _mm256_castps_pd(t2),
+                _mm256_castps_pd(t3),
+            );
+            [
+                _mm256_castpd_ps(_mm256_unpacklo_pd(t0, t2)),
+                _mm256_castpd_ps(_mm256_unpackhi_pd(t0, t2)),
+                _mm256_castpd_ps(_mm256_unpacklo_pd(t1, t3)),
+                _mm256_castpd_ps(_mm256_unpackhi_pd(t1, t3)),
+            ]
+        }
+    }
+
+    /// Entry vectors of a block of 8 matrices.
+    #[inline(always)]
+    fn block(ms: &[[[f32; 3]; 3]; 8]) -> [[Self; 3]; 3] {
+        let p = ms.as_ptr().cast::<f32>();
+        let quads = [Self::quad(p, 0), Self::quad(p, 4), Self::quad(p, 5)];
+        entries_by_quad!(quads, F32x8)
+    }
+}
+
+impl F32x16 {
+    /// `[m(i), m(i + 4), m(i + 8), m(i + 12)]` pieces of entries s..s + 4.
+    #[inline(always)]
+    fn piece4(p: *const f32, i: usize, s: usize) -> __m512 {
+        // SAFETY: the block holds 144 f32 and 9(i + 12) + s + 3 < 144 for
+        // i < 4, s <= 5; AVX-512 F + DQ as for `add`.
+        unsafe {
+            let v = _mm512_castps128_ps512(piece32(p, 9 * i + s));
+            let v = _mm512_insertf32x4::<1>(v, piece32(p, 9 * (i + 4) + s));
+            let v = _mm512_insertf32x4::<2>(v, piece32(p, 9 * (i + 8) + s));
+            _mm512_insertf32x4::<3>(v, piece32(p, 9 * (i + 12) + s))
+        }
+    }
+
+    /// The vectors of entries s..s + 4 of 16 matrices: a 4 x 4 transpose in
+    /// each 128-bit lane of the pieces.
+    #[inline(always)]
+    fn quad(p: *const f32, s: usize) -> [__m512; 4] {
+        let (v0, v1) = (Self::piece4(p, 0, s), Self::piece4(p, 1, s));
+        let (v2, v3) = (Self::piece4(p, 2, s), Self::piece4(p, 3, s));
+        // SAFETY: as for `add`.
+        unsafe {
+            let (t0, t1) = (_mm512_unpacklo_ps(v0, v1), _mm512_unpackhi_ps(v0, v1));
+            let (t2, t3) = (_mm512_unpacklo_ps(v2, v3), _mm512_unpackhi_ps(v2, v3));
+            let (t0, t1, t2, t3) = (
+                _mm512_castps_pd(t0),
+                _mm512_castps_pd(t1),
+                _mm512_castps_pd(t2),
+                _mm512_castps_pd(t3),
+            );
+            [
+                _mm512_castpd_ps(_mm512_unpacklo_pd(t0, t2)),
+                _mm512_castpd_ps(_mm512_unpackhi_pd(t0, t2)),
+                _mm512_castpd_ps(_mm512_unpacklo_pd(t1, t3)),
+                _mm512_castpd_ps(_mm512_unpackhi_pd(t1, t3)),
+            ]
+        }
+    }
+
+    /// Entry vectors of a block of 16 matrices.
+    #[inline(always)]
+    fn block(ms: &[[[f32; 3]; 3]; 16]) -> [[Self; 3]; 3] {
+        let p = ms.as_ptr().cast::<f32>();
+        let quads = [Self::quad(p, 0), Self::quad(p, 4), Self::quad(p, 5)];
+        entries_by_quad!(quads, F32x16)
+    }
+}
+
 macro_rules! runs {
     (
         $feat:literal, $decompose:ident, $angles:ident, $atan2_slice:ident,
@@ -332,9 +562,7 @@ macro_rules! runs {
                 ms: &[[[$t; 3]; 3]; $n],
                 out: &mut [Decomposition<$t>],
             ) {
-                let m: [[$name; 3]; 3] = core::array::from_fn(|r| {
-                    core::array::from_fn(|c| $name::load(&core::array::from_fn(|k| ms[k][r][c])))
-                });
+                let m = $name::block(ms);
                 let d: LaneDecomposition<$name> = F::lanes::<S, $name>(&m);
                 let (a1, a2, a3) = (d.a1.store(), d.a2.store(), d.a3.store());
                 let (h, mid) = (d.h.store(), d.mid.store());
@@ -376,9 +604,7 @@ macro_rules! runs {
                 angles: &mut [[$t; 3]],
                 locked: &mut [bool],
             ) {
-                let m: [[$name; 3]; 3] = core::array::from_fn(|r| {
-                    core::array::from_fn(|c| $name::load(&core::array::from_fn(|k| ms[k][r][c])))
-                });
+                let m = $name::block(ms);
                 let d: LaneDecomposition<$name> = F::lanes::<S, $name>(&m);
                 let (a1, a2, a3, h) = (d.a1.store(), d.a2.store(), d.a3.store(), d.h.store());
                 for (k, (a, l)) in angles.iter_mut().zip(locked.iter_mut()).enumerate() {
