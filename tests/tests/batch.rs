@@ -572,3 +572,60 @@ fn angles_layout_length_mismatch_is_an_error_and_writes_nothing() {
     );
     assert!(short.iter().all(|a| *a == [7.0; 3]) && locked.iter().all(|l| *l));
 }
+
+/// Positive multiples of rotations (h > 1, where the lanes scale the a3
+/// pair by 1/h) mixed into blocks of rotations, and a stretch of
+/// rotations only (blocks where the lanes skip that division), at every
+/// level and in both layouts: the rotation's own angles, and distances and
+/// lock decisions bit for bit those of the scalar path.
+fn multiples_in_mixed_blocks<S: BatchSequence, F: rotseq::batch::LaneForm, T: batch::BatchReal>(
+    cast: fn(f64) -> T,
+) {
+    let mut rng = Rng(23);
+    let (mut ms, mut want) = (Vec::new(), Vec::new());
+    for i in 0..48 {
+        // a2 in (0.4, 1.1): h = |cos a2| or sin a2 is at least 0.38, so a
+        // scale of 3 or more puts h above 1 in every sequence.
+        let a = [rng.range(-3.0, 3.0), rng.range(0.4, 1.1), rng.range(-3.0, 3.0)];
+        let m = S::compose_rows(F::default(), rotseq::Angles::new(a[0], a[1], a[2]));
+        let scaled = i % 3 == 0 && !(16..32).contains(&i);
+        let s = if scaled { 3.0 + f64::from(i) / 16.0 } else { 1.0 };
+        ms.push(m.map(|r| r.map(|x| cast(x * s))));
+        want.push((a, scaled));
+    }
+    let scalar: Vec<_> = ms
+        .iter()
+        .map(|m| S::decompose_rows_unchecked(F::default(), m))
+        .collect();
+    for (d, (_, scaled)) in scalar.iter().zip(&want) {
+        assert_eq!(d.singularity_distance > T::ONE, *scaled, "{}", S::NAME);
+    }
+    let tol = 64.0 * T::EPSILON.to_f64();
+    for level in [SimdLevel::Avx512, SimdLevel::Avx2Fma, SimdLevel::Scalar] {
+        let mut out = batch::buffer::<T>(ms.len());
+        T::decompose_slice_at::<S, F>(level, &ms, &mut out);
+        let mut angles = vec![[T::ZERO; 3]; ms.len()];
+        let mut locked = vec![true; ms.len()];
+        T::angles_slice_at::<S, F>(level, &ms, &mut angles, &mut locked);
+        for (i, d) in out.iter().enumerate() {
+            let what = format!("{} {level:?} #{i}", S::NAME);
+            assert_eq!(d.singularity_distance, scalar[i].singularity_distance, "{what}");
+            assert!(!d.lock.is_locked() && !locked[i], "{what}");
+            assert_eq!(d.angles.to_array(), angles[i], "{what}");
+            for (got, w) in angles[i].iter().zip(want[i].0) {
+                assert!((got.to_f64() - w).abs() <= tol, "{what}: {got} vs {w}");
+            }
+        }
+    }
+}
+
+#[test]
+fn multiples_of_rotations_in_mixed_blocks_f64_and_f32() {
+    use rotseq::{FrameExtrinsic, VectorExtrinsic, VectorIntrinsic};
+    multiples_in_mixed_blocks::<rotseq::Zxy, VectorIntrinsic, f64>(|x| x);
+    multiples_in_mixed_blocks::<rotseq::Yxz, FrameExtrinsic, f64>(|x| x);
+    multiples_in_mixed_blocks::<rotseq::Zyz, FrameIntrinsic, f64>(|x| x);
+    multiples_in_mixed_blocks::<rotseq::Xyx, VectorExtrinsic, f64>(|x| x);
+    multiples_in_mixed_blocks::<rotseq::Zxy, VectorIntrinsic, f32>(|x| x as f32);
+    multiples_in_mixed_blocks::<rotseq::Yzy, FrameExtrinsic, f32>(|x| x as f32);
+}
