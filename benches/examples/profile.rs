@@ -195,7 +195,10 @@ fn interleave_batch(ms: &[[[f64; 3]; 3]]) {
         let t = interleaved(
             300,
             [
-                &mut || kind.decompose_batch(form, black_box(ms), &mut out).expect("lengths"),
+                &mut || {
+                    kind.decompose_batch(form, black_box(ms), &mut out)
+                        .expect("lengths")
+                },
                 &mut || {
                     kind.decompose_batch_angles(form, black_box(ms), &mut a64, &mut l64)
                         .expect("lengths")
@@ -206,7 +209,10 @@ fn interleave_batch(ms: &[[[f64; 3]; 3]]) {
                         sink += x + y + z;
                     }
                 },
-                &mut || kind.decompose_batch(form, black_box(&ms32), &mut out32).expect("lengths"),
+                &mut || {
+                    kind.decompose_batch(form, black_box(&ms32), &mut out32)
+                        .expect("lengths")
+                },
                 &mut || {
                     kind.decompose_batch_angles(form, black_box(&ms32), &mut a32, &mut l32)
                         .expect("lengths")
@@ -239,7 +245,7 @@ fn interleave_batch(ms: &[[[f64; 3]; 3]]) {
 
 /// Out of cache (4,000,000 matrices: 288 MB in): the angles layout and the
 /// `Decomposition` layout against their read+write floors (read 72 bytes,
-/// write 24 or 48), ZXY vector intrinsic, interleaved, the minimum of 10
+/// write 24 or 48), ZXY vector intrinsic, interleaved, the minimum of 40
 /// rounds.
 fn big_batch() {
     const BIG: usize = 4_000_000;
@@ -248,11 +254,16 @@ fn big_batch() {
     let (mut angles, mut locked) = (vec![[0.0; 3]; BIG], vec![false; BIG]);
     let (mut out24, mut out48) = (vec![[0.0f64; 3]; BIG], vec![[0.0f64; 6]; BIG]);
     let t = interleaved(
-        10,
+        40,
         [
             &mut || {
-                Zxy::decompose_batch_angles(VectorIntrinsic, black_box(&ms), &mut angles, &mut locked)
-                    .expect("lengths")
+                Zxy::decompose_batch_angles(
+                    VectorIntrinsic,
+                    black_box(&ms),
+                    &mut angles,
+                    &mut locked,
+                )
+                .expect("lengths")
             },
             &mut || {
                 for (m, o) in black_box(&ms).iter().zip(&mut out24) {
@@ -263,7 +274,9 @@ fn big_batch() {
                     ];
                 }
             },
-            &mut || Zxy::decompose_batch(VectorIntrinsic, black_box(&ms), &mut out).expect("lengths"),
+            &mut || {
+                Zxy::decompose_batch(VectorIntrinsic, black_box(&ms), &mut out).expect("lengths")
+            },
             &mut || {
                 for (m, o) in black_box(&ms).iter().zip(&mut out48) {
                     let r = [m[0][0] + m[0][1], m[0][2] + m[1][0], m[1][1] + m[1][2]];

@@ -586,10 +586,18 @@ fn multiples_in_mixed_blocks<S: BatchSequence, F: rotseq::batch::LaneForm, T: ba
     for i in 0..48 {
         // a2 in (0.4, 1.1): h = |cos a2| or sin a2 is at least 0.38, so a
         // scale of 3 or more puts h above 1 in every sequence.
-        let a = [rng.range(-3.0, 3.0), rng.range(0.4, 1.1), rng.range(-3.0, 3.0)];
+        let a = [
+            rng.range(-3.0, 3.0),
+            rng.range(0.4, 1.1),
+            rng.range(-3.0, 3.0),
+        ];
         let m = S::compose_rows(F::default(), rotseq::Angles::new(a[0], a[1], a[2]));
         let scaled = i % 3 == 0 && !(16..32).contains(&i);
-        let s = if scaled { 3.0 + f64::from(i) / 16.0 } else { 1.0 };
+        let s = if scaled {
+            3.0 + f64::from(i) / 16.0
+        } else {
+            1.0
+        };
         ms.push(m.map(|r| r.map(|x| cast(x * s))));
         want.push((a, scaled));
     }
@@ -609,7 +617,10 @@ fn multiples_in_mixed_blocks<S: BatchSequence, F: rotseq::batch::LaneForm, T: ba
         T::angles_slice_at::<S, F>(level, &ms, &mut angles, &mut locked);
         for (i, d) in out.iter().enumerate() {
             let what = format!("{} {level:?} #{i}", S::NAME);
-            assert_eq!(d.singularity_distance, scalar[i].singularity_distance, "{what}");
+            assert_eq!(
+                d.singularity_distance, scalar[i].singularity_distance,
+                "{what}"
+            );
             assert!(!d.lock.is_locked() && !locked[i], "{what}");
             assert_eq!(d.angles.to_array(), angles[i], "{what}");
             for (got, w) in angles[i].iter().zip(want[i].0) {

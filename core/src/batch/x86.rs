@@ -381,7 +381,10 @@ impl F64x4 {
         // SAFETY: the block holds 36 f64 and 9k + s + 1 < 36 for k < 4,
         // s <= 7; AVX2 as for `add`.
         unsafe {
-            let a = _mm256_insertf128_pd::<1>(_mm256_castpd128_pd256(piece64(p, s)), piece64(p, 18 + s));
+            let a = _mm256_insertf128_pd::<1>(
+                _mm256_castpd128_pd256(piece64(p, s)),
+                piece64(p, 18 + s),
+            );
             let b = _mm256_insertf128_pd::<1>(
                 _mm256_castpd128_pd256(piece64(p, 9 + s)),
                 piece64(p, 27 + s),
