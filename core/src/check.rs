@@ -110,15 +110,17 @@ pub fn orthonormality_deviation<T: Real>(m: &[[T; 3]; 3]) -> T {
 /// also bounds |det M - 1| by about 1.5 tolerance).
 ///
 /// The accepting path is straight-line and inlined into the checked
-/// decompositions: the six distinct entries of the symmetric M M^T and the
-/// determinant, all compared without a branch per entry (issue 15: the
-/// checked path cost 1.15-1.36x the unchecked one). It accepts only what
-/// the ordered checks accept: a finite trace of M M^T (a sum of squares)
-/// means finite entries, and then accepting every entry of M M^T against
-/// the tolerance is accepting their maximum. Everything else takes the
-/// ordered, out-of-line path, whose answer is returned as it is: the first
-/// problem named as before, or `Ok` where only the fast test was too
-/// strict (a trace that overflows under an infinite tolerance).
+/// decompositions, where it overlaps with the decomposition itself (which
+/// does not wait for it: the one branch is predicted). It accepts only
+/// what the ordered checks accept: the largest of the six distinct entries
+/// of |M M^T - I| (the symmetric M M^T) against the tolerance, with one
+/// compare, and the sign of the determinant. A finite trace of M M^T (a
+/// sum of squares) means finite entries, and so a finite maximum; a
+/// non-finite trace makes the maximum NaN (trace - trace), which no
+/// tolerance accepts. Everything else takes the ordered, out-of-line path,
+/// whose answer is returned as it is: the first problem named as before,
+/// or `Ok` where only the fast test was too strict (a trace that overflows
+/// under an infinite tolerance).
 ///
 /// `inline(always)`: with a plain `#[inline]` LLVM kept it out of line
 /// (callgrind: about 105 instructions a call, plus the call and the
@@ -126,27 +128,37 @@ pub fn orthonormality_deviation<T: Real>(m: &[[T; 3]; 3]) -> T {
 #[inline(always)]
 pub fn check_rotation<T: Real>(m: &[[T; 3]; 3], tolerance: T) -> Result<(), RotationError> {
     let dot = |i: usize, j: usize| m[i][0] * m[j][0] + m[i][1] * m[j][1] + m[i][2] * m[j][2];
-    // `<=` is false for NaN, so a NaN anywhere refuses.
-    let near = |d: T, want: T| (d - want).abs() <= tolerance;
+    // Comparisons, not `max`: every operand is finite or the sum below is
+    // NaN anyway, so `max`'s NaN handling would be wasted instructions.
+    let max = |a: T, b: T| if a > b { a } else { b };
     let (d0, d1, d2) = (dot(0, 0), dot(1, 1), dot(2, 2));
-    let diagonal = near(d0, T::ONE) & near(d1, T::ONE) & near(d2, T::ONE);
-    let finite = (d0 + d1 + d2).is_finite();
-    let off = near(dot(0, 1), T::ZERO) & near(dot(0, 2), T::ZERO) & near(dot(1, 2), T::ZERO);
+    let (o01, o02, o12) = (dot(0, 1), dot(0, 2), dot(1, 2));
+    let diagonal = max(
+        max((d0 - T::ONE).abs(), (d1 - T::ONE).abs()),
+        (d2 - T::ONE).abs(),
+    );
+    let off = max(max(o01.abs(), o02.abs()), o12.abs());
+    let trace = d0 + d1 + d2;
+    // + 0 where the trace is finite (exact: the maximum is >= 0), NaN where
+    // it is not; `<=` is false for NaN.
+    let deviation = max(diagonal, off) + (trace - trace);
     #[allow(clippy::neg_cmp_op_on_partial_ord)]
     let positive = !(det(m) < T::ZERO);
-    if diagonal & off & positive & finite {
+    if (deviation <= tolerance) & positive {
         Ok(())
     } else {
-        refusal(m, tolerance)
+        refusal(*m, tolerance)
     }
 }
 
 /// Why `m` is refused, in the order the checks are documented: a
 /// non-finite entry (the first, row by row), a reflection, then the
-/// deviation. Reached only when [`check_rotation`]'s accepting test fails.
+/// deviation. Reached only when [`check_rotation`]'s accepting test fails;
+/// `m` by value, so that the hot path keeps the caller's matrix where it
+/// is (by reference, the copy `to_rows` makes had to be stored for it).
 #[cold]
 #[inline(never)]
-fn refusal<T: Real>(m: &[[T; 3]; 3], tolerance: T) -> Result<(), RotationError> {
+fn refusal<T: Real>(m: [[T; 3]; 3], tolerance: T) -> Result<(), RotationError> {
     for (row, r) in m.iter().enumerate() {
         for (col, x) in r.iter().enumerate() {
             if !x.is_finite() {
@@ -154,13 +166,13 @@ fn refusal<T: Real>(m: &[[T; 3]; 3], tolerance: T) -> Result<(), RotationError> 
             }
         }
     }
-    let d = det(m);
+    let d = det(&m);
     if d < T::ZERO {
         return Err(RotationError::Reflection {
             determinant: d.to_f64(),
         });
     }
-    let dev = orthonormality_deviation(m);
+    let dev = orthonormality_deviation(&m);
     // `!(dev <= tol)` also refuses a NaN deviation from overflowing squares.
     #[allow(clippy::neg_cmp_op_on_partial_ord)]
     let refused = !(dev <= tolerance);

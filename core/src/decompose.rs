@@ -10,8 +10,8 @@
 
 use crate::{Angles, Combination, Decomposition, Lock, LockAt, Real};
 
-/// `atan2(y, x)` mapped into (-pi, pi], the range the conventions give a1
-/// and a3: [`Real::atan2_poly`] (like libm) gives -pi for y = -0.0 with
+/// An atan2 result mapped into (-pi, pi], the range the conventions give
+/// a1 and a3: [`Real::atan2_poly`] (like libm) gives -pi for y = -0.0 with
 /// x < 0 (or a y too small to move -pi), which that range excludes.
 ///
 /// The polynomial kernel, not libm's `atan2`, is the scalar path's atan2
@@ -19,8 +19,7 @@ use crate::{Angles, Combination, Decomposition, Lock, LockAt, Real};
 /// `core/src/atan.rs`, and the recomposition guarantee is measured with it
 /// in ACCURACY.md.
 #[inline(always)]
-pub fn atan2_in_range<T: Real>(y: T, x: T) -> T {
-    let a = y.atan2_poly(x);
+fn in_range<T: Real>(a: T) -> T {
     if a <= -T::PI { T::PI } else { a }
 }
 
@@ -35,11 +34,16 @@ pub(crate) fn is_locked<T: Real>(h: T) -> bool {
     locked
 }
 
-/// The middle angle, a3 and the sine and cosine of a3.
+/// The middle angle, the sine and cosine of a3, and what a3 is read
+/// from: a3's atan2 waits for [`Middle::finish`], which computes it with
+/// a1's as one pair ([`Real::atan2_poly_pair`]: two of the three atan2 of a
+/// decomposition for about the price of one).
 #[derive(Clone, Copy, Debug)]
 pub struct Middle<T> {
     a2: T,
-    a3: T,
+    /// a3's pair (h sin a3, h cos a3) as read from the matrix.
+    es: T,
+    ec: T,
     /// h sin(a3): the pair's sine-like entry itself (scaled by 1/h when
     /// h > 1; 0 when locked).
     pub sin3: T,
@@ -75,17 +79,18 @@ pub fn middle<T: Real, const SINE_LIKE: bool>(mid: T, es: T, ec: T) -> Middle<T>
     // when h > 1 (not a rotation) is it scaled down by 1/h: with both at
     // most 1 in size, each residual product stays finite for finite input,
     // so y and x are never inf - inf (the unchecked path's promise).
-    let (a3, sin3, cos3) = if locked {
-        (T::ZERO, T::ZERO, T::ONE)
+    let (sin3, cos3) = if locked {
+        (T::ZERO, T::ONE)
     } else if h <= T::ONE {
-        (atan2_in_range(es, ec), es, ec)
+        (es, ec)
     } else {
         let r = T::ONE / h;
-        (atan2_in_range(es, ec), es * r, ec * r)
+        (es * r, ec * r)
     };
     Middle {
         a2,
-        a3,
+        es,
+        ec,
         sin3,
         cos3,
         h,
@@ -103,10 +108,14 @@ impl<T: Real> Middle<T> {
     /// order (pi/2, -pi/2) or (0, pi).
     #[inline(always)]
     pub fn finish(self, y: T, x: T, combos: [Combination; 2]) -> Decomposition<T> {
+        // a3 and a1 in one pair; a3 is computed at lock too (the pair costs
+        // no more) and replaced by the policy's 0.
+        let [a3, a1] = T::atan2_poly_pair([self.es, y], [self.ec, x]);
+        let a3 = if self.locked { T::ZERO } else { in_range(a3) };
         apply_lock_policy(
-            atan2_in_range(y, x),
+            in_range(a1),
             self.a2,
-            self.a3,
+            a3,
             self.h,
             self.mid,
             self.locked,

@@ -61,12 +61,16 @@ pub trait Real:
     /// negative too small to move it.
     fn atan2(self, x: Self) -> Self;
     /// Four-quadrant arctangent of `self / x` with rotseq's polynomial
-    /// kernel, what the scalar decomposition uses: within 2 ulp of libm's
+    /// kernel, what the scalar decomposition uses (`core/src/atan.rs`): within 2 ulp of libm's
     /// `atan2` for f64 and within about half an ulp of the exact value for
     /// f32 (computed in f64), several times cheaper than libm; in [-pi, pi]
     /// with the same special values as [`Real::atan2`] (see the tests in
     /// `tests/tests/batch.rs`).
     fn atan2_poly(self, x: Self) -> Self;
+    /// [`Real::atan2_poly`] of two pairs at once, `[atan2(y[0], x[0]),
+    /// atan2(y[1], x[1])]`, equal bit for bit to two calls (on x86-64 in
+    /// one SSE2 register, which costs about what one call does).
+    fn atan2_poly_pair(y: [Self; 2], x: [Self; 2]) -> [Self; 2];
     /// Square root.
     fn sqrt(self) -> Self;
     /// Absolute value.
@@ -80,7 +84,7 @@ pub trait Real:
 }
 
 macro_rules! impl_real {
-    ($t:ident, $tol:expr, $poly:path) => {
+    ($t:ident, $tol:expr, $poly:path, $pair:path) => {
         impl Real for $t {
             const ZERO: Self = 0.0;
             const ONE: Self = 1.0;
@@ -99,6 +103,10 @@ macro_rules! impl_real {
             #[inline(always)]
             fn atan2_poly(self, x: Self) -> Self {
                 $poly(self, x)
+            }
+            #[inline(always)]
+            fn atan2_poly_pair(y: [Self; 2], x: [Self; 2]) -> [Self; 2] {
+                $pair(y, x)
             }
             #[inline(always)]
             fn sqrt(self) -> Self {
@@ -124,5 +132,15 @@ macro_rules! impl_real {
     };
 }
 
-impl_real!(f32, 1e-4, crate::atan::atan2_f32);
-impl_real!(f64, 1e-6, crate::atan::atan2_f64);
+impl_real!(
+    f32,
+    1e-4,
+    crate::atan::atan2_f32,
+    crate::atan::atan2_pair_f32
+);
+impl_real!(
+    f64,
+    1e-6,
+    crate::atan::atan2_f64,
+    crate::atan::atan2_pair_f64
+);

@@ -334,7 +334,10 @@ fn decompose_fn(d: &Derivation, path: Path) -> Result<TokenStream, DeriveError> 
             format!(
                 "Decomposes a {label} matrix (row-major, not checked) into (a1, a2, a3) with the derived formulas; generated from the symbolic derivation (see the type's documentation)."
             ),
-            quote!(#[inline]),
+            // `inline(always)`: with `#[inline]` LLVM kept it out of line
+            // in the checked path (a call, and the result through memory:
+            // checked cost 1.4x unchecked).
+            quote!(#[inline(always)]),
             quote!(<T: ::rotseq::Real>(m: &[[T; 3]; 3]) -> ::rotseq::Decomposition<T>),
             quote!(::rotseq::__private::middle),
         ),

@@ -139,13 +139,32 @@ fn atan2_f32_is_within_2_ulp_of_libm() {
     eprintln!("atan2 f32: worst {worst} ulp over {} pairs", y.len());
 }
 
+/// [`pairs64`] plus pairs at the scalar kernel's reduction boundary,
+/// |y| / |x| or |x| / |y| within a few ulp of tan(1/2) (where it switches
+/// to atan(q) = pi/4 + atan((num - den) / (num + den))), in all quadrants.
+fn scalar_pairs64() -> Vec<(f64, f64)> {
+    let mut v = pairs64();
+    // tan(1/2), from its series to well below an ulp (independent of the
+    // kernel's constant).
+    let c = 0.5f64.sin() / 0.5f64.cos();
+    for i in 0..5_000 {
+        let den = 1.0 + i as f64 * 3.7e-4;
+        for k in -4i64..=4 {
+            let num = f64::from_bits(((c * den).to_bits() as i64 + k) as u64);
+            v.extend([(num, den), (den, num), (-num, den), (num, -den)]);
+            v.extend([(-den, num), (den, -num), (-num, -den), (-den, -num)]);
+        }
+    }
+    v
+}
+
 /// The scalar kernel the decomposition uses ([`Real::atan2_poly`]) on the
 /// same dense and adversarial pairs: within 2 ulp of libm, every pair.
 #[test]
 fn scalar_atan2_f64_is_within_2_ulp_of_libm() {
     let mut worst = (0, 0.0, 0.0);
     let mut total = 0u64;
-    let pairs = pairs64();
+    let pairs = scalar_pairs64();
     for &(y, x) in &pairs {
         let (got, want) = (y.atan2_poly(x), y.atan2(x));
         let u = ulps64(got, want);
@@ -174,7 +193,16 @@ fn scalar_atan2_f64_is_within_2_ulp_of_libm() {
 /// glibc's `atan2f` anywhere by more than one ulp.
 #[test]
 fn scalar_atan2_f32_is_within_1_ulp_of_the_rounded_f64() {
-    let pairs = pairs32();
+    let mut pairs = pairs32();
+    // The reduction's boundary in f32 (see [`scalar_pairs64`]).
+    let c = (0.5f64.sin() / 0.5f64.cos()) as f32;
+    for i in 0..5_000 {
+        let den = 1.0 + i as f32 * 3.7e-4;
+        for k in -4i32..=4 {
+            let num = f32::from_bits(((c * den).to_bits() as i32 + k) as u32);
+            pairs.extend([(num, den), (-den, num), (num, -den), (-den, -num)]);
+        }
+    }
     let (mut off, mut off_libm) = (0usize, 0usize);
     for &(y, x) in &pairs {
         let got = y.atan2_poly(x);
@@ -193,6 +221,47 @@ fn scalar_atan2_f32_is_within_1_ulp_of_the_rounded_f64() {
         "scalar atan2 f32: {off} of {} pairs 1 ulp off the rounded f64 value (atan2f: {off_libm})",
         pairs.len()
     );
+}
+
+/// The pair kernel ([`Real::atan2_poly_pair`], a3 and a1 of a
+/// decomposition) equals two scalar calls bit for bit, NaN included, in
+/// both lanes and both precisions, on the dense, adversarial and
+/// non-finite pairs.
+#[test]
+fn scalar_atan2_pair_equals_two_calls() {
+    let mut pairs = scalar_pairs64();
+    let odd = [f64::INFINITY, f64::NEG_INFINITY, f64::NAN, 0.0, -0.0, 1.0];
+    for &y in &odd {
+        for &x in &odd {
+            pairs.push((y, x));
+        }
+    }
+    let same64 = |a: f64, b: f64| a.to_bits() == b.to_bits() || (a.is_nan() && b.is_nan());
+    let same32 = |a: f32, b: f32| a.to_bits() == b.to_bits() || (a.is_nan() && b.is_nan());
+    // Each pair with its neighbour in the list, so every kind of pair
+    // meets every other in the other lane (NaN beside finite included).
+    for w in pairs.windows(2) {
+        let ((y0, x0), (y1, x1)) = (w[0], w[1]);
+        let [a, b] = f64::atan2_poly_pair([y0, y1], [x0, x1]);
+        assert!(
+            same64(a, y0.atan2_poly(x0)),
+            "({y0:e}, {x0:e}): lane 0 {a:e}"
+        );
+        assert!(
+            same64(b, y1.atan2_poly(x1)),
+            "({y1:e}, {x1:e}): lane 1 {b:e}"
+        );
+        let (y0, x0, y1, x1) = (y0 as f32, x0 as f32, y1 as f32, x1 as f32);
+        let [a, b] = f32::atan2_poly_pair([y0, y1], [x0, x1]);
+        assert!(
+            same32(a, y0.atan2_poly(x0)),
+            "f32 ({y0:e}, {x0:e}): lane 0 {a:e}"
+        );
+        assert!(
+            same32(b, y1.atan2_poly(x1)),
+            "f32 ({y1:e}, {x1:e}): lane 1 {b:e}"
+        );
+    }
 }
 
 /// Non-finite arguments give what libm gives: NaN for NaN, and the axis
