@@ -71,6 +71,9 @@ const F32_POLY: [f64; 8] = [
 /// whose result pi/4 + atan(t) is then at least 1/2.
 const TAN_HALF: f64 = 0.5463024898437905;
 
+/// Above this den, num + den (at most 2 den) could overflow.
+const HUGE: f64 = f64::MAX / 4.0;
+
 /// k pi/4 as hi + lo, by the index `4 * big + 2 * swap + (x < 0)`: the
 /// quadrant's 0, pi, pi/2, pi/2 plus (or, where the sign flips, minus) the
 /// reduction's pi/4.
@@ -153,6 +156,11 @@ fn atan2_with(y: f64, x: f64, poly: impl Fn(f64) -> f64) -> f64 {
     } else {
         f64::from_bits(1)
     };
+    // num + den below overflows past MAX / 2: scale both down by 16 (exact,
+    // and it changes neither the ratio nor a num too small to matter
+    // against such a den) when den is that large.
+    let f = if den > HUGE { 1.0 / 16.0 } else { 1.0 };
+    let (num, den) = (num * f, den * f);
     // Written as "not below c" so that (inf, inf), where c den = inf = num,
     // takes the pi/4 branch (libm's answer is an odd multiple of pi/4);
     // for (0, 0), c den is the smallest subnormal again (c > 1/2 rounds it
@@ -224,7 +232,7 @@ pub(crate) fn atan2_pair_f32(y: [f32; 2], x: [f32; 2]) -> [f32; 2] {
 /// intrinsics need no run-time detection and are safe to call.
 #[cfg(target_arch = "x86_64")]
 mod pair {
-    use super::{Arith, K_HI, K_LO, TAN_HALF};
+    use super::{Arith, HUGE, K_HI, K_LO, TAN_HALF};
     use core::arch::x86_64::*;
     use core::ops::{Add, Mul};
 
@@ -280,6 +288,9 @@ mod pair {
             let swap = _mm_cmpgt_pd(ay, ax);
             let num = _mm_min_pd(ay, ax);
             let den = _mm_max_pd(_mm_max_pd(ay, ax), _mm_set1_pd(f64::from_bits(1)));
+            let huge = _mm_cmpgt_pd(den, _mm_set1_pd(HUGE));
+            let f = _mm_sub_pd(_mm_set1_pd(1.0), _mm_and_pd(huge, _mm_set1_pd(15.0 / 16.0)));
+            let (num, den) = (_mm_mul_pd(num, f), _mm_mul_pd(den, f));
             let big = _mm_cmpnlt_pd(num, _mm_mul_pd(_mm_set1_pd(TAN_HALF), den));
             // Where big: num - den and num + den; elsewhere num - 0 and den + 0.
             let n = _mm_sub_pd(num, _mm_and_pd(big, den));

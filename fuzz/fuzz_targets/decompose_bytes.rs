@@ -7,7 +7,9 @@
 //! The scalar decomposition runs on the polynomial atan2
 //! ([`Real::atan2_poly`]); each pair of entries is also fed to it directly
 //! and held to its bound against libm (f64: 2 ulp; f32: 1 ulp of the
-//! rounded f64 value), NaN exactly where libm gives NaN.
+//! rounded f64 value), NaN exactly where libm gives NaN, and the pair
+//! kernel ([`Real::atan2_poly_pair`], a3 and a1 together) to the single
+//! calls, bit for bit.
 #![no_main]
 
 use libfuzzer_sys::fuzz_target;
@@ -82,6 +84,26 @@ fn ulps32(a: f32, b: f32) -> u32 {
 }
 
 fn atan2_bounds(m64: Option<[[f64; 3]; 3]>, m32: Option<[[f32; 3]; 3]>) {
+    // The pair kernel (a3 and a1 of a decomposition) on consecutive pairs
+    // of entries equals the single calls bit for bit, NaN where they are.
+    let same64 = |a: f64, b: f64| a.to_bits() == b.to_bits() || (a.is_nan() && b.is_nan());
+    let same32 = |a: f32, b: f32| a.to_bits() == b.to_bits() || (a.is_nan() && b.is_nan());
+    if let Some(m) = m64 {
+        let e: Vec<f64> = m.iter().flatten().copied().collect();
+        for w in e.windows(4) {
+            let got = f64::atan2_poly_pair([w[0], w[2]], [w[1], w[3]]);
+            let want = [w[0].atan2_poly(w[1]), w[2].atan2_poly(w[3])];
+            assert!(same64(got[0], want[0]) && same64(got[1], want[1]), "{w:?}: {got:?}");
+        }
+    }
+    if let Some(m) = m32 {
+        let e: Vec<f32> = m.iter().flatten().copied().collect();
+        for w in e.windows(4) {
+            let got = f32::atan2_poly_pair([w[0], w[2]], [w[1], w[3]]);
+            let want = [w[0].atan2_poly(w[1]), w[2].atan2_poly(w[3])];
+            assert!(same32(got[0], want[0]) && same32(got[1], want[1]), "{w:?}: {got:?}");
+        }
+    }
     if let Some(m) = m64 {
         for (y, x) in m.iter().flatten().zip(m.iter().flatten().skip(1)) {
             let (got, want) = (y.atan2_poly(*x), y.atan2(*x));

@@ -141,7 +141,8 @@ fn atan2_f32_is_within_2_ulp_of_libm() {
 
 /// [`pairs64`] plus pairs at the scalar kernel's reduction boundary,
 /// |y| / |x| or |x| / |y| within a few ulp of tan(1/2) (where it switches
-/// to atan(q) = pi/4 + atan((num - den) / (num + den))), in all quadrants.
+/// to atan(q) = pi/4 + atan((num - den) / (num + den))), in all quadrants,
+/// and pairs near f64::MAX (where num + den overflows unless scaled).
 fn scalar_pairs64() -> Vec<(f64, f64)> {
     let mut v = pairs64();
     // tan(1/2), from its series to well below an ulp (independent of the
@@ -154,6 +155,14 @@ fn scalar_pairs64() -> Vec<(f64, f64)> {
             v.extend([(num, den), (den, num), (-num, den), (num, -den)]);
             v.extend([(-den, num), (den, -num), (-num, -den), (-den, -num)]);
         }
+    }
+    // Both near f64::MAX, where num + den would overflow unscaled.
+    for i in 0..2_000 {
+        let (a, b) = (
+            f64::MAX * (0.3 + 0.7 * i as f64 / 2_000.0),
+            f64::MAX / (1.0 + i as f64),
+        );
+        v.extend([(a, f64::MAX), (f64::MAX, -a), (-a, b), (b, a)]);
     }
     v
 }

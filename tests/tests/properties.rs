@@ -131,6 +131,17 @@ proptest! {
     }
 
     #[test]
+    fn scalar_atan2_pair_equals_two_calls(y0 in wild(), x0 in wild(), y1 in wild(), x1 in wild()) {
+        let same = |a: f64, b: f64| a.to_bits() == b.to_bits() || (a.is_nan() && b.is_nan());
+        let [a, b] = f64::atan2_poly_pair([y0, y1], [x0, x1]);
+        prop_assert!(same(a, y0.atan2_poly(x0)) && same(b, y1.atan2_poly(x1)), "{:e} {:e}", a, b);
+        let (y0, x0, y1, x1) = (y0 as f32, x0 as f32, y1 as f32, x1 as f32);
+        let same = |a: f32, b: f32| a.to_bits() == b.to_bits() || (a.is_nan() && b.is_nan());
+        let [a, b] = f32::atan2_poly_pair([y0, y1], [x0, x1]);
+        prop_assert!(same(a, y0.atan2_poly(x0)) && same(b, y1.atan2_poly(x1)), "{:e} {:e}", a, b);
+    }
+
+    #[test]
     fn scalar_atan2_f32_within_1_ulp_of_rounded_f64(y in wild(), x in wild()) {
         let (y, x) = (y as f32, x as f32);
         let got = y.atan2_poly(x);
