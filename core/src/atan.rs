@@ -35,6 +35,7 @@
 //! (-pi, pi]); infinite arguments give odd multiples of pi/4 or the axis
 //! angles; NaN stays NaN.
 
+use core::f64::consts::{FRAC_PI_2, FRAC_PI_4, PI};
 use core::ops::{Add, Mul};
 
 /// f64's P, constant term first (`fit_atan.py`, "f64 scalar"): atan(t) =
@@ -79,12 +80,12 @@ const HUGE: f64 = f64::MAX / 4.0;
 /// reduction's pi/4.
 const K_HI: [f64; 8] = [
     0.0,
-    3.141592653589793,
-    1.5707963267948966,
-    1.5707963267948966,
-    0.7853981633974483,
+    PI,
+    FRAC_PI_2,
+    FRAC_PI_2,
+    FRAC_PI_4,
     2.356194490192345,
-    0.7853981633974483,
+    FRAC_PI_4,
     2.356194490192345,
 ];
 const K_LO: [f64; 8] = [
@@ -165,6 +166,7 @@ fn atan2_with(y: f64, x: f64, poly: impl Fn(f64) -> f64) -> f64 {
     // takes the pi/4 branch (libm's answer is an odd multiple of pi/4);
     // for (0, 0), c den is the smallest subnormal again (c > 1/2 rounds it
     // up), above num = 0.
+    #[allow(clippy::neg_cmp_op_on_partial_ord)]
     let big = !(TAN_HALF * den > num);
     let (n, d) = if big {
         (num - den, num + den)

@@ -141,6 +141,7 @@ pub fn check_rotation<T: Real>(m: &[[T; 3]; 3], tolerance: T) -> Result<(), Rota
     let trace = d0 + d1 + d2;
     // + 0 where the trace is finite (exact: the maximum is >= 0), NaN where
     // it is not; `<=` is false for NaN.
+    #[allow(clippy::eq_op)]
     let deviation = max(diagonal, off) + (trace - trace);
     #[allow(clippy::neg_cmp_op_on_partial_ord)]
     let positive = !(det(m) < T::ZERO);
