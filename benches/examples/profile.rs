@@ -8,8 +8,9 @@
 //!
 //! `ratios` times, interleaved in one process and as the minimum of many
 //! rounds (robust to load from other processes on a shared machine),
-//! rotseq's scalar decomposition against glam's `DMat3::to_euler` (f64)
-//! and `Mat3::to_euler` (f32), and the checked against the unchecked path,
+//! rotseq's scalar decomposition against glam's `DMat3::to_euler` (f64),
+//! `Mat3::to_euler` (f32) and the libm floor, and the checked against the
+//! unchecked path,
 //! on all 12 sequences: a quick check of the ratios, not the benchmark.
 
 use rotseq::batch::BatchSequence;
@@ -61,6 +62,18 @@ fn glam32<S: Sequence>(g: &[glam::Mat3]) -> f32 {
     acc
 }
 
+/// The libm floor: 3 atan2 and 1 sqrt per matrix (ZXY's vector-intrinsic
+/// entries), what a decomposition on libm's atan2 cannot go below.
+#[inline(never)]
+fn floor(ms: &[M3]) -> f64 {
+    let mut acc = 0.0;
+    for m in black_box(ms) {
+        let h = (m[2][0] * m[2][0] + m[2][2] * m[2][2]).sqrt();
+        acc += m[2][1].atan2(h) + m[2][0].atan2(m[2][2]) + m[1][0].atan2(m[0][0]);
+    }
+    acc
+}
+
 /// The inputs of every mode: the benchmark's 4096 rotations in each layout.
 struct Inputs {
     ms: Vec<M3>,
@@ -84,7 +97,7 @@ fn once<S: Sequence>(mode: &str, i: &Inputs) -> f64 {
 /// The interleaved ratios of one sequence: each body timed once a round,
 /// in turn, and the minimum of each over the rounds kept.
 fn ratios<S: Sequence>(i: &Inputs, rounds: usize) -> f64 {
-    let mut best = [f64::INFINITY; 5];
+    let mut best = [f64::INFINITY; 6];
     let mut acc = 0.0;
     for _ in 0..rounds {
         let mut time = |k: usize, f: &dyn Fn() -> f64| {
@@ -97,14 +110,16 @@ fn ratios<S: Sequence>(i: &Inputs, rounds: usize) -> f64 {
         time(2, &|| f64::from(scalar::<S, f32>(&i.ms32)));
         time(3, &|| f64::from(glam32::<S>(&i.g32)));
         time(4, &|| checked::<S>(&i.ms));
+        time(5, &|| floor(&i.ms));
     }
     let ns = best.map(|b| b / i.ms.len() as f64 * 1e9);
     println!(
-        "{}: f64 {:.1} ns, glam {:.1} ns, glam/rotseq {:.2} | f32 {:.1} ns, glam Mat3 {:.1} ns, glam/rotseq {:.2} | checked {:.1} ns, checked/unchecked {:.3}",
+        "{}: f64 {:.1} ns, glam {:.1} ns, glam/rotseq {:.2}, libm floor/rotseq {:.2} | f32 {:.1} ns, glam Mat3 {:.1} ns, glam/rotseq {:.2} | checked {:.1} ns, checked/unchecked {:.3}",
         S::NAME,
         ns[0],
         ns[1],
         ns[1] / ns[0],
+        ns[5] / ns[0],
         ns[2],
         ns[3],
         ns[3] / ns[2],
@@ -149,12 +164,7 @@ fn main() {
     let seq = args.next();
     let mut acc = 0.0;
     match which.as_str() {
-        "floor" => {
-            for m in black_box(ms) {
-                let h = (m[2][0] * m[2][0] + m[2][2] * m[2][2]).sqrt();
-                acc += m[2][1].atan2(h) + m[2][0].atan2(m[2][2]) + m[1][0].atan2(m[0][0]);
-            }
-        }
+        "floor" => acc = floor(ms),
         "scalar" | "checked" | "scalar32" | "glam" | "glam32" => {
             let seq = seq.unwrap_or_else(|| "ZXY".into()).to_ascii_uppercase();
             macro_rules! one {

@@ -269,8 +269,9 @@ mod pair {
     }
 
     /// The lanes of [`super::atan2_with`], step for step (the same
-    /// operations in the same order, so the same roundings); a NaN in any
-    /// argument goes to `one` per lane instead, as the scalar test does.
+    /// operations in the same order, so the same roundings, where the
+    /// scaling of huge arguments and the NaN fix-up of t change nothing);
+    /// arguments that need them go to `one`, lane by lane.
     #[inline(always)]
     pub(super) fn atan2_pair(
         y: [f64; 2],
@@ -282,23 +283,26 @@ mod pair {
         // or writes memory through a pointer.
         unsafe {
             let (yv, xv) = (_mm_set_pd(y[1], y[0]), _mm_set_pd(x[1], x[0]));
-            if _mm_movemask_pd(_mm_cmpunord_pd(yv, xv)) != 0 {
-                return [one(y[0], x[0]), one(y[1], x[1])];
-            }
             let sign = _mm_set1_pd(-0.0);
             let (ax, ay) = (_mm_andnot_pd(sign, xv), _mm_andnot_pd(sign, yv));
+            // NaN, infinities and |x| or |y| above MAX / 4 (where num + den
+            // could overflow) go to the scalar kernel, lane by lane: a
+            // branch the data never take, so it costs the hot path two
+            // compares instead of the scaling and the NaN fix-up of t
+            // (which lengthened the chain before the division).
+            let lim = _mm_set1_pd(HUGE);
+            let rare = _mm_or_pd(_mm_cmpnle_pd(ax, lim), _mm_cmpnle_pd(ay, lim));
+            if _mm_movemask_pd(rare) != 0 {
+                return [one(y[0], x[0]), one(y[1], x[1])];
+            }
             let swap = _mm_cmpgt_pd(ay, ax);
             let num = _mm_min_pd(ay, ax);
             let den = _mm_max_pd(_mm_max_pd(ay, ax), _mm_set1_pd(f64::from_bits(1)));
-            let huge = _mm_cmpgt_pd(den, _mm_set1_pd(HUGE));
-            let f = _mm_sub_pd(_mm_set1_pd(1.0), _mm_and_pd(huge, _mm_set1_pd(15.0 / 16.0)));
-            let (num, den) = (_mm_mul_pd(num, f), _mm_mul_pd(den, f));
             let big = _mm_cmpnlt_pd(num, _mm_mul_pd(_mm_set1_pd(TAN_HALF), den));
             // Where big: num - den and num + den; elsewhere num - 0 and den + 0.
             let n = _mm_sub_pd(num, _mm_and_pd(big, den));
             let d = _mm_add_pd(den, _mm_and_pd(big, num));
             let t = _mm_div_pd(n, d);
-            let t = _mm_and_pd(t, _mm_cmpord_pd(t, t));
             let s = F2(_mm_mul_pd(t, t));
             let u = _mm_add_pd(t, _mm_mul_pd(_mm_mul_pd(t, s.0), poly(s).0));
             let flip = _mm_xor_pd(_mm_and_pd(swap, sign), _mm_and_pd(xv, sign));
