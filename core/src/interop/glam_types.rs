@@ -1,7 +1,7 @@
 //! glam's matrices and quaternions as input and output, and its
 //! `EulerRot` as (sequence, form).
 
-use super::{RotationOutput, quaternion_rows, transpose};
+use super::{QuaternionInput, RotationOutput, quaternion_rows, transpose};
 use crate::check::RotationInput;
 use crate::{Form, SequenceKind};
 use glam::{DMat3, DQuat, EulerRot, Mat3, Quat};
@@ -99,6 +99,20 @@ impl RotationInput<f64> for DQuat {
     fn to_rows(&self) -> [[f64; 3]; 3] {
         let [x, y, z, w] = self.to_array();
         quaternion_rows(w, x, y, z)
+    }
+}
+
+impl QuaternionInput<f32> for Quat {
+    fn wxyz(&self) -> [f32; 4] {
+        let [x, y, z, w] = self.to_array();
+        [w, x, y, z]
+    }
+}
+
+impl QuaternionInput<f64> for DQuat {
+    fn wxyz(&self) -> [f64; 4] {
+        let [x, y, z, w] = self.to_array();
+        [w, x, y, z]
     }
 }
 

@@ -2,7 +2,7 @@
 //! speaking mint (cgmath, ultraviolet, glam with its `mint` feature, ...)
 //! can hand rotations over.
 
-use super::{RotationOutput, quaternion_rows};
+use super::{QuaternionInput, RotationOutput, quaternion_rows};
 use crate::Real;
 use crate::check::RotationInput;
 use mint::{ColumnMatrix3, Quaternion, RowMatrix3, Vector3};
@@ -37,6 +37,12 @@ impl<T: Real> RotationInput<T> for Quaternion<T> {
     /// The vector rotation of `s + v` ([`quaternion_rows`]).
     fn to_rows(&self) -> [[T; 3]; 3] {
         quaternion_rows(self.s, self.v.x, self.v.y, self.v.z)
+    }
+}
+
+impl<T: Real> QuaternionInput<T> for Quaternion<T> {
+    fn wxyz(&self) -> [T; 4] {
+        [self.s, self.v.x, self.v.y, self.v.z]
     }
 }
 

@@ -16,9 +16,11 @@
 mod glam_types;
 #[cfg(feature = "mint")]
 mod mint_types;
+pub mod quaternion;
 
 #[cfg(feature = "glam")]
 pub use glam_types::{glam, to_glam};
+pub use quaternion::QuaternionInput;
 
 use crate::check::RotationInput;
 use crate::sequence::parse_letters;
@@ -118,6 +120,20 @@ impl<T: Real> RotationInput<T> for Quaternion<T> {
     fn to_rows(&self) -> [[T; 3]; 3] {
         let c = &self.coords;
         quaternion_rows(c[3], c[0], c[1], c[2])
+    }
+}
+
+impl<T: Real> QuaternionInput<T> for UnitQuaternion<T> {
+    fn wxyz(&self) -> [T; 4] {
+        let c = &self.as_ref().coords;
+        [c[3], c[0], c[1], c[2]]
+    }
+}
+
+impl<T: Real> QuaternionInput<T> for Quaternion<T> {
+    fn wxyz(&self) -> [T; 4] {
+        let c = &self.coords;
+        [c[3], c[0], c[1], c[2]]
     }
 }
 

@@ -1,0 +1,217 @@
+//! The direct quaternion route: Euler and Cardan angles read from the
+//! quaternion's components without forming its rotation matrix, in the
+//! spirit of Bernardes & Viollet ("Quaternion to Euler angles conversion:
+//! a direct, general and computationally efficient method", PLoS ONE,
+//! 2022), derived here for rotseq's four forms and lock policy.
+//!
+//! Nothing is tabulated per sequence: one function of the sequence's axes
+//! (data: which axis comes first, second, third, and the parity of the
+//! first two) and of the form does all 48 cases; with constant axes and a
+//! form marker it folds to straight-line code.
+//!
+//! # The derivation
+//!
+//! The quaternion is read as the vector rotation it applies (`q v q*`), so
+//! an elementary vector rotation V_e(a) is cos(a/2) + sin(a/2) e, and the
+//! frame rotation R_e(a) is V_e(-a). Every form reduces to the vector
+//! intrinsic one, q = q_p1(b1) q_p2(b2) q_p3(b3):
+//!
+//! - a frame form's matrix is the transpose of the vector form's
+//!   (docs/CONVENTIONS.md), so it is decomposed from the conjugate q*;
+//! - an extrinsic form with angles (a1, a2, a3) is the intrinsic form of
+//!   the reversed axes with (a3, a2, a1).
+//!
+//! With c = cos(b2/2), s = sin(b2/2), t+ = (b1 + b3)/2, t- = (b1 - b3)/2,
+//! and e the parity (e_p1 e_p2 = e e_k, k the remaining axis), multiplying
+//! out the three elementary quaternions gives two complex numbers u, v made
+//! of the components:
+//!
+//! - proper Euler (p3 = p1): u = w + i q_p1 = c e^(i t+),
+//!   v = q_p2 + i e q_k = s e^(i t-);
+//! - Cardan: u = (w + e q_p2) + i (q_p1 + q_p3) = (c + e s) e^(i t+),
+//!   v = (w - e q_p2) + i (q_p1 - q_p3) = (c - e s) e^(i t-).
+//!
+//! Then b1 = arg(u v) and b3 = arg(u conj(v)), one atan2 each of products
+//! of components (Bernardes & Viollet take t+ and t- and add them; the
+//! products avoid the sum's rounding and the wrap back into (-pi, pi]).
+//! With A = |u|^2 and C = |v|^2 over their sum, the middle angle's pair is
+//! 2 sqrt(A C) and A - C: sin b2 and cos b2 (Euler), cos b2 and
+//! e (sin b2) (Cardan), so the middle angle is one atan2 as on the matrix
+//! route, and 2 sqrt(A C) is the singularity distance h, computed from
+//! products with relative accuracy rather than from matrix entries.
+//!
+//! # Gimbal lock
+//!
+//! The lock decision and the result are the matrix route's: the same h
+//! compared with [`Real::LOCK_THRESHOLD`] by `decompose::is_locked`, and the
+//! same `decompose::finish_lane` building the [`Decomposition`] (which
+//! singular value, which combination, its value). At lock one of u, v is
+//! (nearly) zero; replacing it by the other makes u conj(v) real and
+//! positive, so the form's a3 is 0, and a1 = arg(u^2) or arg(v^2) is the
+//! combination the remaining pair determines: a1 + a3 when v vanishes,
+//! a1 - a3 when u does.
+
+use crate::check::{self, RotationError};
+use crate::decompose::{atan2_in_range, finish_lane, is_locked};
+use crate::{Axis, Combination, Decomposition, Form, FormSpec, Real, Sequence};
+
+/// A quaternion type rotseq reads the components of: w + xi + yj + zk, the
+/// vector rotation `q v q*` (as nalgebra, glam, mint and SciPy read it).
+pub trait QuaternionInput<T> {
+    /// `[w, x, y, z]`: the scalar part first.
+    fn wxyz(&self) -> [T; 4];
+}
+
+impl<T: Copy> QuaternionInput<T> for [T; 4] {
+    /// Already `[w, x, y, z]`.
+    fn wxyz(&self) -> [T; 4] {
+        *self
+    }
+}
+
+/// The direct route for the axes and form as values (the built-in
+/// sequences pass constants, so after inlining only arithmetic is left).
+/// q need not be a unit quaternion: every quantity is a ratio, so q / |q|
+/// and -q give the same angles.
+#[inline(always)]
+pub(crate) fn direct<T: Real>(
+    axes: [Axis; 3],
+    form: Form,
+    [w, x, y, z]: [T; 4],
+) -> Decomposition<T> {
+    let frame = matches!(form, Form::FrameIntrinsic | Form::FrameExtrinsic);
+    let reversed = matches!(form, Form::FrameExtrinsic | Form::VectorExtrinsic);
+    // The frame forms' matrix is the transpose: decompose the conjugate.
+    let q = if frame { [-x, -y, -z] } else { [x, y, z] };
+    let [p1, p2, p3] = if reversed {
+        [axes[2] as usize, axes[1] as usize, axes[0] as usize]
+    } else {
+        [axes[0] as usize, axes[1] as usize, axes[2] as usize]
+    };
+    let euler = p1 == p3;
+    // e_p1 e_p2 = -e_k for the anticyclic pairs (x z, z y, y x).
+    let odd = (p2 + 3 - p1) % 3 == 2;
+    let e = |t: T| if odd { -t } else { t };
+    let ((ur, ui), (vr, vi)) = if euler {
+        ((w, q[p1]), (q[p2], e(q[3 - p1 - p2])))
+    } else {
+        ((w + e(q[p2]), q[p1] + q[p3]), (w - e(q[p2]), q[p1] - q[p3]))
+    };
+    // Reversed: b1 (from u v) is the form's a3 and b3 (from u conj v) its
+    // a1, so conjugating v here lets one formula serve both.
+    let vi = if reversed { -vi } else { vi };
+    let (big_a, big_c) = (ur * ur + ui * ui, vr * vr + vi * vi);
+    let r = T::ONE / (big_a + big_c);
+    // A r and C r are in [0, 1]: their product underflows only where h is
+    // far below the lock threshold.
+    let h = (T::ONE + T::ONE) * ((big_a * r) * (big_c * r)).sqrt();
+    let diff = (big_a - big_c) * r;
+    let (a2, mid) = if euler {
+        (h.atan2_poly(diff), diff)
+    } else {
+        let mid = e(diff);
+        (mid.atan2_poly(h), mid)
+    };
+    let locked = is_locked(h);
+    // At lock the vanishing pair is replaced by the other (see the module
+    // documentation): a3 = 0 and a1 the combination.
+    let v_small = big_a > big_c;
+    let (ur, ui, vr, vi) = match (locked, v_small) {
+        (false, _) => (ur, ui, vr, vi),
+        (true, true) => (ur, ui, ur, ui),
+        (true, false) => (vr, vi, vr, vi),
+    };
+    let a1 = atan2_in_range(ur * vi + ui * vr, ur * vr - ui * vi);
+    let a3 = if locked {
+        T::ZERO
+    } else {
+        atan2_in_range(ui * vr - ur * vi, ur * vr + ui * vi)
+    };
+    // Which combination each singular value determines: v vanishes at the
+    // first (pi/2 or 0) unless a Cardan sequence is odd.
+    let combos = if euler || !odd {
+        [Combination::Sum, Combination::Difference]
+    } else {
+        [Combination::Difference, Combination::Sum]
+    };
+    finish_lane(a1, a2, a3, h, mid, !euler, combos)
+}
+
+/// Decomposes a quaternion in `S` and `form` by the direct route, without
+/// checking it: the zero quaternion and non-finite components give NaN
+/// in the singularity distance and possibly in the angles (never a panic).
+///
+/// ```
+/// use nalgebra::UnitQuaternion;
+/// use rotseq::interop::quaternion;
+/// use rotseq::{Angles, Sequence, VectorIntrinsic, Zxy};
+///
+/// let q: UnitQuaternion<f64> = Zxy::compose_as(VectorIntrinsic, Angles::new(0.3, -0.2, 1.1));
+/// let d = quaternion::decompose_unchecked::<Zxy, _, _, _>(VectorIntrinsic, &q);
+/// assert!((d.angles.a3 - 1.1).abs() < 1e-15);
+/// ```
+#[inline]
+pub fn decompose_unchecked<S: Sequence, F: FormSpec, T: Real, Q: QuaternionInput<T>>(
+    form: F,
+    q: &Q,
+) -> Decomposition<T> {
+    direct(S::AXES, form.form(), q.wxyz())
+}
+
+/// Decomposes a quaternion in `S` and `form` by the direct route, refusing
+/// exactly what the matrix route refuses: the same [`RotationError`] as
+/// [`Sequence::decompose_with_tolerance`] on the quaternion's matrix.
+///
+/// A finite quaternion whose squared norm n has a finite 2 / n gives a
+/// matrix orthonormal to a few eps (at most 16 eps: the test
+/// `quaternion_matrix_deviation_is_small` in `tests/tests/quaternion.rs`),
+/// so with a tolerance of at least 16 eps it is accepted without forming
+/// the matrix; anything else (a NaN or infinite component, the zero
+/// quaternion, a norm that under- or overflows, a tolerance below 16 eps)
+/// is checked on the matrix, as before.
+///
+/// # Errors
+/// [`RotationError::NonFinite`] for a non-finite component or the zero
+/// quaternion; [`RotationError::NotOrthonormal`] only for a tolerance
+/// below the matrix's rounding.
+#[inline]
+pub fn decompose_with_tolerance<S: Sequence, F: FormSpec, T: Real, Q: QuaternionInput<T>>(
+    form: F,
+    q: &Q,
+    tolerance: T,
+) -> Result<Decomposition<T>, RotationError> {
+    let c = q.wxyz();
+    let [w, x, y, z] = c;
+    let n = w * w + x * x + y * y + z * z;
+    let s = (T::ONE + T::ONE) / n;
+    // `n.is_finite()` also rules out non-finite components; `s` finite
+    // rules out a zero or subnormal norm, where the matrix is NaN.
+    let fast = n.is_finite() & s.is_finite() & (tolerance >= T::from_f64(16.0) * T::EPSILON);
+    if !fast {
+        check::check_rotation(&super::quaternion_rows(w, x, y, z), tolerance)?;
+    }
+    Ok(direct(S::AXES, form.form(), c))
+}
+
+/// [`decompose_with_tolerance`] with [`Real::DEFAULT_TOLERANCE`].
+///
+/// # Errors
+/// As [`decompose_with_tolerance`].
+#[inline]
+pub fn decompose<S: Sequence, F: FormSpec, T: Real, Q: QuaternionInput<T>>(
+    form: F,
+    q: &Q,
+) -> Result<Decomposition<T>, RotationError> {
+    decompose_with_tolerance::<S, F, T, Q>(form, q, T::DEFAULT_TOLERANCE)
+}
+
+/// The direct route for a run-time sequence: [`decompose_unchecked`] with
+/// the axes of `kind`.
+#[inline]
+pub fn decompose_kind_unchecked<T: Real, Q: QuaternionInput<T>>(
+    kind: crate::SequenceKind,
+    form: Form,
+    q: &Q,
+) -> Decomposition<T> {
+    direct(kind.axes(), form, q.wxyz())
+}
