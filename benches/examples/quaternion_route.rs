@@ -302,9 +302,17 @@ fn count(which: &str) {
 /// Worst figures of one route over one input class.
 #[derive(Default)]
 struct Worst {
+    /// Rotation angle between input and rebuilt quaternion, eps.
     rebuild: f64,
+    /// Largest entry of |compose(angles) - matrix of q|, eps.
+    entries: f64,
+    /// Largest difference of the well-conditioned quantities between the
+    /// routes (a2, the outer angles times h, and at lock or near it the
+    /// combination), eps.
     agree: f64,
     lock_mismatch: usize,
+    /// Range of the direct route's h where the lock states differ, eps.
+    band: (f64, f64),
     n: usize,
 }
 
@@ -331,8 +339,10 @@ fn wrap(x: f64) -> f64 {
     y
 }
 
-/// Measures both routes on `q` (given in `T`), against f64 arithmetic for
-/// f32 (and f64 itself for f64: the rebuild's own rounding is then in the
+/// Measures both routes on `q` (given in `T`): the rebuilt quaternion in
+/// f64 arithmetic from the angles; the rebuilt matrix in `T` (rotseq's
+/// compose, as ACCURACY.md does) against the matrix of q in f64 (exact to
+/// f32's precision; for f64 its own rounding, about 1 eps, is in the
 /// figure, alike for both routes).
 fn measure<T: Real>(
     kind: SequenceKind,
@@ -343,21 +353,35 @@ fn measure<T: Real>(
 ) {
     let eps = T::EPSILON.to_f64();
     let qd = q.map(|x| x.to_f64());
+    let exact = rotseq::interop::quaternion_rows(qd[0], qd[1], qd[2], qd[3]);
     let dd = quaternion::decompose_kind_unchecked(kind, form, &q);
     let dm = matrix_route(kind, form, q);
     for (w, d) in [(&mut *direct, &dd), (&mut *matrix, &dm)] {
         let a = d.angles.to_array().map(|x| x.to_f64());
         let back = compose_q(kind, form, a);
         w.rebuild = w.rebuild.max(angle_between(back, qd) / eps);
+        let m = kind.compose_rows(form, d.angles);
+        for i in 0..3 {
+            for j in 0..3 {
+                w.entries = w.entries.max((m[i][j].to_f64() - exact[i][j]).abs() / eps);
+            }
+        }
         w.n += 1;
     }
-    // Agreement: the outer angles differ by whole turns at most; at lock
-    // the combination's value is compared.
-    let (ad, am) = (dd.angles.to_array(), dm.angles.to_array());
-    let mut worst = 0.0f64;
-    for i in 0..3 {
-        worst = worst.max(wrap(ad[i].to_f64() - am[i].to_f64()).abs());
-    }
+    // Agreement of what the rotation determines: a2 always; each outer
+    // angle is determined only to eps / h, so it is compared times h; the
+    // sum or difference the lock keeps is compared as it is.
+    let (ad, am) = (
+        dd.angles.to_array().map(|x| x.to_f64()),
+        dm.angles.to_array().map(|x| x.to_f64()),
+    );
+    let h = dd.singularity_distance.to_f64();
+    let mut worst = (ad[1] - am[1]).abs();
+    worst = worst.max(h * wrap(ad[0] - am[0]).abs());
+    worst = worst.max(h * wrap(ad[2] - am[2]).abs());
+    let sum = wrap((ad[0] + ad[2]) - (am[0] + am[2])).abs();
+    let dif = wrap((ad[0] - ad[2]) - (am[0] - am[2])).abs();
+    worst = worst.max(sum.min(dif));
     direct.agree = direct.agree.max(worst / eps);
     let same_lock = match (dd.lock, dm.lock) {
         (Lock::Free, Lock::Free) => true,
@@ -376,7 +400,11 @@ fn measure<T: Real>(
         _ => false,
     };
     if !same_lock {
+        if direct.lock_mismatch == 0 {
+            direct.band = (f64::INFINITY, 0.0);
+        }
         direct.lock_mismatch += 1;
+        direct.band = (direct.band.0.min(h / eps), direct.band.1.max(h / eps));
     }
 }
 
@@ -416,8 +444,22 @@ fn accuracy_of<T: Real>() {
             }
         }
         println!(
-            "  {name} {label:<28} rebuild: direct {:>6.3} eps, matrix {:>6.3} eps; angles agree to {:>8.3} eps; lock state differs in {} of {}",
-            direct.rebuild, matrix.rebuild, direct.agree, direct.lock_mismatch, direct.n
+            "  {name} {label:<27} quaternion: direct {:.3}, matrix {:.3} eps; entries: direct {:.3}, matrix {:.3} eps; agree {:.3} eps; lock differs in {} of {}{}",
+            direct.rebuild,
+            matrix.rebuild,
+            direct.entries,
+            matrix.entries,
+            direct.agree,
+            direct.lock_mismatch,
+            direct.n,
+            if direct.lock_mismatch > 0 {
+                format!(
+                    " (direct h {:.2}..{:.2} eps there)",
+                    direct.band.0, direct.band.1
+                )
+            } else {
+                String::new()
+            }
         );
     }
 }

@@ -158,17 +158,21 @@ pub fn decompose_unchecked<S: Sequence, F: FormSpec, T: Real, Q: QuaternionInput
     direct(S::AXES, form.form(), q.wxyz())
 }
 
-/// Decomposes a quaternion in `S` and `form` by the direct route, refusing
-/// exactly what the matrix route refuses: the same [`RotationError`] as
-/// [`Sequence::decompose_with_tolerance`] on the quaternion's matrix.
+/// Decomposes a quaternion in `S` and `form` by the direct route, after
+/// checking it as the matrix route does: a NaN or infinite component, or
+/// the zero quaternion, is refused with the error
+/// [`Sequence::decompose_with_tolerance`] gives on the quaternion's matrix
+/// ([`RotationError::NonFinite`]).
 ///
 /// A finite quaternion whose squared norm n has a finite 2 / n gives a
 /// matrix orthonormal to a few eps (at most 16 eps: the test
 /// `quaternion_matrix_deviation_is_small` in `tests/tests/quaternion.rs`),
 /// so with a tolerance of at least 16 eps it is accepted without forming
-/// the matrix; anything else (a NaN or infinite component, the zero
-/// quaternion, a norm that under- or overflows, a tolerance below 16 eps)
-/// is checked on the matrix, as before.
+/// the matrix. A tolerance below 16 eps is checked on the matrix, as
+/// before. A finite, non-zero quaternion whose squared norm under- or
+/// overflows is divided by its largest component first (the angles do not
+/// depend on the norm): the matrix route refused the tiny ones as
+/// non-finite and read the huge ones as the identity.
 ///
 /// # Errors
 /// [`RotationError::NonFinite`] for a non-finite component or the zero
@@ -183,14 +187,36 @@ pub fn decompose_with_tolerance<S: Sequence, F: FormSpec, T: Real, Q: Quaternion
     let c = q.wxyz();
     let [w, x, y, z] = c;
     let n = w * w + x * x + y * y + z * z;
-    let s = (T::ONE + T::ONE) / n;
-    // `n.is_finite()` also rules out non-finite components; `s` finite
-    // rules out a zero or subnormal norm, where the matrix is NaN.
-    let fast = n.is_finite() & s.is_finite() & (tolerance >= T::from_f64(16.0) * T::EPSILON);
-    if !fast {
-        check::check_rotation(&super::quaternion_rows(w, x, y, z), tolerance)?;
+    // `n` finite rules out non-finite components; `2 / n` finite a zero or
+    // subnormal norm, where the matrix is NaN.
+    let normal = n.is_finite() & ((T::ONE + T::ONE) / n).is_finite();
+    if normal & (tolerance >= T::from_f64(16.0) * T::EPSILON) {
+        return Ok(direct(S::AXES, form.form(), c));
     }
-    Ok(direct(S::AXES, form.form(), c))
+    checked_slow(S::AXES, form.form(), c, normal, tolerance)
+}
+
+/// The checked path's rare cases, out of line: a norm that is not normal,
+/// or a tolerance below the matrix's rounding.
+#[cold]
+#[inline(never)]
+fn checked_slow<T: Real>(
+    axes: [Axis; 3],
+    form: Form,
+    c: [T; 4],
+    normal: bool,
+    tolerance: T,
+) -> Result<Decomposition<T>, RotationError> {
+    let big = c
+        .iter()
+        .fold(T::ZERO, |m, x| if x.abs() > m { x.abs() } else { m });
+    let c = if normal || !big.is_finite() || big == T::ZERO {
+        c
+    } else {
+        c.map(|x| x / big)
+    };
+    check::check_rotation(&super::quaternion_rows(c[0], c[1], c[2], c[3]), tolerance)?;
+    Ok(direct(axes, form, c))
 }
 
 /// [`decompose_with_tolerance`] with [`Real::DEFAULT_TOLERANCE`].
