@@ -11,7 +11,8 @@
 //! over the rounds is printed, with each body's ratio to the matrix route.
 //! Instruction counts (load-independent): build, then
 //! `valgrind --tool=callgrind target/release/examples/quaternion_route count <body>`
-//! with `<body>` one of `direct`, `matrix`, `direct32`, `matrix32`, `none`
+//! with `<body>` one of `direct`, `matrix`, `direct_checked`, `matrix_checked`,
+//! `direct32`, `matrix32`, `none`
 //! (`none` builds the inputs only; subtract it and divide by 4096).
 //!
 //! Accuracy: on uniform random quaternions and on quaternions 1e-13 to
@@ -20,6 +21,7 @@
 //! angles (in eps of the precision; f32 measured against f64 arithmetic),
 //! and the agreement of the two routes' angles and lock states.
 
+use rotseq::batch::BatchSequence;
 use rotseq::interop::quaternion;
 use rotseq::{
     Angles, Decomposition, Form, Lock, Real, Sequence, SequenceKind, VectorIntrinsic, Zxy,
@@ -134,6 +136,15 @@ fn timing() {
         .iter()
         .map(|q| glam::DQuat::from_xyzw(q[1], q[2], q[3], q[0]))
         .collect();
+    let uq: Vec<nalgebra::UnitQuaternion<f64>> = qs
+        .iter()
+        .map(|q| {
+            nalgebra::UnitQuaternion::new_unchecked(nalgebra::Quaternion::new(
+                q[0], q[1], q[2], q[3],
+            ))
+        })
+        .collect();
+    let out = std::cell::RefCell::new(rotseq::batch::buffer(N));
     type Body<'a> = (&'a str, Box<dyn Fn() -> f64 + 'a>);
     let bodies: Vec<Body> = vec![
         (
@@ -208,6 +219,14 @@ fn timing() {
             }),
         ),
         (
+            "f64 batch, matrix route: decompose_batch_of(&[UnitQuaternion])",
+            Box::new(|| {
+                let mut out = out.borrow_mut();
+                Zxy::decompose_batch_of(VectorIntrinsic, black_box(&uq), &mut out).unwrap();
+                out.iter().map(use_all).sum()
+            }),
+        ),
+        (
             "f32 matrix route",
             Box::new(|| {
                 black_box(&qs32)
@@ -249,7 +268,7 @@ fn timing() {
         "ZXY vector intrinsic, {N} uniform random quaternions, min of {rounds} interleaved rounds, per quaternion:"
     );
     for (i, (name, _)) in bodies.iter().enumerate() {
-        let base = if i < 6 { best[0] } else { best[6] };
+        let base = if i < 7 { best[0] } else { best[7] };
         println!(
             "  {name:<70} {:>6.2} ns  ({:.3}x the matrix route)",
             best[i] * 1e9 / N as f64,
@@ -277,6 +296,21 @@ fn count(which: &str) {
             for q in black_box(&qs) {
                 let m = rotseq::interop::quaternion_rows(q[0], q[1], q[2], q[3]);
                 acc += use_all(&Zxy::decompose_rows_unchecked(VectorIntrinsic, &m));
+            }
+        }
+        "direct_checked" => {
+            for q in black_box(&qs) {
+                if let Ok(d) = quaternion::decompose::<Zxy, _, _, _>(VectorIntrinsic, q) {
+                    acc += use_all(&d);
+                }
+            }
+        }
+        "matrix_checked" => {
+            for q in black_box(&qs) {
+                let m = rotseq::interop::quaternion_rows(q[0], q[1], q[2], q[3]);
+                if let Ok(d) = Zxy::decompose(VectorIntrinsic, &m) {
+                    acc += use_all(&d);
+                }
             }
         }
         "direct32" => {

@@ -101,17 +101,18 @@ pub(crate) fn direct<T: Real>(
     // a1, so conjugating v here lets one formula serve both.
     let vi = if reversed { -vi } else { vi };
     let (big_a, big_c) = (ur * ur + ui * ui, vr * vr + vi * vi);
-    let r = T::ONE / (big_a + big_c);
-    // A r and C r are in [0, 1]: their product underflows only where h is
-    // far below the lock threshold.
-    let h = (T::ONE + T::ONE) * ((big_a * r) * (big_c * r)).sqrt();
-    let diff = (big_a - big_c) * r;
+    // The middle angle's pair, unnormalised (atan2 does not need it):
+    // two square roots rather than sqrt(A C), whose product could
+    // underflow for a small quaternion.
+    let pair = (T::ONE + T::ONE) * (big_a.sqrt() * big_c.sqrt());
+    let diff = big_a - big_c;
     let (a2, mid) = if euler {
-        (h.atan2_poly(diff), diff)
+        (pair.atan2_poly(diff), diff)
     } else {
         let mid = e(diff);
-        (mid.atan2_poly(h), mid)
+        (mid.atan2_poly(pair), mid)
     };
+    let h = pair / (big_a + big_c);
     let locked = is_locked(h);
     // At lock the vanishing pair is replaced by the other (see the module
     // documentation): a3 = 0 and a1 the combination.
@@ -178,7 +179,10 @@ pub fn decompose_unchecked<S: Sequence, F: FormSpec, T: Real, Q: QuaternionInput
 /// [`RotationError::NonFinite`] for a non-finite component or the zero
 /// quaternion; [`RotationError::NotOrthonormal`] only for a tolerance
 /// below the matrix's rounding.
-#[inline]
+///
+/// `inline(always)`: with a plain `#[inline]` LLVM kept it out of line
+/// (as with `check_rotation`), which cost more time than the check.
+#[inline(always)]
 pub fn decompose_with_tolerance<S: Sequence, F: FormSpec, T: Real, Q: QuaternionInput<T>>(
     form: F,
     q: &Q,
@@ -190,23 +194,20 @@ pub fn decompose_with_tolerance<S: Sequence, F: FormSpec, T: Real, Q: Quaternion
     // `n` finite rules out non-finite components; `2 / n` finite a zero or
     // subnormal norm, where the matrix is NaN.
     let normal = n.is_finite() & ((T::ONE + T::ONE) / n).is_finite();
-    if normal & (tolerance >= T::from_f64(16.0) * T::EPSILON) {
-        return Ok(direct(S::AXES, form.form(), c));
-    }
-    checked_slow(S::AXES, form.form(), c, normal, tolerance)
+    let c = if normal & (tolerance >= T::from_f64(16.0) * T::EPSILON) {
+        c
+    } else {
+        checked_slow(c, normal, tolerance)?
+    };
+    Ok(direct(S::AXES, form.form(), c))
 }
 
-/// The checked path's rare cases, out of line: a norm that is not normal,
-/// or a tolerance below the matrix's rounding.
+/// The checked path's rare cases, out of line: a norm that is not normal
+/// (rescaled when finite and not zero), or a tolerance below the matrix's
+/// rounding. Returns the components to decompose.
 #[cold]
 #[inline(never)]
-fn checked_slow<T: Real>(
-    axes: [Axis; 3],
-    form: Form,
-    c: [T; 4],
-    normal: bool,
-    tolerance: T,
-) -> Result<Decomposition<T>, RotationError> {
+fn checked_slow<T: Real>(c: [T; 4], normal: bool, tolerance: T) -> Result<[T; 4], RotationError> {
     let big = c
         .iter()
         .fold(T::ZERO, |m, x| if x.abs() > m { x.abs() } else { m });
@@ -216,7 +217,7 @@ fn checked_slow<T: Real>(
         c.map(|x| x / big)
     };
     check::check_rotation(&super::quaternion_rows(c[0], c[1], c[2], c[3]), tolerance)?;
-    Ok(direct(axes, form, c))
+    Ok(c)
 }
 
 /// [`decompose_with_tolerance`] with [`Real::DEFAULT_TOLERANCE`].
