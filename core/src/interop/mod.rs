@@ -5,12 +5,20 @@
 //! is on the [crate root page](crate#other-libraries-conventions) and in
 //! `docs/CONVENTIONS.md`.
 //!
-//! Quaternions are read through their rotation matrix (the vector rotation
-//! they apply, `q v q*`), which is then decomposed by the generated
-//! formulas: the route the accuracy guarantee is measured on. A direct
-//! quaternion-to-angles formula (Bernardes & Viollet 2022) was not tried;
-//! the route's cost and accuracy are measured on the
-//! [crate root page](crate#other-libraries-conventions).
+//! Quaternions have two routes, measured against each other in
+//! `benches/examples/quaternion_route.rs`. The direct route,
+//! [`quaternion`], reads the angles from the quaternion's components (one
+//! atan2 each of products of them, after Bernardes & Viollet 2022, the
+//! method SciPy uses since 1.11), with the same lock policy: 0.83x the
+//! time of the matrix route in f64 (0.68x checked, 0.74x in f32), inside
+//! the same 4 eps accuracy guarantee (the figures are in [`quaternion`]'s
+//! documentation).
+//! It is the route to use for quaternion input:
+//! [`quaternion::decompose`]`::<Zxy, _, _, _>(form, &q)`. The matrix route,
+//! the quaternion's rotation matrix ([`quaternion_rows`], the vector
+//! rotation it applies, `q v q*`) decomposed by the generated formulas, is
+//! what `Sequence::decompose(form, &q)` and the batch path
+//! (`decompose_batch_of`) still take, through [`RotationInput`].
 
 #[cfg(feature = "glam")]
 mod glam_types;

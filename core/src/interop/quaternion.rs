@@ -34,11 +34,33 @@
 //! Then b1 = arg(u v) and b3 = arg(u conj(v)), one atan2 each of products
 //! of components (Bernardes & Viollet take t+ and t- and add them; the
 //! products avoid the sum's rounding and the wrap back into (-pi, pi]).
-//! With A = |u|^2 and C = |v|^2 over their sum, the middle angle's pair is
-//! 2 sqrt(A C) and A - C: sin b2 and cos b2 (Euler), cos b2 and
-//! e (sin b2) (Cardan), so the middle angle is one atan2 as on the matrix
-//! route, and 2 sqrt(A C) is the singularity distance h, computed from
-//! products with relative accuracy rather than from matrix entries.
+//! With A = |u|^2 and C = |v|^2, the middle angle's pair is
+//! 2 sqrt(A) sqrt(C) and A - C, proportional to sin b2 and cos b2 (Euler)
+//! or cos b2 and e sin b2 (Cardan), so the middle angle is one atan2 as on
+//! the matrix route, and 2 sqrt(A) sqrt(C) / (A + C) is the singularity
+//! distance h, computed from products with relative accuracy rather than
+//! from matrix entries with absolute rounding.
+//!
+//! # Measured
+//!
+//! `cargo run --release -p rotseq-benches --example quaternion_route`
+//! (`benches/examples/quaternion_route.rs`; ZXY, 4096 uniform quaternions,
+//! min of 300 interleaved rounds, on a shared 2-core machine): f64 38.7 ns
+//! per quaternion against 46.7 ns by the matrix route (0.83x; decomposing
+//! a ready matrix 37.6 ns), checked 41.3 ns against 60.9 ns (0.68x); f32
+//! 30.9 ns against 41.9 ns (0.74x). Instructions (callgrind, load
+//! independent): 393 against 438 (f64), 420 against 571 (checked), 309
+//! against 371 (f32). Accuracy over all 48 forms, 2000 quaternions each,
+//! uniform, 1e-13 to 1e-7 rad from lock and at lock: the rebuilt
+//! quaternion within 2.02 eps of the input (the matrix route 2.35) in
+//! f64, 1.53 eps (1.58) in f32; the rebuilt matrix within 3.05 eps of the
+//! input's (f32, against f64 arithmetic; the matrix route 3.00): inside
+//! the 4 eps guarantee. Where the two routes' lock states differ (exact
+//! lock in f64: 867 of 96000; f32 1e-7 rad from lock: 36 of 96000) the
+//! direct route's h is below the threshold (0.35 to 1.77 eps) and the
+//! matrix route's is pushed above it by its entries' rounding; the test
+//! `lock_decision_follows_the_true_distance` shows the direct route's
+//! decision is the one the true distance gives.
 //!
 //! # Gimbal lock
 //!
