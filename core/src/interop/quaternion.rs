@@ -210,7 +210,17 @@ pub fn decompose_with_tolerance<S: Sequence, F: FormSpec, T: Real, Q: Quaternion
     q: &Q,
     tolerance: T,
 ) -> Result<Decomposition<T>, RotationError> {
-    let c = q.wxyz();
+    checked(S::AXES, form.form(), q.wxyz(), tolerance)
+}
+
+/// [`decompose_with_tolerance`] for the axes and form as values.
+#[inline(always)]
+pub(crate) fn checked<T: Real>(
+    axes: [Axis; 3],
+    form: Form,
+    c: [T; 4],
+    tolerance: T,
+) -> Result<Decomposition<T>, RotationError> {
     let [w, x, y, z] = c;
     let n = w * w + x * x + y * y + z * z;
     // `n` finite rules out non-finite components; `2 / n` finite a zero or
@@ -221,7 +231,7 @@ pub fn decompose_with_tolerance<S: Sequence, F: FormSpec, T: Real, Q: Quaternion
     } else {
         checked_slow(c, normal, tolerance)?
     };
-    Ok(direct(S::AXES, form.form(), c))
+    Ok(direct(axes, form, c))
 }
 
 /// The checked path's rare cases, out of line: a norm that is not normal
