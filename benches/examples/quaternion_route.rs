@@ -183,7 +183,7 @@ fn timing() {
             }),
         ),
         (
-            "f64 matrix route, checked: Zxy::decompose(&UnitQuaternion-like rows)",
+            "f64 matrix route, checked: quaternion_rows + Zxy::decompose",
             Box::new(|| {
                 black_box(&qs)
                     .iter()
@@ -203,6 +203,15 @@ fn timing() {
                         quaternion::decompose::<Zxy, _, _, _>(VectorIntrinsic, q)
                             .map_or(0.0, |d| use_all(&d))
                     })
+                    .sum()
+            }),
+        ),
+        (
+            "f64 Zxy::decompose(&UnitQuaternion) (the trait's route)",
+            Box::new(|| {
+                black_box(&uq)
+                    .iter()
+                    .map(|q| Zxy::decompose(VectorIntrinsic, q).map_or(0.0, |d| use_all(&d)))
                     .sum()
             }),
         ),
@@ -268,7 +277,7 @@ fn timing() {
         "ZXY vector intrinsic, {N} uniform random quaternions, min of {rounds} interleaved rounds, per quaternion:"
     );
     for (i, (name, _)) in bodies.iter().enumerate() {
-        let base = if i < 7 { best[0] } else { best[7] };
+        let base = if i < 8 { best[0] } else { best[8] };
         println!(
             "  {name:<70} {:>6.2} ns  ({:.3}x the matrix route)",
             best[i] * 1e9 / N as f64,

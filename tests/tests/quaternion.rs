@@ -308,9 +308,13 @@ fn checked_route_refuses_as_the_matrix_route() {
     }
     let zero = quaternion::decompose::<Zxy, _, _, _>(VectorIntrinsic, &[0.0f32; 4]);
     assert!(matches!(zero, Err(RotationError::NonFinite { .. })));
-    // Unchecked, non-finite input gives no panic.
+    // Unchecked, the zero quaternion and a NaN component give NaN, not
+    // plausible angles; no input panics.
     for q in refused {
-        let _ = quaternion::decompose_unchecked::<Zxy, _, _, _>(VectorIntrinsic, &q);
+        let d = quaternion::decompose_unchecked::<Zxy, _, _, _>(VectorIntrinsic, &q);
+        if q[0] == 0.0 || q[0].is_nan() {
+            assert!(d.angles.a2.is_nan() && d.singularity_distance.is_nan(), "{q:?}");
+        }
     }
 }
 

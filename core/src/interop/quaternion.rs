@@ -45,11 +45,12 @@
 //!
 //! `cargo run --release -p rotseq-benches --example quaternion_route`
 //! (`benches/examples/quaternion_route.rs`; ZXY, 4096 uniform quaternions,
-//! min of 300 interleaved rounds, on a shared 2-core machine): f64 38.7 ns
-//! per quaternion against 46.7 ns by the matrix route (0.83x; decomposing
-//! a ready matrix 37.6 ns), checked 41.3 ns against 60.9 ns (0.68x); f32
-//! 30.9 ns against 41.9 ns (0.74x). Instructions (callgrind, load
-//! independent): 393 against 438 (f64), 420 against 571 (checked), 309
+//! min of 300 interleaved rounds, on a shared 2-core machine): f64 38.8 ns
+//! per quaternion against 46.6 ns by the matrix route (0.83x; decomposing
+//! a ready matrix 37.5 ns), checked 41.4 ns against 61.0 ns (0.68x; 54.7
+//! ns by `Zxy::decompose(&UnitQuaternion)`); f32 31.0 ns against 41.9 ns
+//! (0.74x). Instructions (callgrind, load
+//! independent): 394 against 438 (f64), 421 against 571 (checked), 310
 //! against 371 (f32). Accuracy over all 48 forms, 2000 quaternions each,
 //! uniform, 1e-13 to 1e-7 rad from lock and at lock: the rebuilt
 //! quaternion within 2.02 eps of the input (the matrix route 2.35) in
@@ -135,6 +136,10 @@ pub(crate) fn direct<T: Real>(
         (mid.atan2_poly(pair), mid)
     };
     let h = pair / (big_a + big_c);
+    // The zero quaternion (or NaN components) makes h NaN; carrying it into
+    // a2 keeps such input from returning plausible angles (h - h is 0 for
+    // any finite h, so a2 is otherwise unchanged).
+    let a2 = a2 + (h - h);
     let locked = is_locked(h);
     // At lock the vanishing pair is replaced by the other (see the module
     // documentation): a3 = 0 and a1 the combination.
@@ -161,8 +166,8 @@ pub(crate) fn direct<T: Real>(
 }
 
 /// Decomposes a quaternion in `S` and `form` by the direct route, without
-/// checking it: the zero quaternion and non-finite components give NaN
-/// in the singularity distance and possibly in the angles (never a panic).
+/// checking it: the zero quaternion and NaN components give NaN in a2
+/// and the singularity distance (never a panic, never plausible angles).
 ///
 /// ```
 /// use nalgebra::UnitQuaternion;
