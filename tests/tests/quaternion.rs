@@ -313,7 +313,10 @@ fn checked_route_refuses_as_the_matrix_route() {
     for q in refused {
         let d = quaternion::decompose_unchecked::<Zxy, _, _, _>(VectorIntrinsic, &q);
         if q[0] == 0.0 || q[0].is_nan() {
-            assert!(d.angles.a2.is_nan() && d.singularity_distance.is_nan(), "{q:?}");
+            assert!(
+                d.angles.a2.is_nan() && d.singularity_distance.is_nan(),
+                "{q:?}"
+            );
         }
     }
 }
