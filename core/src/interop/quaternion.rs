@@ -139,6 +139,7 @@ pub(crate) fn direct<T: Real>(
     // The zero quaternion (or NaN components) makes h NaN; carrying it into
     // a2 keeps such input from returning plausible angles (h - h is 0 for
     // any finite h, so a2 is otherwise unchanged).
+    #[allow(clippy::eq_op)] // h - h is the point: 0, or NaN for NaN h.
     let a2 = a2 + (h - h);
     let locked = is_locked(h);
     // At lock the vanishing pair is replaced by the other (see the module
