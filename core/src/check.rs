@@ -10,6 +10,15 @@ use nalgebra::{Matrix3, Rotation3};
 pub trait RotationInput<T> {
     /// The rows: `rows()[i][j]` is t_{i+1,j+1}.
     fn to_rows(&self) -> [[T; 3]; 3];
+
+    /// `Some([w, x, y, z])` for a quaternion, which the scalar
+    /// decompositions then read by the direct route
+    /// ([`crate::interop::quaternion`]); `None`, the default, for a matrix.
+    /// A constant per type, so the test folds away.
+    #[inline(always)]
+    fn quaternion_wxyz(&self) -> Option<[T; 4]> {
+        None
+    }
 }
 
 impl<T: Copy> RotationInput<T> for [[T; 3]; 3] {

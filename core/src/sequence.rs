@@ -276,6 +276,9 @@ pub trait Sequence: Copy + Default + 'static {
         m: &M,
         tolerance: T,
     ) -> Result<Decomposition<T>, RotationError> {
+        if let Some(q) = m.quaternion_wxyz() {
+            return crate::interop::quaternion::checked(Self::AXES, form.form(), q, tolerance);
+        }
         let rows = m.to_rows();
         check::check_rotation(&rows, tolerance)?;
         Ok(form.decompose::<Self, T>(&rows))
@@ -301,6 +304,9 @@ pub trait Sequence: Copy + Default + 'static {
         form: F,
         m: &M,
     ) -> Decomposition<T> {
+        if let Some(q) = m.quaternion_wxyz() {
+            return crate::interop::quaternion::direct(Self::AXES, form.form(), q);
+        }
         form.decompose::<Self, T>(&m.to_rows())
     }
 
@@ -477,6 +483,9 @@ impl SequenceKind {
         m: &M,
         tolerance: T,
     ) -> Result<Decomposition<T>, RotationError> {
+        if let Some(q) = m.quaternion_wxyz() {
+            return crate::interop::quaternion::checked(self.axes(), form.form(), q, tolerance);
+        }
         let rows = m.to_rows();
         check::check_rotation(&rows, tolerance)?;
         Ok(self.decompose_rows_unchecked(form, &rows))
@@ -488,6 +497,9 @@ impl SequenceKind {
         form: F,
         m: &M,
     ) -> Decomposition<T> {
+        if let Some(q) = m.quaternion_wxyz() {
+            return crate::interop::quaternion::direct(self.axes(), form.form(), q);
+        }
         self.decompose_rows_unchecked(form, &m.to_rows())
     }
 }

@@ -348,3 +348,32 @@ fn library_quaternions_are_read_as_their_rotation() {
     let d = quaternion::decompose::<Zxy, _, _, _>(VectorIntrinsic, &g32).unwrap();
     assert!((d.angles.a1 - 0.3).abs() < 1e-6 && (d.angles.a3 - 1.1).abs() < 1e-6);
 }
+
+/// `Sequence::decompose` and `SequenceKind::decompose` of a quaternion type
+/// take the direct route: bit for bit the `interop::quaternion` result.
+#[test]
+fn sequence_decompose_of_a_quaternion_takes_the_direct_route() {
+    let mut rng = Rng(6);
+    for (k, f) in all_forms() {
+        for _ in 0..50 {
+            let a = [rng.range(-PI, PI), rng.range(-PI, PI), rng.range(-PI, PI)];
+            let q = built(k, f, a);
+            let want = quaternion::decompose_kind_unchecked(k, f, &wxyz(&q));
+            assert_eq!(k.decompose(f, &q).unwrap(), want, "{k:?} {f:?}");
+            assert_eq!(k.decompose_unchecked(f, &q), want);
+            let g = DQuat::from_xyzw(q.i, q.j, q.k, q.w);
+            assert_eq!(k.decompose(f, &g).unwrap(), want);
+            assert_eq!(k.decompose(f, &q.into_inner()).unwrap(), want);
+        }
+    }
+    let q = built(SequenceKind::Zxy, Form::VectorIntrinsic, [0.3, -0.2, 1.1]);
+    let want = quaternion::decompose::<Zxy, _, _, _>(VectorIntrinsic, &q).unwrap();
+    assert_eq!(Zxy::decompose(VectorIntrinsic, &q).unwrap(), want);
+    assert_eq!(Zxy::decompose_unchecked(VectorIntrinsic, &q), want);
+    // A matrix still takes the generated decomposition.
+    let m = quaternion_rows(q.w, q.i, q.j, q.k);
+    assert_eq!(
+        Zxy::decompose(VectorIntrinsic, &m).unwrap(),
+        Zxy::decompose_rows_unchecked(VectorIntrinsic, &m)
+    );
+}

@@ -91,6 +91,11 @@ impl RotationInput<f32> for Quat {
         let [x, y, z, w] = self.to_array();
         quaternion_rows(w, x, y, z)
     }
+    /// Read by the direct route ([`super::quaternion`]).
+    #[inline(always)]
+    fn quaternion_wxyz(&self) -> Option<[f32; 4]> {
+        Some(QuaternionInput::wxyz(self))
+    }
 }
 
 impl RotationInput<f64> for DQuat {
@@ -99,6 +104,11 @@ impl RotationInput<f64> for DQuat {
     fn to_rows(&self) -> [[f64; 3]; 3] {
         let [x, y, z, w] = self.to_array();
         quaternion_rows(w, x, y, z)
+    }
+    /// Read by the direct route ([`super::quaternion`]).
+    #[inline(always)]
+    fn quaternion_wxyz(&self) -> Option<[f64; 4]> {
+        Some(QuaternionInput::wxyz(self))
     }
 }
 

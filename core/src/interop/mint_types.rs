@@ -38,6 +38,11 @@ impl<T: Real> RotationInput<T> for Quaternion<T> {
     fn to_rows(&self) -> [[T; 3]; 3] {
         quaternion_rows(self.s, self.v.x, self.v.y, self.v.z)
     }
+    /// Read by the direct route ([`super::quaternion`]).
+    #[inline(always)]
+    fn quaternion_wxyz(&self) -> Option<[T; 4]> {
+        Some(QuaternionInput::wxyz(self))
+    }
 }
 
 impl<T: Real> QuaternionInput<T> for Quaternion<T> {

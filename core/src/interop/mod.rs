@@ -13,12 +13,13 @@
 //! time of the matrix route in f64 (0.68x checked, 0.74x in f32), inside
 //! the same 4 eps accuracy guarantee (the figures are in [`quaternion`]'s
 //! documentation).
-//! It is the route to use for quaternion input:
+//! It is the default for quaternion input: `Sequence::decompose(form, &q)`
+//! and `decompose_unchecked` of a quaternion type take it (through
+//! [`RotationInput::quaternion_wxyz`]), as does
 //! [`quaternion::decompose`]`::<Zxy, _, _, _>(form, &q)`. The matrix route,
 //! the quaternion's rotation matrix ([`quaternion_rows`], the vector
 //! rotation it applies, `q v q*`) decomposed by the generated formulas, is
-//! what `Sequence::decompose(form, &q)` and the batch path
-//! (`decompose_batch_of`) still take, through [`RotationInput`].
+//! what the batch path (`decompose_batch_of`, SIMD) still takes.
 
 #[cfg(feature = "glam")]
 mod glam_types;
@@ -120,6 +121,11 @@ impl<T: Real> RotationInput<T> for UnitQuaternion<T> {
         let c = &self.as_ref().coords;
         quaternion_rows(c[3], c[0], c[1], c[2])
     }
+    /// Read by the direct route ([`quaternion`]).
+    #[inline(always)]
+    fn quaternion_wxyz(&self) -> Option<[T; 4]> {
+        Some(QuaternionInput::wxyz(self))
+    }
 }
 
 impl<T: Real> RotationInput<T> for Quaternion<T> {
@@ -128,6 +134,11 @@ impl<T: Real> RotationInput<T> for Quaternion<T> {
     fn to_rows(&self) -> [[T; 3]; 3] {
         let c = &self.coords;
         quaternion_rows(c[3], c[0], c[1], c[2])
+    }
+    /// Read by the direct route ([`quaternion`]).
+    #[inline(always)]
+    fn quaternion_wxyz(&self) -> Option<[T; 4]> {
+        Some(QuaternionInput::wxyz(self))
     }
 }
 

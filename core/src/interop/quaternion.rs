@@ -47,8 +47,9 @@
 //! (`benches/examples/quaternion_route.rs`; ZXY, 4096 uniform quaternions,
 //! min of 300 interleaved rounds, on a shared 2-core machine): f64 38.8 ns
 //! per quaternion against 46.6 ns by the matrix route (0.83x; decomposing
-//! a ready matrix 37.5 ns), checked 41.4 ns against 61.0 ns (0.68x; 54.7
-//! ns by `Zxy::decompose(&UnitQuaternion)`); f32 31.0 ns against 41.9 ns
+//! a ready matrix 37.5 ns), checked 41.4 ns against 61.0 ns (0.68x;
+//! `Zxy::decompose(&UnitQuaternion)`, which takes this route, 39.5 ns, by
+//! the matrix route 54.7 ns); f32 31.0 ns against 41.9 ns
 //! (0.74x). Instructions (callgrind, load
 //! independent): 394 against 438 (f64), 421 against 571 (checked), 310
 //! against 371 (f32). Accuracy over all 48 forms, 2000 quaternions each,
