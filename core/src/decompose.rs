@@ -19,7 +19,7 @@ use crate::{Angles, Combination, Decomposition, Lock, LockAt, Real};
 /// `core/src/atan.rs`, and the recomposition guarantee is measured with it
 /// in ACCURACY.md.
 #[inline(always)]
-fn in_range<T: Real>(a: T) -> T {
+pub(crate) fn in_range<T: Real>(a: T) -> T {
     if a <= -T::PI { T::PI } else { a }
 }
 

@@ -8,7 +8,7 @@
 use super::lanes::Lanes;
 use crate::{Combination, Real};
 
-/// [`atan2_in_range`](crate::decompose::atan2_in_range) on lanes: the
+/// [`Real::atan2_poly`](crate::Real::atan2_poly) mapped into (-pi, pi], on lanes: the
 /// polynomial kernel ([`Lanes::atan2_poly`]) mapped into (-pi, pi] the same
 /// way, where the kernel gives -pi as libm does.
 #[inline(always)]

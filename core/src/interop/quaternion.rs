@@ -76,7 +76,7 @@
 //! a1 - a3 when u does.
 
 use crate::check::{self, RotationError};
-use crate::decompose::{atan2_in_range, finish_lane, is_locked};
+use crate::decompose::{finish_lane, in_range, is_locked};
 use crate::{Axis, Combination, Decomposition, Form, FormSpec, Real, Sequence};
 
 /// A quaternion type rotseq reads the components of: w + xi + yj + zk, the
@@ -151,12 +151,14 @@ pub(crate) fn direct<T: Real>(
         (true, true) => (ur, ui, ur, ui),
         (true, false) => (vr, vi, vr, vi),
     };
-    let a1 = atan2_in_range(ur * vi + ui * vr, ur * vr - ui * vi);
-    let a3 = if locked {
-        T::ZERO
-    } else {
-        atan2_in_range(ui * vr - ur * vi, ur * vr + ui * vi)
-    };
+    // a1 and a3 as one pair ([`Real::atan2_poly_pair`]: two atan2 for
+    // about the price of one, as the matrix route computes them).
+    let [a1, a3] = T::atan2_poly_pair(
+        [ur * vi + ui * vr, ui * vr - ur * vi],
+        [ur * vr - ui * vi, ur * vr + ui * vi],
+    );
+    let a1 = in_range(a1);
+    let a3 = if locked { T::ZERO } else { in_range(a3) };
     // Which combination each singular value determines: v vanishes at the
     // first (pi/2 or 0) unless a Cardan sequence is odd.
     let combos = if euler || !odd {
