@@ -115,6 +115,7 @@ mod real;
 mod sequence;
 #[cfg(feature = "serde")]
 mod serde_impls;
+mod sincos;
 
 #[doc(hidden)]
 pub mod __private;
@@ -131,6 +132,7 @@ pub use interop::{RotationOutput, scipy};
 pub use rates::{AngleRates, AngularAcceleration, AngularVelocity, RatesError};
 pub use real::Real;
 pub use sequence::{Axis, ParseSequenceError, Sequence};
+pub use sincos::{SIN_COS_BOUND, sin_cos};
 
 /// Defines a named rotation sequence in your crate, with code and
 /// documentation generated from the symbolic derivation.

@@ -64,7 +64,13 @@ fn trig_names(a: Angle) -> (proc_macro2::Ident, proc_macro2::Ident) {
     (format_ident!("s{}", i), format_ident!("c{}", i))
 }
 
-fn compose_fn(d: &Derivation) -> Result<TokenStream, DeriveError> {
+/// The compose function of `d` on `path`: the entries of the closed-form
+/// matrix as products of s1..c3. The scalar function takes the angles and
+/// computes the sines and cosines with `rotseq::sin_cos` (the polynomial
+/// kernel); the lane twin takes them computed (the lane kernel runs in the
+/// batch loop), so both paths share every line that comes from the
+/// derivation.
+fn compose_fn(d: &Derivation, path: Path) -> Result<TokenStream, DeriveError> {
     let factor = |f: &Factor| -> Option<TokenStream> {
         let (a, sine) = match f {
             Factor::Sin(a) => (a.single()?, true),
@@ -89,21 +95,43 @@ fn compose_fn(d: &Derivation) -> Result<TokenStream, DeriveError> {
         }
         rows.push(quote!([#(#cells),*]));
     }
-    let name = format_ident!("compose_{}", d.form.snake());
-    let doc = format!(
-        "Composes the {} matrix from (a1, a2, a3) in radians; generated from the symbolic derivation (see the type's documentation).",
-        d.form.label()
-    );
-    Ok(quote! {
-        #[doc = #doc]
-        #[inline]
-        fn #name<T: ::rotseq::Real>(angles: ::rotseq::Angles<T>) -> [[T; 3]; 3] {
-            let (s1, c1) = angles.a1.sin_cos();
-            let (s2, c2) = angles.a2.sin_cos();
-            let (s3, c3) = angles.a3.sin_cos();
-            let _ = (s1, c1, s2, c2, s3, c3);
-            #(#lets)*
-            [#(#rows),*]
+    let label = d.form.label();
+    Ok(match path {
+        Path::Scalar => {
+            let name = format_ident!("compose_{}", d.form.snake());
+            let doc = format!(
+                "Composes the {label} matrix from (a1, a2, a3) in radians; generated from the symbolic derivation (see the type's documentation)."
+            );
+            quote! {
+                #[doc = #doc]
+                #[inline]
+                fn #name<T: ::rotseq::Real>(angles: ::rotseq::Angles<T>) -> [[T; 3]; 3] {
+                    let (s1, c1) = ::rotseq::sin_cos(angles.a1);
+                    let (s2, c2) = ::rotseq::sin_cos(angles.a2);
+                    let (s3, c3) = ::rotseq::sin_cos(angles.a3);
+                    let _ = (s1, c1, s2, c2, s3, c3);
+                    #(#lets)*
+                    [#(#rows),*]
+                }
+            }
+        }
+        // `inline(always)`, as the lane decompositions: the body must land
+        // inside the caller's `#[target_feature]` loop.
+        Path::Lanes => {
+            let name = format_ident!("compose_lanes_{}", d.form.snake());
+            let doc = format!(
+                "Composes {label} matrices on SIMD lanes from the sines and cosines of (a1, a2, a3) (batch path); generated from the same derivation as the scalar function."
+            );
+            quote! {
+                #[doc = #doc]
+                #[inline(always)]
+                fn #name<T: ::rotseq::__private::Lanes>(s: [T; 3], c: [T; 3]) -> [[T; 3]; 3] {
+                    let ([s1, s2, s3], [c1, c2, c3]) = (s, c);
+                    let _ = (s1, c1, s2, c2, s3, c3);
+                    #(#lets)*
+                    [#(#rows),*]
+                }
+            }
         }
     })
 }
@@ -300,14 +328,17 @@ fn residual_tokens(d: &Derivation) -> Result<(TokenStream, TokenStream), DeriveE
     ))
 }
 
-/// The two decomposition functions generated from each derivation.
+/// The two compose and the two decompose functions generated from each
+/// derivation.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 enum Path {
-    /// `Sequence::decompose_*`: one matrix of `T: Real`.
+    /// `Sequence::compose_*`, `Sequence::decompose_*`: one matrix of
+    /// `T: Real`.
     Scalar,
-    /// `BatchSequence::decompose_lanes_*`, the batch path: the same body
-    /// written against `::rotseq::__private::Lanes`, so one function serves
-    /// 4 x f64 and 8 x f32 SIMD lanes.
+    /// `BatchSequence::compose_lanes_*`, `BatchSequence::decompose_lanes_*`,
+    /// the batch path: the same body written against
+    /// `::rotseq::__private::Lanes`, so one function serves every lane type
+    /// (AVX2 and AVX-512, f64 and f32).
     Lanes,
 }
 
@@ -468,10 +499,11 @@ fn sequence_type(
     let mut fns = Vec::new();
     let mut lane_fns = Vec::new();
     for d in &ds {
-        fns.push(compose_fn(d)?);
+        fns.push(compose_fn(d, Path::Scalar)?);
         fns.push(decompose_fn(d, Path::Scalar)?);
         fns.extend(rate_fns(d)?);
         lane_fns.push(decompose_fn(d, Path::Lanes)?);
+        lane_fns.push(compose_fn(d, Path::Lanes)?);
     }
     let variant = kind_variant(seq);
     let axes = seq.axes().map(axis_tokens);

@@ -46,6 +46,7 @@
 //! ```
 
 pub(crate) mod atan;
+mod compose;
 pub(crate) mod decompose;
 mod inputs;
 pub(crate) mod lanes;
@@ -147,22 +148,44 @@ pub(crate) const fn identity<T: Real>() -> [[T; 3]; 3] {
 pub trait LaneForm: FormSpec + Default {
     /// `S`'s generated lane decomposition for this form.
     fn lanes<S: BatchSequence, L: Lanes>(m: &[[L; 3]; 3]) -> LaneDecomposition<L>;
+    /// `S`'s generated lane compose for this form.
+    fn compose_lanes<S: BatchSequence, L: Lanes>(s: [L; 3], c: [L; 3]) -> [[L; 3]; 3];
 }
 
 macro_rules! lane_form {
-    ($marker:ident, $f:ident) => {
+    ($marker:ident, $f:ident, $compose:ident) => {
         impl LaneForm for $marker {
             #[inline(always)]
             fn lanes<S: BatchSequence, L: Lanes>(m: &[[L; 3]; 3]) -> LaneDecomposition<L> {
                 S::$f(m)
             }
+            #[inline(always)]
+            fn compose_lanes<S: BatchSequence, L: Lanes>(s: [L; 3], c: [L; 3]) -> [[L; 3]; 3] {
+                S::$compose(s, c)
+            }
         }
     };
 }
-lane_form!(FrameIntrinsic, decompose_lanes_frame_intrinsic);
-lane_form!(FrameExtrinsic, decompose_lanes_frame_extrinsic);
-lane_form!(VectorIntrinsic, decompose_lanes_vector_intrinsic);
-lane_form!(VectorExtrinsic, decompose_lanes_vector_extrinsic);
+lane_form!(
+    FrameIntrinsic,
+    decompose_lanes_frame_intrinsic,
+    compose_lanes_frame_intrinsic
+);
+lane_form!(
+    FrameExtrinsic,
+    decompose_lanes_frame_extrinsic,
+    compose_lanes_frame_extrinsic
+);
+lane_form!(
+    VectorIntrinsic,
+    decompose_lanes_vector_intrinsic,
+    compose_lanes_vector_intrinsic
+);
+lane_form!(
+    VectorExtrinsic,
+    decompose_lanes_vector_extrinsic,
+    compose_lanes_vector_extrinsic
+);
 
 mod sealed {
     pub trait Sealed {}
@@ -212,6 +235,15 @@ pub trait BatchReal: Real + Send + Sync + sealed::Sealed {
     /// range-mapped.
     #[doc(hidden)]
     fn atan2_slice(y: &[Self], x: &[Self], out: &mut [Self]);
+    /// The slice loop behind [`BatchSequence::compose_batch`] on the lanes
+    /// of `level` (a level the CPU lacks runs the scalar loop). Panics if
+    /// the lengths differ.
+    #[doc(hidden)]
+    fn compose_slice_at<S: BatchSequence, F: LaneForm>(
+        level: SimdLevel,
+        angles: &[[Self; 3]],
+        out: &mut [[[Self; 3]; 3]],
+    );
 }
 
 fn scalar_angles<S: Sequence, F: LaneForm, T: Real>(
@@ -238,9 +270,34 @@ fn scalar_slice<S: Sequence, F: LaneForm, T: Real>(
 macro_rules! batch_real {
     (
         $t:ty, $decompose:ident, $angles:ident, $atan2_slice:ident,
-        $decompose512:ident, $angles512:ident, $atan2_slice512:ident
+        $decompose512:ident, $angles512:ident, $atan2_slice512:ident,
+        $compose:ident, $compose512:ident
     ) => {
         impl BatchReal for $t {
+            #[inline]
+            fn compose_slice_at<S: BatchSequence, F: LaneForm>(
+                level: SimdLevel,
+                angles: &[[$t; 3]],
+                out: &mut [[[$t; 3]; 3]],
+            ) {
+                assert_eq!(angles.len(), out.len());
+                #[cfg(target_arch = "x86_64")]
+                if available(level) {
+                    match level {
+                        // SAFETY (both): as in `decompose_slice_at`.
+                        SimdLevel::Avx512 => {
+                            return unsafe { compose::$compose512::<S, F>(angles, out) };
+                        }
+                        SimdLevel::Avx2Fma => {
+                            return unsafe { compose::$compose::<S, F>(angles, out) };
+                        }
+                        SimdLevel::Scalar => {}
+                    }
+                }
+                let _ = level;
+                compose::scalar_compose::<S, F, $t>(angles, out);
+            }
+
             #[inline]
             fn decompose_slice<S: BatchSequence, F: LaneForm>(
                 input: &[[[$t; 3]; 3]],
@@ -331,7 +388,9 @@ batch_real!(
     atan2_slice_f64,
     decompose_f64_512,
     angles_f64_512,
-    atan2_slice_f64_512
+    atan2_slice_f64_512,
+    compose_f64,
+    compose_f64_512
 );
 batch_real!(
     f32,
@@ -340,7 +399,9 @@ batch_real!(
     atan2_slice_f32,
     decompose_f32_512,
     angles_f32_512,
-    atan2_slice_f32_512
+    atan2_slice_f32_512,
+    compose_f32,
+    compose_f32_512
 );
 
 fn check_len(input: usize, output: usize) -> Result<(), LengthMismatch> {
@@ -385,6 +446,53 @@ pub trait BatchSequence: Sequence {
     /// Generated: vector, extrinsic decompose on lanes.
     #[doc(hidden)]
     fn decompose_lanes_vector_extrinsic<L: Lanes>(m: &[[L; 3]; 3]) -> LaneDecomposition<L>;
+    /// Generated: frame, intrinsic compose on lanes, from the sines and
+    /// cosines of (a1, a2, a3).
+    #[doc(hidden)]
+    fn compose_lanes_frame_intrinsic<L: Lanes>(s: [L; 3], c: [L; 3]) -> [[L; 3]; 3];
+    /// Generated: frame, extrinsic compose on lanes.
+    #[doc(hidden)]
+    fn compose_lanes_frame_extrinsic<L: Lanes>(s: [L; 3], c: [L; 3]) -> [[L; 3]; 3];
+    /// Generated: vector, intrinsic compose on lanes.
+    #[doc(hidden)]
+    fn compose_lanes_vector_intrinsic<L: Lanes>(s: [L; 3], c: [L; 3]) -> [[L; 3]; 3];
+    /// Generated: vector, extrinsic compose on lanes.
+    #[doc(hidden)]
+    fn compose_lanes_vector_extrinsic<L: Lanes>(s: [L; 3], c: [L; 3]) -> [[L; 3]; 3];
+
+    /// Composes the matrix (row-major) of every `[a1, a2, a3]` of `angles`
+    /// (radians) in `form` into the matching element of `out`: the same
+    /// generated formulas as [`Sequence::compose_rows`], on SIMD lanes
+    /// chosen at run time (see [`simd_level`]) with the lane sin/cos kernel
+    /// (FMA, within 1 ulp of libm in f64; see `tests/tests/batch_compose.rs`
+    /// for the bounds against the scalar compose). A block of lanes holding
+    /// an angle beyond [`SIN_COS_BOUND`](crate::SIN_COS_BOUND), NaN or an
+    /// infinity is composed by the scalar path instead, so non-finite
+    /// angles give NaN entries exactly as [`Sequence::compose_rows`] does.
+    /// No allocation.
+    ///
+    /// ```
+    /// use rotseq::batch::BatchSequence;
+    /// use rotseq::{Angles, FrameIntrinsic, Sequence, Zxy};
+    ///
+    /// let angles: Vec<[f64; 3]> = (0..10).map(|i| [0.1 * i as f64, 0.2, -0.3]).collect();
+    /// let mut out = vec![[[0.0; 3]; 3]; angles.len()];
+    /// Zxy::compose_batch(FrameIntrinsic, &angles, &mut out)?;
+    /// let one = Zxy::compose_rows(FrameIntrinsic, Angles::new(0.7, 0.2, -0.3));
+    /// assert!((0..3).all(|i| (0..3).all(|j| (out[7][i][j] - one[i][j]).abs() < 1e-15)));
+    /// # Ok::<(), rotseq::batch::LengthMismatch>(())
+    /// ```
+    ///
+    /// # Errors
+    /// [`LengthMismatch`] when `out.len() != angles.len()` (nothing
+    /// written).
+    fn compose_batch<F: FormSpec, T: BatchReal>(
+        form: F,
+        angles: &[[T; 3]],
+        out: &mut [[[T; 3]; 3]],
+    ) -> Result<(), LengthMismatch> {
+        compose_batch_at::<Self, F, T>(simd_level(), form, angles, out)
+    }
 
     /// Decomposes every matrix of `input` (row-major `[[T; 3]; 3]`, not
     /// checked, as [`Sequence::decompose_unchecked`]) in `form` into the
@@ -522,6 +630,29 @@ pub trait BatchSequence: Sequence {
     }
 }
 
+/// [`BatchSequence::compose_batch`] on the lanes of `level` (hidden: what
+/// the tests use to run every level this CPU has; a level the CPU lacks runs
+/// the scalar loop).
+///
+/// # Errors
+/// [`LengthMismatch`] as for [`BatchSequence::compose_batch`].
+#[doc(hidden)]
+pub fn compose_batch_at<S: BatchSequence, F: FormSpec, T: BatchReal>(
+    level: SimdLevel,
+    form: F,
+    angles: &[[T; 3]],
+    out: &mut [[[T; 3]; 3]],
+) -> Result<(), LengthMismatch> {
+    check_len(angles.len(), out.len())?;
+    match form.form() {
+        Form::FrameIntrinsic => T::compose_slice_at::<S, FrameIntrinsic>(level, angles, out),
+        Form::FrameExtrinsic => T::compose_slice_at::<S, FrameExtrinsic>(level, angles, out),
+        Form::VectorIntrinsic => T::compose_slice_at::<S, VectorIntrinsic>(level, angles, out),
+        Form::VectorExtrinsic => T::compose_slice_at::<S, VectorExtrinsic>(level, angles, out),
+    }
+    Ok(())
+}
+
 /// Matrices per rayon task: large enough that scheduling is noise (about
 /// 30 us of work), small enough to balance two to dozens of cores.
 #[cfg(feature = "rayon")]
@@ -572,7 +703,35 @@ impl<F: FormSpec, T: BatchReal> KindVisitor for BatchAngles<'_, F, T> {
     }
 }
 
+struct ComposeBatch<'a, F, T: Real> {
+    form: F,
+    angles: &'a [[T; 3]],
+    out: &'a mut [[[T; 3]; 3]],
+}
+
+impl<F: FormSpec, T: BatchReal> KindVisitor for ComposeBatch<'_, F, T> {
+    type Output = Result<(), LengthMismatch>;
+    #[inline]
+    fn visit<S: BatchSequence>(self) -> Self::Output {
+        S::compose_batch(self.form, self.angles, self.out)
+    }
+}
+
 impl SequenceKind {
+    /// [`BatchSequence::compose_batch`] for the sequence chosen at run
+    /// time: one dispatch per slice.
+    ///
+    /// # Errors
+    /// [`LengthMismatch`] as for the type path (nothing written).
+    pub fn compose_batch<F: FormSpec, T: BatchReal>(
+        self,
+        form: F,
+        angles: &[[T; 3]],
+        out: &mut [[[T; 3]; 3]],
+    ) -> Result<(), LengthMismatch> {
+        self.__visit_batch(ComposeBatch { form, angles, out })
+    }
+
     /// [`BatchSequence::decompose_batch_angles`] for the sequence chosen at
     /// run time.
     ///

@@ -159,12 +159,12 @@ macro_rules! lanes {
 
         impl $name {
             #[inline(always)]
-            fn load(v: &[$t; $n]) -> Self {
+            pub(super) fn load(v: &[$t; $n]) -> Self {
                 // SAFETY: `v` holds exactly one vector; AVX2 as for `add`.
                 unsafe { $name(core::mem::transmute::<[$t; $n], $vec>(*v)) }
             }
             #[inline(always)]
-            fn store(self) -> [$t; $n] {
+            pub(super) fn store(self) -> [$t; $n] {
                 // SAFETY: a SIMD vector is plain bits, as the array.
                 unsafe { core::mem::transmute::<$vec, [$t; $n]>(self.0) }
             }
@@ -278,12 +278,12 @@ macro_rules! lanes512 {
 
         impl $name {
             #[inline(always)]
-            fn load(v: &[$t; $n]) -> Self {
+            pub(super) fn load(v: &[$t; $n]) -> Self {
                 // SAFETY: `v` holds exactly one vector.
                 unsafe { $name(core::mem::transmute::<[$t; $n], $vec>(*v)) }
             }
             #[inline(always)]
-            fn store(self) -> [$t; $n] {
+            pub(super) fn store(self) -> [$t; $n] {
                 // SAFETY: a SIMD vector is plain bits, as the array.
                 unsafe { core::mem::transmute::<$vec, [$t; $n]>(self.0) }
             }
