@@ -2,7 +2,9 @@
 //! instruction counts where `perf stat` has no counters (virtual machines):
 //! `valgrind --tool=callgrind target/release/examples/profile scalar`
 //! (also `floor`, `glam`, `batch`, `angles`, `checked`, `scalar_yxz`,
-//! `checked_yxz`, `scalar32`, `glam32`), then divide by the 4096 matrices.
+//! `checked_yxz`, `scalar32`, `glam32`; for compose `compose`,
+//! `compose_glam`, `compose_batch` and `compose_none`, the cost of building
+//! the angles, to subtract), then divide by the 4096 matrices.
 
 use rotseq::batch::BatchSequence;
 use rotseq::{Sequence, VectorIntrinsic, Yxz, Zxy};
@@ -85,6 +87,33 @@ fn main() {
             Zxy::decompose_batch(VectorIntrinsic, black_box(&ms), &mut out).expect("equal lengths");
             acc = out[17].angles.a1;
         }
+        "compose" | "compose_glam" | "compose_batch" | "compose_none" => {
+            // Compose: the scalar generated function, glam's from_euler,
+            // the batch path, or only building the angles (subtract it).
+            let a = rotseq_benches::angles(ms.len(), 8);
+            let arr: Vec<[f64; 3]> = a.iter().map(|x| x.to_array()).collect();
+            match which.as_str() {
+                "compose" => {
+                    for x in black_box(&a) {
+                        let m = Zxy::compose_rows(VectorIntrinsic, *x);
+                        acc += m[0][0] + m[1][1] + m[2][2] + m[0][1];
+                    }
+                }
+                "compose_glam" => {
+                    for x in black_box(&a) {
+                        let m = glam::DMat3::from_euler(glam::EulerRot::ZXY, x.a1, x.a2, x.a3);
+                        acc += m.x_axis.x + m.y_axis.y + m.z_axis.z + m.y_axis.x;
+                    }
+                }
+                "compose_batch" => {
+                    let mut out = vec![[[0.0; 3]; 3]; arr.len()];
+                    Zxy::compose_batch(VectorIntrinsic, black_box(&arr), &mut out)
+                        .expect("equal lengths");
+                    acc = out[17][0][0];
+                }
+                _ => acc = arr[17][0],
+            }
+        }
         "none" => {}
         "interleave" => {
             // Unchecked vs checked on every sequence, interleaved, the
@@ -132,7 +161,7 @@ fn main() {
             pair!(Zyz);
         }
         _ => eprintln!(
-            "usage: profile floor|scalar|checked|scalar_yxz|checked_yxz|scalar32|glam|glam32|batch|angles|interleave|none"
+            "usage: profile floor|scalar|checked|scalar_yxz|checked_yxz|scalar32|glam|glam32|batch|angles|compose|compose_glam|compose_batch|compose_none|interleave|none"
         ),
     }
     println!("{acc}");

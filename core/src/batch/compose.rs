@@ -96,7 +96,14 @@ pub(crate) fn sin_cos_lanes<L: Lanes>(x: L) -> (L, L) {
     };
     let shift = L::from_f64(k.shift);
     let n = x.mul_add(L::from_f64(core::f64::consts::FRAC_2_PI), shift) - shift;
-    let [p1, p2, p3] = k.p.map(L::from_f64);
+    // (No `array::map` on lanes here or below: it is not always inlined,
+    // and a lane value crossing a call outside the `#[target_feature]`
+    // loop costs a spill and a slow call per step.)
+    let (p1, p2, p3) = (
+        L::from_f64(k.p[0]),
+        L::from_f64(k.p[1]),
+        L::from_f64(k.p[2]),
+    );
     // x - n p1 is representable (n p1 is within a quarter turn of x and on
     // x's grid), so the FMA gives it exactly.
     let t = (-n).mul_add(p1, x);
@@ -136,7 +143,12 @@ pub(crate) fn sin_cos_lanes<L: Lanes>(x: L) -> (L, L) {
 #[inline(always)]
 fn in_range<T: Real>(angles: &[[T; 3]]) -> bool {
     let b = T::from_f64(SIN_COS_BOUND);
-    angles.iter().flatten().all(|a| a.abs() <= b)
+    // A fold without early exit: the block is contiguous, so this is a few
+    // vector compares rather than a branch per angle.
+    angles
+        .iter()
+        .flatten()
+        .fold(true, |ok, a| ok & (a.abs() <= b))
 }
 
 /// The scalar compose of one block (the fallback for angles the lane kernel
@@ -177,9 +189,19 @@ macro_rules! compose_runs {
                     let x = $name::load(&core::array::from_fn(|k| a[k][i]));
                     (s[i], c[i]) = sin_cos_lanes(x);
                 }
-                let m = F::compose_lanes::<S, $name>(s, c).map(|r| r.map($name::store));
+                let m = F::compose_lanes::<S, $name>(s, c);
+                let mut v = [[[0.0; $n]; 3]; 3];
+                for r in 0..3 {
+                    for j in 0..3 {
+                        v[r][j] = m[r][j].store();
+                    }
+                }
                 for (k, o) in out.iter_mut().enumerate() {
-                    *o = core::array::from_fn(|r| core::array::from_fn(|j| m[r][j][k]));
+                    for r in 0..3 {
+                        for j in 0..3 {
+                            o[r][j] = v[r][j][k];
+                        }
+                    }
                 }
             }
             let mut blocks = angles.chunks_exact($n);
