@@ -94,29 +94,41 @@ fn quadrant(x: f64) -> (f64, u64) {
     (shifted - SHIFT, shifted.to_bits() & 3)
 }
 
+/// cos(q pi/2) and sin(q pi/2) by quadrant: sin(r + q pi/2) = sin r
+/// COS_Q[q] + cos r SIN_Q[q], and cos likewise; every product is exact
+/// (by 0 or +-1), so this is the quadrant's swap and signs without a branch.
+const COS_Q: [f64; 4] = [1.0, 0.0, -1.0, 0.0];
+const SIN_Q: [f64; 4] = [0.0, 1.0, 0.0, -1.0];
+
 /// sin and cos from the values at r and the quadrant q: (s, c), (c, -s),
-/// (-s, -c), (-c, s). Bit operations, so no branch on q.
+/// (-s, -c), (-c, s).
 #[inline(always)]
 fn place(s: f64, c: f64, q: u64) -> (f64, f64) {
-    let swap = (q & 1).wrapping_neg();
-    let (sb, cb) = (s.to_bits(), c.to_bits());
-    let sin = (sb & !swap) | (cb & swap);
-    let cos = (cb & !swap) | (sb & swap);
-    let sin_neg = (q & 2) << 62;
-    let cos_neg = ((q + 1) & 2) << 62;
-    (f64::from_bits(sin ^ sin_neg), f64::from_bits(cos ^ cos_neg))
+    let (a, b) = (COS_Q[q as usize], SIN_Q[q as usize]);
+    (s * a + c * b, c * a - s * b)
 }
 
 /// The f64 kernel for |x| <= [`SIN_COS_BOUND`].
 #[inline(always)]
 fn kernel_f64(x: f64) -> (f64, f64) {
     let (k, q) = quadrant(x);
-    // x - k P1 is exact (k P1 is exact and near x); the next two
-    // subtractions are two-sums, so hi + lo = x - k (P1 + P2 + P3) exactly.
+    // x - k P1 is exact (k P1 is exact and near x); hi + lo is then
+    // x - k (P1 + P2 + P3 + P4) to about 2^-106 relative.
     let t = x - k * P1;
-    let (b, eb) = two_sum(t, -(k * P2));
-    let (hi, ec) = two_sum(b, -(k * P3));
-    let lo = (eb + ec) - k * P4;
+    let m = k * P2;
+    let (hi, lo) = if t.abs() > 1e-5 {
+        // |t| > |k P2| (below 2.6e-6 in range): the cheaper two-sum is
+        // exact, and r > 1e-5 makes the rest of pi/2 a correction that
+        // needs no exact arithmetic (its rounding is 1e-27 of r).
+        let hi = t - m;
+        (hi, ((t - hi) - m) - k * P3)
+    } else {
+        // Next to a multiple of pi/2 (one angle in about 10^5): every
+        // step exact.
+        let (b, eb) = two_sum(t, -m);
+        let (hi, ec) = two_sum(b, -(k * P3));
+        (hi, (eb + ec) - k * P4)
+    };
     // Renormalise (|lo| is far below |hi| unless both are 0).
     let r = hi + lo;
     let rl = lo - (r - hi);
@@ -133,9 +145,9 @@ fn kernel_f64(x: f64) -> (f64, f64) {
     let hz = 0.5 * z;
     let w = 1.0 - hz;
     let c = w + (((1.0 - w) - hz) + (z2 * cp - r * rl));
-    // x = +-0: s would be +0 (-0 + +0); libm keeps the sign.
-    let s = if x == 0.0 { x } else { s };
-    place(s, c, q)
+    let (s, c) = place(s, c, q);
+    // x = +-0: s is +0 (-0 + +0 on the way); libm keeps the sign.
+    (if x == 0.0 { x } else { s }, c)
 }
 
 /// The f32 kernel for |x| <= [`SIN_COS_BOUND`], x an f32 value in f64;
@@ -152,8 +164,16 @@ fn kernel_f32(x: f64) -> (f64, f64) {
     let cp = (C32[0] + C32[1] * z) + z2 * (C32[2] + C32[3] * z);
     let s = r + (r * z) * sp;
     let c = (1.0 - 0.5 * z) + z2 * cp;
-    let s = if x == 0.0 { x } else { s };
-    place(s, c, q)
+    let (s, c) = place(s, c, q);
+    (if x == 0.0 { x } else { s }, c)
+}
+
+/// libm's `sin_cos`, out of line: the rare path, kept out of the kernel's
+/// register allocation.
+#[cold]
+#[inline(never)]
+fn libm<T: Real>(x: T) -> (T, T) {
+    x.sin_cos()
 }
 
 /// (sin x, cos x) with rotseq's polynomial kernel, what compose uses: see
@@ -175,7 +195,7 @@ pub fn sin_cos<T: Real>(x: T) -> (T, T) {
     let v = x.to_f64();
     let wide = core::mem::size_of::<T>() == 8;
     if !(v.abs() <= SIN_COS_BOUND) {
-        return x.sin_cos();
+        return libm(x);
     }
     let (s, c) = if wide { kernel_f64(v) } else { kernel_f32(v) };
     (T::from_f64(s), T::from_f64(c))

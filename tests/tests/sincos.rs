@@ -69,6 +69,14 @@ fn f64_within_one_ulp_of_libm_next_to_multiples_of_half_pi() {
     let xs = (-kmax..=kmax).flat_map(|k| around(k as f64 * std::f64::consts::FRAC_PI_2, 3));
     let (w, at) = worst64(xs);
     assert!(w <= 1, "{w} ulp at {at:e}");
+    // Either side of the kernel's switch between its two reductions
+    // (|x - k P1| = 1e-5).
+    let xs = (-kmax..=kmax).step_by(7).flat_map(|k| {
+        let x0 = k as f64 * std::f64::consts::FRAC_PI_2;
+        [0.99e-5, 1e-5, 1.01e-5, -0.99e-5, -1e-5, -1.01e-5].map(|d| x0 + d)
+    });
+    let (w, at) = worst64(xs);
+    assert!(w <= 1, "{w} ulp at {at:e}");
     // The nearest double to 29 pi/2 (2^-60.5 from it) and the next nearest
     // ones below the bound from the same search (k = 14479, 29327, 58285
     // is above the bound and goes to libm).
