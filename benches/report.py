@@ -90,12 +90,12 @@ for s, r in rows:
           f"{ratio(r['rotseq_batch_kind'], r['rotseq_batch'])} |")
 ea = median("decompose/ZYX", "nalgebra_euler_angles")
 print(f"\nnalgebra euler_angles (ZYX): {fmt(ea)} ns\n")
-print("| seq | rotseq compose | glam from_euler | glam / rotseq |")
-print("|---|---|---|---|")
+print("| seq | rotseq compose | rotseq compose_batch | glam from_euler | glam / rotseq | glam / batch |")
+print("|---|---|---|---|---|---|")
 for s in SEQS:
     g = f"compose/{s}"
-    r, gl = median(g, "rotseq"), median(g, "glam")
-    print(f"| {s} | {both(r)} | {both(gl)} | {ratio(gl, r)} |")
+    r, rb, gl = median(g, "rotseq"), median(g, "rotseq_batch"), median(g, "glam")
+    print(f"| {s} | {both(r)} | {both(rb)} | {both(gl)} | {ratio(gl, r)} | {ratio(gl, rb)} |")
 na = median('compose/ZYX', 'nalgebra_from_euler_angles')
 print(f"\nnalgebra from_euler_angles (ZYX): {fmt(na)} ns (nalgebra / rotseq {ratio(na, median('compose/ZYX', 'rotseq'))})\n")
 f = {b: median("f32", b) for b in ["zxy_batch", "zyz_batch", "zxy_batch_angles", "zxy_scalar", "zyz_scalar", "zxy_glam", "zyz_glam"]}

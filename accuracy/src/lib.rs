@@ -48,7 +48,9 @@ impl Case {
 
 /// The float types measured: `f32` and `f64`, with what the report needs
 /// beyond [`rotseq::Real`] (glam's matrix type differs per precision).
-pub trait Prec: rotseq::Real + nalgebra::RealField + matrices::Ring + Copy {
+pub trait Prec:
+    rotseq::Real + rotseq::batch::BatchReal + nalgebra::RealField + matrices::Ring + Copy
+{
     /// `f32` or `f64`.
     const NAME: &'static str;
     /// The nearest value of this type to a decimal string (correctly

@@ -24,6 +24,8 @@ pub struct Config {
     pub forward: usize,
     /// Lock-threshold experiment, per distance.
     pub threshold: usize,
+    /// Compose (scalar and batch) against the 128-bit reference.
+    pub compose: usize,
 }
 
 impl Config {
@@ -35,6 +37,7 @@ impl Config {
         non_orthonormal: 2_000,
         forward: 1_000,
         threshold: 500,
+        compose: 2_000,
     };
 }
 
@@ -189,6 +192,36 @@ pub fn forward<T: Prec>(n: usize, reference: &mut Reference) -> Cells {
     })
 }
 
+/// Compose's own error: for `n` angle triples per form, uniform in
+/// [-pi, pi] and taken as exact, the largest entry of |compose - exact| in
+/// eps, the exact matrix computed at 128 bits and rounded once. The
+/// scalar compose (`compose_rows`) and `compose_batch` (on the widest SIMD
+/// lanes of this machine) on the same angles; per form.
+pub fn compose<T: Prec>(n: usize, reference: &mut Reference) -> Vec<[Sample; 2]> {
+    Case::all()
+        .into_iter()
+        .enumerate()
+        .map(|(i, case)| {
+            let mut rng = Rng::new(seed(6, i, bits::<T>()));
+            let pi = core::f64::consts::PI;
+            let angles: Vec<[T; 3]> = (0..n)
+                .map(|_| [(); 3].map(|_| <T as rotseq::Real>::from_f64(rng.range(-pi, pi))))
+                .collect();
+            let mut batch = vec![[[<T as rotseq::Real>::ZERO; 3]; 3]; n];
+            case.kind
+                .compose_batch(case.form, &angles, &mut batch)
+                .expect("equal lengths");
+            let mut s: [Sample; 2] = Default::default();
+            for (a, b) in angles.iter().zip(&batch) {
+                let exact = reference.compose(case, *a);
+                s[0].push(max_diff(&libs::compose(case, *a), &exact) / eps::<T>());
+                s[1].push(max_diff(b, &exact) / eps::<T>());
+            }
+            s
+        })
+        .collect()
+}
+
 /// One distance of the lock-threshold experiment.
 #[derive(Clone, Debug)]
 pub struct ThresholdRow {
@@ -337,6 +370,8 @@ pub struct Figures {
     pub floors: [Floor; 3],
     /// Lock-threshold experiment.
     pub threshold: Vec<ThresholdRow>,
+    /// Compose against the reference: per form, scalar and batch.
+    pub compose: Vec<[Sample; 2]>,
 }
 
 /// Measures everything for `T`.
@@ -356,6 +391,7 @@ pub fn measure<T: Prec>(cfg: &Config) -> Result<Figures, String> {
         forward: forward::<T>(cfg.forward, &mut reference),
         floors,
         threshold: threshold::<T>(cfg.threshold)?,
+        compose: compose::<T>(cfg.compose, &mut reference),
     })
 }
 
@@ -514,6 +550,39 @@ pub fn markdown(cfg: &Config, f64s: &Figures, f32s: &Figures) -> String {
         );
         let _ = writeln!(w);
     }
+
+    let _ = writeln!(w, "## Compose\n");
+    let _ = writeln!(
+        w,
+        "rotseq's compose itself, which every recomposition error above goes through: \
+         for {} angle triples per form, uniform in [-pi, pi] and taken as exact, the \
+         largest entry of |compose(angles) - T| in eps, T computed with astro-float \
+         at 128 bits and rounded once (so 0.5 eps is the best possible). Scalar: \
+         `compose_rows`, with rotseq's polynomial sine and cosine (`rotseq::sin_cos`, \
+         within 1 ulp of libm; libm beyond |angle| 65536). Batch: `compose_batch` on \
+         SIMD lanes with the lane kernel (AVX2 and AVX-512 give the same bits; a CPU \
+         with neither runs the scalar compose). Max / median over all 48 forms; \
+         worst form in parentheses.\n",
+        cfg.compose
+    );
+    let _ = writeln!(w, "| precision | scalar | batch |");
+    let _ = writeln!(w, "|---|---|---|");
+    for f in [f64s, f32s] {
+        let col = |k: usize| {
+            let mut all = Sample::new();
+            let mut worst = (f64::NEG_INFINITY, String::new());
+            for (case, c) in Case::all().into_iter().zip(&f.compose) {
+                all.extend(&c[k]);
+                let m = c[k].summary().max;
+                if m > worst.0 {
+                    worst = (m, case.label());
+                }
+            }
+            format!("{} ({})", cell(&all.summary()), worst.1)
+        };
+        let _ = writeln!(w, "| {} | {} | {} |", f.name, col(0), col(1));
+    }
+    let _ = writeln!(w);
 
     let _ = writeln!(w, "## The lock threshold\n");
     let _ = writeln!(

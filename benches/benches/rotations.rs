@@ -15,8 +15,11 @@
 //!   f64 ZXY decomposition (is generic `Real` free?).
 //! - `big`: 4,000,000 matrices (288 MB, out of cache): batch in both
 //!   layouts, glam, and the read and read+write floors.
-//! - `compose/<SEQ>`: rotseq vs glam `from_euler`, nalgebra
-//!   `from_euler_angles` (its one sequence).
+//! - `compose/<SEQ>`: rotseq scalar and batch (`compose_batch`, angles
+//!   slice in, matrices out) vs glam `from_euler`, nalgebra
+//!   `from_euler_angles` (its one sequence). Interleaved ratios, robust to
+//!   a loaded machine: `cargo run --release -p rotseq-benches --example
+//!   compose_ratio`.
 //! - `f32`: the batch path (both layouts) and the scalar path on f32, and
 //!   glam's f32 `Mat3::to_euler`.
 //! - `rayon`: 1M matrices, batch on 1 thread vs 2.
@@ -256,8 +259,10 @@ fn floors(c: &mut Criterion, ms: &[M3]) {
     g.finish();
 }
 
-fn compose_one<S: Sequence>(c: &mut Criterion, a: &[Angles<f64>]) {
+fn compose_one<S: BatchSequence>(c: &mut Criterion, a: &[Angles<f64>]) {
     let kind = S::KIND;
+    let arr: Vec<[f64; 3]> = a.iter().map(|x| x.to_array()).collect();
+    let mut out = vec![[[0.0; 3]; 3]; a.len()];
     let order = glam_order(kind);
     let mut g = c.benchmark_group(format!("compose/{}", S::NAME));
     g.throughput(Throughput::Elements(a.len() as u64));
@@ -270,6 +275,9 @@ fn compose_one<S: Sequence>(c: &mut Criterion, a: &[Angles<f64>]) {
             }
             acc
         })
+    });
+    g.bench_function("rotseq_batch", |b| {
+        b.iter(|| S::compose_batch(VectorIntrinsic, black_box(&arr), &mut out))
     });
     g.bench_function("glam", |b| {
         b.iter(|| {

@@ -7,8 +7,8 @@
 //!
 //! `cargo run --release -p rotseq-benches --example compose_ratio [ROUNDS]`
 
+use rotseq::VectorIntrinsic;
 use rotseq::batch::BatchSequence;
-use rotseq::{Sequence, VectorIntrinsic};
 use rotseq_benches::{angles, glam_order};
 use std::hint::black_box;
 use std::time::Instant;

@@ -31,8 +31,6 @@ use crate::Real;
 /// infinities) [`sin_cos`] calls libm.
 pub const SIN_COS_BOUND: f64 = 65536.0;
 
-/// 2/pi, rounded.
-const TWO_OVER_PI: f64 = 0.6366197723675814;
 /// 1.5 * 2^52: x + SHIFT - SHIFT rounds x to an integer (ties to even) for
 /// |x| < 2^51, and the low bits of x + SHIFT hold that integer.
 const SHIFT: f64 = 6755399441055744.0;
@@ -90,7 +88,7 @@ fn two_sum(a: f64, b: f64) -> (f64, f64) {
 /// k = round(x 2/pi) as a float and its value mod 4.
 #[inline(always)]
 fn quadrant(x: f64) -> (f64, u64) {
-    let shifted = x * TWO_OVER_PI + SHIFT;
+    let shifted = x * core::f64::consts::FRAC_2_PI + SHIFT;
     (shifted - SHIFT, shifted.to_bits() & 3)
 }
 
@@ -194,7 +192,9 @@ pub fn sin_cos<T: Real>(x: T) -> (T, T) {
     // conversions are exact or the one rounding of the f32 result.
     let v = x.to_f64();
     let wide = core::mem::size_of::<T>() == 8;
-    if !(v.abs() <= SIN_COS_BOUND) {
+    // False for NaN: NaN and infinities go to libm with the huge angles.
+    let in_range = v.abs() <= SIN_COS_BOUND;
+    if !in_range {
         return libm(x);
     }
     let (s, c) = if wide { kernel_f64(v) } else { kernel_f32(v) };

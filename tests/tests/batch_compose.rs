@@ -114,6 +114,38 @@ fn every_level_agrees_with_the_scalar_compose_and_the_plain_product() {
 }
 
 #[test]
+fn avx2_and_avx512_lanes_give_the_same_bits() {
+    // The same operations lane by lane (FMA included), so the accuracy
+    // report's batch column does not depend on which of the two a machine
+    // has. Only checked where both are there.
+    if batch::simd_level() != SimdLevel::Avx512 {
+        eprintln!("no AVX-512 here: nothing to compare");
+        return;
+    }
+    let a = angles();
+    let a32: Vec<[f32; 3]> = a.iter().map(|x| x.map(|v| v as f32)).collect();
+    for form in Form::ALL {
+        // The bits of every entry, f64 then f32.
+        let run = |level| {
+            let mut out = vec![[[0.0; 3]; 3]; a.len()];
+            batch::compose_batch_at::<rotseq::Yzx, _, f64>(level, form, &a, &mut out).unwrap();
+            let mut out32 = vec![[[0.0f32; 3]; 3]; a.len()];
+            batch::compose_batch_at::<rotseq::Yzx, _, f32>(level, form, &a32, &mut out32).unwrap();
+            let d = out.iter().flatten().flatten().map(|v| v.to_bits());
+            let f = out32
+                .iter()
+                .flatten()
+                .flatten()
+                .map(|v| u64::from(v.to_bits()));
+            d.chain(f).collect::<Vec<u64>>()
+        };
+        assert!(
+            run(SimdLevel::Avx2Fma) == run(SimdLevel::Avx512),
+            "{form:?}"
+        );
+    }
+}
+#[test]
 fn run_time_kind_is_the_type_path_bit_for_bit() {
     let a = angles();
     for kind in SequenceKind::ALL {

@@ -31,7 +31,7 @@ struct SinCosConsts {
 
 const F64: SinCosConsts = SinCosConsts {
     p: [
-        1.5707963267948966,
+        core::f64::consts::FRAC_PI_2,
         6.123233995736766e-17,
         -1.4973849048591698e-33,
     ],
@@ -312,8 +312,11 @@ mod tests {
         assert!(worst.0 <= 2, "{what}: {} ulp at {:e}", worst.0, worst.1);
     }
 
+    /// (sin, cos) per argument, f64 and f32.
+    type Both = (Vec<(f64, f64)>, Vec<(f32, f32)>);
+
     #[target_feature(enable = "avx2,fma")]
-    fn avx2(xs: &[f64], ys: &[f32]) -> (Vec<(f64, f64)>, Vec<(f32, f32)>) {
+    fn avx2(xs: &[f64], ys: &[f32]) -> Both {
         let d = run::<f64, 4>(xs, |a| {
             let (s, c) = sin_cos_lanes(F64x4::load(&a));
             (s.store(), c.store())
@@ -326,7 +329,7 @@ mod tests {
     }
 
     #[target_feature(enable = "avx512f,avx512dq")]
-    fn avx512(xs: &[f64], ys: &[f32]) -> (Vec<(f64, f64)>, Vec<(f32, f32)>) {
+    fn avx512(xs: &[f64], ys: &[f32]) -> Both {
         let d = run::<f64, 8>(xs, |a| {
             let (s, c) = sin_cos_lanes(F64x8::load(&a));
             (s.store(), c.store())

@@ -27,6 +27,13 @@
 //!   [`check_rotation`](crate::check_rotation) first.
 //! - Mismatched slice lengths are an error ([`LengthMismatch`]), never a
 //!   panic, and nothing is written then.
+//! - Compose too: [`BatchSequence::compose_batch`] (and
+//!   [`SequenceKind::compose_batch`]) takes a slice of `[a1, a2, a3]` and
+//!   writes the matrices, with the generated lane compose (the same
+//!   entries as the scalar one) and a lane sin/cos kernel
+//!   (`batch/compose.rs`, within 1 ulp of libm in f64): 5.3-6.3x glam's
+//!   `from_euler` per f64 matrix on AVX-512, measured interleaved with
+//!   `cargo run --release -p rotseq-benches --example compose_ratio`.
 //!
 //! ```
 //! use rotseq::batch::{self, BatchSequence};
