@@ -12,6 +12,8 @@
 //! `Mat3::to_euler` (f32) and the libm floor, and the checked against the
 //! unchecked path,
 //! on all 12 sequences: a quick check of the ratios, not the benchmark.
+//! For compose: `compose`, `compose_glam`, `compose_batch` and
+//! `compose_none` (the cost of building the angles, to subtract).
 
 use rotseq::batch::BatchSequence;
 use rotseq::{Sequence, VectorIntrinsic, Zxy};
@@ -204,6 +206,33 @@ fn main() {
             Zxy::decompose_batch(VectorIntrinsic, black_box(&ms), &mut out).expect("equal lengths");
             acc = f64::from(out[17].angles.a1);
         }
+        "compose" | "compose_glam" | "compose_batch" | "compose_none" => {
+            // Compose: the scalar generated function, glam's from_euler,
+            // the batch path, or only building the angles (subtract it).
+            let a = rotseq_benches::angles(ms.len(), 8);
+            let arr: Vec<[f64; 3]> = a.iter().map(|x| x.to_array()).collect();
+            match which.as_str() {
+                "compose" => {
+                    for x in black_box(&a) {
+                        let m = Zxy::compose_rows(VectorIntrinsic, *x);
+                        acc += m[0][0] + m[1][1] + m[2][2] + m[0][1];
+                    }
+                }
+                "compose_glam" => {
+                    for x in black_box(&a) {
+                        let m = glam::DMat3::from_euler(glam::EulerRot::ZXY, x.a1, x.a2, x.a3);
+                        acc += m.x_axis.x + m.y_axis.y + m.z_axis.z + m.y_axis.x;
+                    }
+                }
+                "compose_batch" => {
+                    let mut out = vec![[[0.0; 3]; 3]; arr.len()];
+                    Zxy::compose_batch(VectorIntrinsic, black_box(&arr), &mut out)
+                        .expect("equal lengths");
+                    acc = out[17][0][0];
+                }
+                _ => acc = arr[17][0],
+            }
+        }
         "angles32" => {
             let ms = to_f32(&ms);
             let (mut a, mut l) = (vec![[0.0f32; 3]; ms.len()], vec![false; ms.len()]);
@@ -215,7 +244,7 @@ fn main() {
         "big_batch" => big_batch(),
         "none" => {}
         _ => eprintln!(
-            "usage: profile floor|scalar|checked|scalar32|glam|glam32 [SEQ]|batch|angles|batch32|angles32|ratios [SEQ|all]|interleave_batch|big_batch|none"
+            "usage: profile floor|scalar|checked|scalar32|glam|glam32 [SEQ]|batch|angles|batch32|angles32|ratios [SEQ|all]|interleave_batch|big_batch|compose|compose_glam|compose_batch|compose_none|none"
         ),
     }
     println!("{acc}");
