@@ -393,19 +393,29 @@ fn intro(seq: Sequence, names: &Names) -> String {
         Family::Cardan => "Cardan (Tait-Bryan)",
         Family::Euler => "proper Euler",
     };
-    let [n1, n2, n3] = &names.text;
+    // The display notation of the formulas below (engine `Names`).
+    let [n1, n2, n3] = &names.display;
     let range2 = match seq.family() {
-        Family::Cardan => "[-pi/2, pi/2]",
-        Family::Euler => "[0, pi]",
+        Family::Cardan => "[-π/2, π/2]",
+        Family::Euler => "[0, π]",
+    };
+    let ascii = if names.display == names.text {
+        String::new()
+    } else {
+        let [t1, t2, t3] = &names.text;
+        format!(
+            " In ASCII (`ANGLE_NAMES`, and the machine text format of `Formulas::text` and \
+             `rotseq formula`) they are spelled `{t1}`, `{t2}`, `{t3}`."
+        )
     };
     format!(
-        "The {a}-{b}-{c} {family} sequence: `{n1}` (a1) about {a}, then `{n2}` (a2) about {b}, then `{n3}` (a3) about {c}.\n\n\
-         Decomposition returns `{n2}` in {range2} and `{n1}`, `{n3}` in (-pi, pi], in radians. \
+        "The {a}-{b}-{c} {family} sequence: {n1} (a1) about {a}, then {n2} (a2) about {b}, then {n3} (a3) about {c}.{ascii}\n\n\
+         Decomposition returns {n2} in {range2} and {n1}, {n3} in (-π, π], in radians. \
          Frame rotations are the passive matrices of eqs. 1.6-1.8 of the reference notes (R; see docs/CONVENTIONS.md), vector rotations their \
          transposes (V); the four forms are listed below, each with its closed-form matrix, the \
          inverse formulas in the order they are evaluated (`tIJ` is the entry in row I, column J \
-         of the input) and the two gimbal-lock cases, where the decomposition sets `{n3}` = 0 \
-         and gives `{n1}` the combined angle.\n\n\
+         of the input) and the two gimbal-lock cases, where the decomposition sets {n3} = 0 \
+         and gives {n1} the combined angle. Short forms: s{n1} = sin {n1}, c{n2} = cos {n2}.\n\n\
          Everything below was derived by the symbolic engine `rotseq-engine` and the code \
          of this type was generated from the same derivation.\n\n"
     )

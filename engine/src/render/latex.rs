@@ -53,7 +53,9 @@ fn trig(f: &str, a: &Arg, k: u32, style: Style, names: &Names) -> String {
 
 /// A polynomial in LaTeX.
 pub fn poly(p: &Poly, style: Style, names: &Names) -> String {
-    poly_with(p, " ", |f, k| match f {
+    // TeX ignores the space between factors: words need a visible product.
+    let times = if names.are_words() { r" \cdot " } else { " " };
+    poly_with(p, times, |f, k| match f {
         Factor::Sin(a) => trig("sin", a, k, style, names),
         Factor::Cos(a) => trig("cos", a, k, style, names),
         Factor::Entry(r, c) if k == 1 => format!("t_{{{}{}}}", r + 1, c + 1),

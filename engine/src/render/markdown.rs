@@ -1,78 +1,114 @@
 //! Markdown: the reference page (`docs/FORMULAS.md`) and the rustdoc of each sequence.
 //!
-//! Everything a reader needs is in plain-text blocks, so a page
-//! reads well without any script; rustdoc adds hidden TeX that the KaTeX
-//! header (`core/katex-header.html`) renders where it is loaded.
+//! Everything a reader needs is in plain-text blocks in the display
+//! notation ([`super::Names`]), so a page reads well without any script;
+//! rustdoc adds hidden TeX that the KaTeX header (`core/katex-header.html`)
+//! renders where it is loaded.
 
 use super::latex::{self, Style};
-use super::{Names, pretty, text};
+use super::{Names, pretty};
 use crate::derive::{Derivation, MiddleTrig};
 
 fn fence(body: &str) -> String {
     format!("```text\n{}```\n", body)
 }
 
-/// One form of one sequence: a heading, the matrix, the inverse and the
-/// singular cases, each in a plain-text block.
-pub fn section(d: &Derivation, names: &Names, heading: &str) -> String {
-    let mut out = format!("{heading} {} ({})\n\n", d.sequence, d.form.label());
-    out.push_str(&format!("`{}`\n\n", pretty::product(d, names)));
-    out.push_str(&fence(&pretty::matrix(&d.matrix, names)));
-    out.push_str(&format!(
-        "\nInverse, in evaluation order ({}):\n\n",
-        pretty::ranges(d, names)
-    ));
-    let inv: String = text::inverse_lines(d, names)
-        .iter()
-        .map(|l| format!("{l}\n"))
-        .collect();
-    out.push_str(&fence(&inv));
+/// One part of a section: the prose that introduces it (empty for the
+/// matrix, whose product line is part of the formula) and its formulas in
+/// a plain-text block.
+struct Part {
+    prose: String,
+    plain: String,
+}
+
+/// The four parts of a section: the matrix, the inverse, the gimbal-lock
+/// cases, the rates. [`tex_parts`] holds the same formulas as TeX, part for
+/// part.
+fn parts(d: &Derivation, names: &Names) -> [Part; 4] {
+    let [n1, n2, n3] = &names.display;
+    let matrix = Part {
+        prose: String::new(),
+        plain: format!(
+            "`{}`\n\n{}",
+            pretty::product(d, names),
+            fence(&pretty::matrix(&d.matrix, names, "t"))
+        ),
+    };
+    let inverse = Part {
+        prose: format!(
+            "Inverse, in evaluation order ({}):",
+            pretty::ranges(d, names)
+        ),
+        plain: fence(&pretty::inverse_lines(d, names)),
+    };
     let singular = match d.middle_trig {
         MiddleTrig::SineLike => "cos",
         MiddleTrig::CosineLike => "sin",
     };
-    out.push_str(&format!(
-        "\nGimbal lock where {singular} {} = 0; the decomposition then sets {} = 0 and gives {} the combination:\n\n",
-        names.short[1], names.text[2], names.text[0]
-    ));
     let mut lock = String::new();
-    for (l, line) in d.locks.iter().zip(text::lock_lines(d, names)) {
-        lock.push_str(&pretty::matrix(&l.reduced, names));
-        lock.push_str(&line);
-        lock.push_str("\n\n");
+    for (l, line) in d.locks.iter().zip(pretty::lock_lines(d, names)) {
+        lock.push_str(&pretty::matrix(&l.reduced, names, "t"));
+        lock.push_str(&pretty::wrap(&line, pretty::WIDTH));
+        lock.push('\n');
     }
     lock.pop();
-    out.push_str(&fence(&lock));
-    out.push('\n');
-    out.push_str(&rates_body(d, names));
-    out
-}
-
-/// The rates part of a section: E_m, E_f with their determinants, dE_m,
-/// then the `--rates` lines, with a sentence naming the singular factor.
-fn rates_body(d: &Derivation, names: &Names) -> String {
-    let lock = pretty::poly(
+    let locks = Part {
+        prose: format!(
+            "Gimbal lock where {singular} {n2} = 0; the decomposition then sets {n3} = 0 and gives {n1} the combination:"
+        ),
+        plain: fence(&lock),
+    };
+    let lock_factor = pretty::poly(
         &crate::symbolic::Poly::factor(d.rates.lock_factor.clone()),
         names,
     );
+    let rates = Part {
+        prose: format!(
+            "Rates (CONVENTIONS.md, \"Rates and angular velocity\"): angular velocity in moving and fixed \
+             coordinates, ω_m = E_m (d{n1}, d{n2}, d{n3}) and ω_f = E_f (d{n1}, d{n2}, d{n3}); the angle rates \
+             from ω_m, where {lock_factor} is the one divisor (singular where {lock_factor} = 0, at gimbal lock); and the \
+             angular acceleration α_m = E_m (dd{n1}, dd{n2}, dd{n3}) + dE_m (d{n1}, d{n2}, d{n3}):"
+        ),
+        plain: fence(&pretty::rates(d, names)),
+    };
+    [matrix, inverse, locks, rates]
+}
+
+fn join(parts: &[Part]) -> String {
+    parts
+        .iter()
+        .map(|p| {
+            if p.prose.is_empty() {
+                p.plain.clone()
+            } else {
+                format!("{}\n\n{}", p.prose, p.plain)
+            }
+        })
+        .collect::<Vec<_>>()
+        .join("\n")
+}
+
+/// One form of one sequence: a heading, the matrix, the inverse and the
+/// singular cases, then the rates, each in a plain-text block.
+pub fn section(d: &Derivation, names: &Names, heading: &str) -> String {
     format!(
-        "Rates (CONVENTIONS.md, \"Rates and angular velocity\"): angular velocity in moving and fixed \
-         coordinates, ω_m = E_m (d{n1}, d{n2}, d{n3}) and ω_f = E_f (d{n1}, d{n2}, d{n3}); the angle rates \
-         from ω_m, where {lock} is the one divisor (singular where {lock} = 0, at gimbal lock); and the \
-         angular acceleration α_m = E_m (dd{n1}, dd{n2}, dd{n3}) + dE_m (d{n1}, d{n2}, d{n3}):\n\n{}",
-        fence(&pretty::rates(d, names)),
-        n1 = names.short[0],
-        n2 = names.short[1],
-        n3 = names.short[2],
+        "{heading} {} ({})\n\n{}",
+        d.sequence,
+        d.form.label(),
+        join(&parts(d, names))
     )
 }
 
 /// The rates of one form alone, for `rotseq formula SEQ --rates --format
 /// markdown`: a heading, then the rates part of [`section`].
 pub fn rates_section(d: &Derivation, names: &Names, heading: &str) -> String {
-    let mut out = format!("{heading} {} ({}) rates\n\n", d.sequence, d.form.label());
-    out.push_str(&rates_body(d, names));
-    out
+    let [.., rates] = parts(d, names);
+    format!(
+        "{heading} {} ({}) rates\n\n{}",
+        d.sequence,
+        d.form.label(),
+        join(&[rates])
+    )
 }
 
 /// The reference page for all derivations given (normally 12 x 4).
@@ -86,9 +122,17 @@ pub fn page(ds: &[Derivation], names: &Names) -> String {
          the reference notes named in [CONVENTIONS.md](CONVENTIONS.md), which states \
          the conventions.\n\n\
          - Frame rotations R (passive, eqs. 1.6-1.8); vector rotations V = R^T.\n\
-         - Angles are named by order of application: phi (a1) about the first axis, \
-         theta (a2) about the second, psi (a3) about the third. Short forms: \
-         sφ = sin(phi), cθ = cos(theta).\n\
+         - Angles are named by order of application: φ (a1) about the first axis, \
+         θ (a2) about the second, ψ (a3) about the third. Short forms: sφ = sin φ, \
+         cθ = cos θ, s(φ+ψ) = sin(φ + ψ); dφ and ddφ are the rate and the acceleration of φ, \
+         ω_m and ω_f (components ω_mx, ..., ω_fz) the angular velocity in moving and fixed \
+         coordinates, α_m the angular acceleration in moving coordinates.\n\
+         - The machine format, `rotseq formula SEQ` without `--format` (what \
+         `scripts/check_formulas.py` parses with SymPy), writes the same formulas in Python \
+         syntax with ASCII names: phi, theta, psi, `sin(phi)*cos(theta)`, dphi, \
+         omega_moving_x, alpha_moving_x.\n\
+         - A matrix wider than 80 columns (long angle names) is listed entry by entry \
+         (`t11 = ...`), and a long line continues, indented, on the next.\n\
          - `tIJ` is the entry in row I, column J of the matrix being decomposed.\n\
          - Frame intrinsic: T = R3(a3) R2(a2) R1(a1) (eq. 1.9 for XYZ); frame extrinsic: \
          T = R1 R2 R3; vector intrinsic: A = V1 V2 V3 (SciPy `from_euler(\"XYZ\")`); \
@@ -106,10 +150,23 @@ pub fn page(ds: &[Derivation], names: &Names) -> String {
     out
 }
 
-/// The hidden TeX of one derivation, for the KaTeX header to render.
-pub fn tex_block(d: &Derivation, names: &Names) -> String {
+/// The TeX of the four parts of [`parts`], each a list of display
+/// formula bodies.
+fn tex_parts(d: &Derivation, names: &Names) -> [Vec<String>; 4] {
     let mut eqs = latex::equations(d, Style::Trig, names);
-    eqs.extend(latex::rate_equations(d, Style::Trig, names));
+    let locks = eqs.split_off(4);
+    let inverse = eqs.split_off(1);
+    [
+        eqs,
+        inverse,
+        locks,
+        latex::rate_equations(d, Style::Trig, names),
+    ]
+}
+
+/// A hidden block of TeX, one `<p>` per formula, for the KaTeX header to
+/// render.
+fn tex_block(eqs: &[String]) -> String {
     let mut out = String::from("<div class=\"rotseq-tex\" hidden>\n");
     for e in eqs {
         // Raw HTML keeps backslashes; `<` and `&` would still be read as
@@ -120,23 +177,99 @@ pub fn tex_block(d: &Derivation, names: &Names) -> String {
     out
 }
 
-/// The formula part of a sequence's rustdoc: all four forms. Each form's
-/// plain-text blocks sit in a `<div class="rotseq-plain">` and its TeX in
-/// the hidden `<div class="rotseq-tex">` after it: the KaTeX header shows
-/// the TeX and hides the plain text once KaTeX has rendered, so a page
-/// shows each formula once, typeset where KaTeX loads and plain where not.
+/// The formula part of a sequence's rustdoc: all four forms, each a
+/// heading and the four parts of [`section`]. A part's prose is always
+/// shown; its formulas sit twice, as plain text in a
+/// `<div class="rotseq-plain">` and as TeX in the hidden
+/// `<div class="rotseq-tex">` right after it. The KaTeX header
+/// (`core/katex-header.html`) shows the TeX and hides its plain twin once
+/// KaTeX has rendered it, so a page shows each formula once: typeset where
+/// KaTeX loads, plain where it does not.
+///
+/// A part whose plain text had to be laid out for the width (long angle
+/// names: a matrix listed entry by entry, lines continued) has no TeX twin:
+/// typeset, its matrices and lines would run off the page, since KaTeX
+/// does not break display formulas, so it stays plain text everywhere.
 pub fn rustdoc(ds: &[Derivation], names: &Names) -> String {
     let mut out = String::new();
     for d in ds {
-        let sec = section(d, names, "#");
-        let (heading, body) = sec.split_once("\n\n").unwrap_or((&sec, ""));
-        // Blank lines around the body: Markdown inside a raw HTML block is
-        // read as Markdown only after one.
-        out.push_str(&format!(
-            "{heading}\n\n<div class=\"rotseq-plain\">\n\n{body}\n</div>\n\n"
-        ));
-        out.push_str(&tex_block(d, names));
-        out.push('\n');
+        out.push_str(&format!("# {} ({})\n\n", d.sequence, d.form.label()));
+        for (part, tex) in parts(d, names).iter().zip(tex_parts(d, names)) {
+            if !part.prose.is_empty() {
+                out.push_str(&format!("{}\n\n", part.prose));
+            }
+            // Blank lines around the block: Markdown inside a raw HTML
+            // block is read as Markdown only after one.
+            out.push_str(&format!(
+                "<div class=\"rotseq-plain\">\n\n{}\n</div>\n\n",
+                part.plain
+            ));
+            if !pretty::laid_out_for_width(&part.plain) {
+                out.push_str(&tex_block(&tex));
+                out.push('\n');
+            }
+        }
     }
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::sequence::{Form, Sequence};
+
+    fn all_forms(seq: &str) -> Vec<Derivation> {
+        let s = Sequence::parse(seq).unwrap();
+        Form::ALL
+            .iter()
+            .map(|&f| Derivation::new(s, f).unwrap())
+            .collect()
+    }
+
+    /// Every TeX block comes right after the plain block it repeats (what
+    /// the KaTeX header pairs), and counts of each.
+    fn blocks(doc: &str) -> (usize, usize) {
+        let plain = doc.matches("<div class=\"rotseq-plain\">").count();
+        let tex = doc.matches("<div class=\"rotseq-tex\" hidden>").count();
+        for (i, _) in doc.match_indices("<div class=\"rotseq-tex\" hidden>") {
+            assert!(
+                doc[..i].ends_with("\n</div>\n\n"),
+                "TeX block not after a plain one"
+            );
+        }
+        (plain, tex)
+    }
+
+    #[test]
+    fn rustdoc_pairs_every_part_with_its_tex() {
+        let doc = rustdoc(&all_forms("XYZ"), &Names::standard());
+        // 4 forms x 4 parts (matrix, inverse, locks, rates).
+        assert_eq!(blocks(&doc), (16, 16));
+        // The prose stays outside the pairs, shown in both renderings.
+        assert_eq!(doc.matches("\nInverse, in evaluation order").count(), 4);
+        assert!(doc.contains("Gimbal lock where cos θ = 0; the decomposition then sets ψ = 0"));
+    }
+
+    #[test]
+    fn rustdoc_keeps_long_names_plain() {
+        let names =
+            Names::custom(["plane_of_elevation", "elevation", "axial_rotation"].map(String::from));
+        let doc = rustdoc(&all_forms("YXY"), &names);
+        let (plain, tex) = blocks(&doc);
+        assert_eq!(plain, 16);
+        // Every part needs the width here (listed matrices; the a1 line
+        // of each inverse, atan2 of two sums in axial_rotation, runs past
+        // 80 columns), so none has a TeX twin.
+        assert_eq!(tex, 0);
+        assert!(doc.contains("t22 = c(elevation)\n"));
+        for l in doc.lines().filter(|l| !l.starts_with('<') && !l.is_empty()) {
+            let is_prose = !l.starts_with(|c: char| c == '|' || c == ' ' || c.is_alphanumeric())
+                || l.contains("Rates (")
+                || l.starts_with("Inverse,")
+                || l.starts_with("Gimbal lock");
+            if !is_prose {
+                assert!(l.chars().count() <= pretty::WIDTH, "{l}");
+            }
+        }
+    }
 }

@@ -5,11 +5,16 @@
 //! 3. two lines `lock theta = VALUE: phi +- psi = EXPR`.
 //!
 //! Nothing else may come before these fourteen lines.
+//!
+//! This is the machine format: the angles are spelled in ASCII (`phi`,
+//! `theta`, `psi` for the standard names) because they are Python names
+//! here. Renderings for a reader ([`super::pretty`], [`super::markdown`])
+//! write the same lines in the display notation (`θ = atan2(...)`, `sφ`).
 
-use super::{Names, arg_text, axis_letter, frame_word, poly_with, symbol_text};
-use crate::derive::{Derivation, EntryRef, MiddleTrig};
+use super::{Names, Notation, arg_text, axis_letter, poly_with, symbol_text};
+use crate::derive::{Derivation, LockAt};
 use crate::rates::Inverse;
-use crate::symbolic::{Factor, Poly, VelocityFrame};
+use crate::symbolic::{Factor, Poly, Symbol};
 
 /// An expression in SymPy/Python syntax: `-sin(phi)*cos(theta)**2 + t12`.
 pub fn poly(p: &Poly, names: &Names) -> String {
@@ -25,55 +30,35 @@ pub fn poly(p: &Poly, names: &Names) -> String {
     })
 }
 
-/// A signed entry: `-t21`.
-pub fn entry(e: EntryRef) -> String {
-    format!(
-        "{}t{}{}",
-        if e.sign < 0 { "-" } else { "" },
-        e.row + 1,
-        e.col + 1
-    )
-}
+/// The machine spelling: ASCII names, SymPy syntax.
+struct Machine<'a>(&'a Names);
 
-fn bare(e: EntryRef) -> String {
-    format!("t{}{}", e.row + 1, e.col + 1)
+impl Notation for Machine<'_> {
+    fn names(&self) -> [&str; 3] {
+        self.0.text_refs()
+    }
+    fn poly(&self, p: &Poly) -> String {
+        poly(p, self.0)
+    }
+    fn symbol(&self, s: Symbol) -> String {
+        symbol_text(s, self.0)
+    }
+    fn alpha(&self, i: u8) -> String {
+        format!("alpha_moving_{}", axis_letter(i))
+    }
+    fn value(&self, v: LockAt) -> String {
+        v.text().to_string()
+    }
 }
 
 /// The three angle lines, in evaluation order (a2, a3, a1).
 pub fn inverse_lines(d: &Derivation, names: &Names) -> [String; 3] {
-    let [n1, n2, n3] = names.text_refs();
-    let hyp = format!("hypot({}, {})", bare(d.a3_pair[0]), bare(d.a3_pair[1]));
-    let mid = entry(d.middle);
-    let a2 = match d.middle_trig {
-        MiddleTrig::SineLike => format!("{n2} = atan2({mid}, {hyp})"),
-        MiddleTrig::CosineLike => format!("{n2} = atan2({hyp}, {mid})"),
-    };
-    let a3 = format!(
-        "{n3} = atan2({}, {})",
-        entry(d.a3_pair[0]),
-        entry(d.a3_pair[1])
-    );
-    let a1 = format!(
-        "{n1} = atan2({}, {})",
-        poly(&d.a1_sin, names),
-        poly(&d.a1_cos, names)
-    );
-    [a2, a3, a1]
+    super::inverse_lines(d, &Machine(names))
 }
 
 /// The two lock lines.
 pub fn lock_lines(d: &Derivation, names: &Names) -> [String; 2] {
-    let refs = names.text_refs();
-    d.locks.clone().map(|l| {
-        format!(
-            "lock {} = {}: {} = atan2({}, {})",
-            refs[1],
-            l.at.text(),
-            arg_text(&l.combination, &refs),
-            entry(l.sin),
-            entry(l.cos)
-        )
-    })
+    super::lock_lines(d, &Machine(names))
 }
 
 /// The whole text format: 14 lines, each ending in a newline.
@@ -103,14 +88,7 @@ pub fn derivation(d: &Derivation, names: &Names) -> String {
 /// One angle rate from an inverse: `WHOLE + (OVER)/cos(theta)`, the
 /// singular factor written once as the divisor.
 pub fn inverse_rate(inv: &Inverse, i: usize, lock: &Factor, names: &Names) -> String {
-    let whole = &inv.whole[i];
-    let over = &inv.over[i];
-    let divisor = poly(&Poly::factor(lock.clone()), names);
-    match (whole.is_zero(), over.is_zero()) {
-        (_, true) => poly(whole, names),
-        (true, false) => format!("({})/{divisor}", poly(over, names)),
-        (false, false) => format!("{} + ({})/{divisor}", poly(whole, names), poly(over, names)),
-    }
+    super::inverse_rate(inv, i, lock, &Machine(names))
 }
 
 /// The `--rates` text format (SymPy syntax), each line ending in a newline:
@@ -119,40 +97,7 @@ pub fn inverse_rate(inv: &Inverse, i: usize, lock: &Factor, names: &Names) -> St
 /// `alpha_moving_x|y|z` in the angles, rates and accelerations; and
 /// `singular when EXPR = 0`.
 pub fn rates(d: &Derivation, names: &Names) -> String {
-    let r = &d.rates;
-    let mut out = String::new();
-    for (frame, w) in [
-        (VelocityFrame::Moving, &r.omega_moving),
-        (VelocityFrame::Fixed, &r.omega_fixed),
-    ] {
-        for (i, p) in w.iter().enumerate() {
-            out.push_str(&format!(
-                "omega_{}_{} = {}\n",
-                frame_word(frame),
-                axis_letter(i as u8),
-                poly(p, names)
-            ));
-        }
-    }
-    for i in 0..3 {
-        out.push_str(&format!(
-            "d{} = {}\n",
-            names.text[i],
-            inverse_rate(&r.from_moving, i, &r.lock_factor, names)
-        ));
-    }
-    for (i, p) in r.alpha_moving.iter().enumerate() {
-        out.push_str(&format!(
-            "alpha_moving_{} = {}\n",
-            axis_letter(i as u8),
-            poly(p, names)
-        ));
-    }
-    out.push_str(&format!(
-        "singular when {} = 0\n",
-        poly(&Poly::factor(r.lock_factor.clone()), names)
-    ));
-    out
+    super::rate_lines(d, &Machine(names))
 }
 
 #[cfg(test)]
