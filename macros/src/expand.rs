@@ -393,8 +393,21 @@ fn intro(seq: Sequence, names: &Names) -> String {
         Family::Cardan => "Cardan (Tait-Bryan)",
         Family::Euler => "proper Euler",
     };
-    // The display notation of the formulas below (engine `Names`).
-    let [n1, n2, n3] = &names.display;
+    // The display notation of the formulas below (engine `Names`): Greek
+    // letters as they are, a user's names as code, as in the formulas.
+    let words = names.display.iter().any(|n| n.chars().count() > 1);
+    let [n1, n2, n3] = names
+        .display
+        .clone()
+        .map(|n| if words { format!("`{n}`") } else { n });
+    let short = if words {
+        format!("s({0}) = sin({0}), c({0}) = cos({0})", names.display[1])
+    } else {
+        format!(
+            "s{0} = sin {0}, c{1} = cos {1}",
+            names.display[0], names.display[1]
+        )
+    };
     let range2 = match seq.family() {
         Family::Cardan => "[-π/2, π/2]",
         Family::Euler => "[0, π]",
@@ -415,7 +428,7 @@ fn intro(seq: Sequence, names: &Names) -> String {
          transposes (V); the four forms are listed below, each with its closed-form matrix, the \
          inverse formulas in the order they are evaluated (`tIJ` is the entry in row I, column J \
          of the input) and the two gimbal-lock cases, where the decomposition sets {n3} = 0 \
-         and gives {n1} the combined angle. Short forms: s{n1} = sin {n1}, c{n2} = cos {n2}.\n\n\
+         and gives {n1} the combined angle. Short forms: {short}.\n\n\
          Everything below was derived by the symbolic engine `rotseq-engine` and the code \
          of this type was generated from the same derivation.\n\n"
     )
@@ -581,7 +594,7 @@ fn named_paragraph(ident: &proc_macro2::Ident, seq: Sequence, ns: &[syn::Ident; 
          let named = {ident}Angles::from_degrees(10.0, 20.0, 30.0);\n\
          let m: [[f64; 3]; 3] = named.compose(FrameIntrinsic);\n\
          let back = {ident}Angles::decompose(FrameIntrinsic, &m)?;\n\
-         assert_eq!(format!(\"{{back:.3}}\"), \"{n1} 0.175, {n2} 0.349, {n3} 0.524 (rad)\");\n\
+         assert_eq!(\n    format!(\"{{back:.3}}\"),\n    \"{n1} 0.175, {n2} 0.349, {n3} 0.524 (rad)\"\n);\n\
          # Ok::<(), rotseq::RotationError>(())\n\
          ```\n",
         seq.name()

@@ -25,7 +25,17 @@ struct Part {
 /// cases, the rates. [`tex_parts`] holds the same formulas as TeX, part for
 /// part.
 fn parts(d: &Derivation, names: &Names) -> [Part; 4] {
-    let [n1, n2, n3] = &names.display;
+    // In prose, a user's names are code, as in the intro of the type.
+    let code = |s: String| {
+        if names.are_words() {
+            format!("`{s}`")
+        } else {
+            s
+        }
+    };
+    let [n1, n2, n3] = names.display.clone().map(code);
+    let [d1, d2, d3] = names.display.clone().map(|n| code(format!("d{n}")));
+    let [dd1, dd2, dd3] = names.display.clone().map(|n| code(format!("dd{n}")));
     let matrix = Part {
         prose: String::new(),
         plain: format!(
@@ -58,16 +68,16 @@ fn parts(d: &Derivation, names: &Names) -> [Part; 4] {
         ),
         plain: fence(&lock),
     };
-    let lock_factor = pretty::poly(
+    let lock_factor = code(pretty::poly(
         &crate::symbolic::Poly::factor(d.rates.lock_factor.clone()),
         names,
-    );
+    ));
     let rates = Part {
         prose: format!(
             "Rates (CONVENTIONS.md, \"Rates and angular velocity\"): angular velocity in moving and fixed \
-             coordinates, ω_m = E_m (d{n1}, d{n2}, d{n3}) and ω_f = E_f (d{n1}, d{n2}, d{n3}); the angle rates \
+             coordinates, ω_m = E_m ({d1}, {d2}, {d3}) and ω_f = E_f ({d1}, {d2}, {d3}); the angle rates \
              from ω_m, where {lock_factor} is the one divisor (singular where {lock_factor} = 0, at gimbal lock); and the \
-             angular acceleration α_m = E_m (dd{n1}, dd{n2}, dd{n3}) + dE_m (d{n1}, d{n2}, d{n3}):"
+             angular acceleration α_m = E_m ({dd1}, {dd2}, {dd3}) + dE_m ({d1}, {d2}, {d3}):"
         ),
         plain: fence(&pretty::rates(d, names)),
     };
