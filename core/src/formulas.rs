@@ -7,14 +7,17 @@ use crate::Form;
 /// per form (indexed by [`Form::index`]).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Formulas {
-    /// The text contract: nine lines `tIJ = EXPR` (row-major), three angle
-    /// lines in evaluation order, two `lock` lines; SymPy syntax.
+    /// The text contract, the machine format: nine lines `tIJ = EXPR`
+    /// (row-major), three angle lines in evaluation order, two `lock` lines;
+    /// SymPy syntax with ASCII names (`phi`), where every rendering for a
+    /// reader writes φ (docs/CONVENTIONS.md, "Sequences and angles").
     pub text: [&'static str; 4],
     /// LaTeX with the notes' `c(\theta)` shorthand.
     pub latex_shorthand: [&'static str; 4],
     /// LaTeX with `\cos\theta`.
     pub latex_trig: [&'static str; 4],
-    /// Markdown that reads without any script.
+    /// Markdown that reads without any script, in the display notation
+    /// (φ, sφ, at most 80 columns where it can be helped).
     pub markdown: [&'static str; 4],
     /// The rates text contract (`rotseq formula SEQ --rates`): `omega_moving_*`,
     /// `omega_fixed_*`, `dphi`, `dtheta`, `dpsi` from `omega_moving_*`,
