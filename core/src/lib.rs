@@ -15,13 +15,16 @@
 //!   the repository); vector (active) rotations V = R^T.
 //! - Angles are named by order of application: a1 about the first axis, a2
 //!   about the second, a3 about the third; radians (degree helpers on
-//!   [`Angles`]).
+//!   [`Angles`]). The formulas on the sequence pages call them φ, θ, ψ
+//!   (sφ = sin φ, cθ = cos θ), as [`FORMULA_PAGE`] does; the machine text
+//!   format ([`Formulas::text`], SymPy syntax) spells them `phi`, `theta`,
+//!   `psi`.
 //! - Four forms ([`form`]): frame intrinsic T = R3 R2 R1 (the default,
 //!   eq. 1.9 for XYZ), frame extrinsic T = R1 R2 R3, vector intrinsic
 //!   A = V1 V2 V3 (SciPy `from_euler("XYZ")`), vector extrinsic
 //!   A = V3 V2 V1 (SciPy `from_euler("xyz")`).
-//! - Decomposed ranges: Cardan a2 in [-pi/2, pi/2], Euler a2 in [0, pi];
-//!   a1, a3 in (-pi, pi].
+//! - Decomposed ranges: Cardan a2 in [-π/2, π/2], Euler a2 in [0, π];
+//!   a1, a3 in (-π, π].
 //! - Input: `[[T; 3]; 3]` row-major (`m[i][j]` = t_{i+1,j+1}), nalgebra's
 //!   `Matrix3`, `Rotation3`, `UnitQuaternion` and `Quaternion`; glam's
 //!   `Mat3`, `DMat3`, `Quat`, `DQuat` (feature `glam`); mint's
