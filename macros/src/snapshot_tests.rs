@@ -118,3 +118,95 @@ fn expansion_of_the_builtin_sequences() {
 fn no_orphan_snapshots() {
     assert_no_orphans(&["builtin", "hip_zxy", "shoulder_yxy"]);
 }
+
+/// The rustdoc of the type a `sequence!` defines, as its doc attributes
+/// hold it, one attribute a line.
+fn type_doc(input: &str, ident: &str) -> String {
+    let def: crate::input::SequenceDef = syn::parse_str(input).expect("valid input");
+    let file: syn::File = syn::parse2(crate::expand::sequence(&def).expect("derives")).unwrap();
+    let s = file
+        .items
+        .iter()
+        .find_map(|i| match i {
+            syn::Item::Struct(s) if s.ident == ident => Some(s),
+            _ => None,
+        })
+        .expect("the type");
+    s.attrs
+        .iter()
+        .filter_map(|a| match &a.meta {
+            syn::Meta::NameValue(nv) if nv.path.is_ident("doc") => match &nv.value {
+                syn::Expr::Lit(syn::ExprLit {
+                    lit: syn::Lit::Str(l),
+                    ..
+                }) => Some(l.value()),
+                _ => None,
+            },
+            _ => None,
+        })
+        .collect::<Vec<_>>()
+        .join("\n")
+}
+
+#[test]
+fn long_angle_names_fit_the_page_in_one_notation() {
+    let doc = type_doc(
+        "pub struct Thoracohumeral = YXY(plane_of_elevation, elevation, axial_rotation);",
+        "Thoracohumeral",
+    );
+    // The formula blocks (```text) and the Rust examples (```).
+    let (mut formulas, mut rust) = (Vec::new(), Vec::new());
+    let mut inside = None;
+    for l in doc.lines() {
+        match (inside, l) {
+            (None, "```text") => inside = Some(true),
+            (None, "```") => inside = Some(false),
+            (Some(_), "```") => inside = None,
+            (Some(true), l) => formulas.push(l),
+            (Some(false), l) => rust.push(l),
+            _ => {}
+        }
+    }
+    assert!(formulas.len() > 100, "{} formula lines", formulas.len());
+    for l in &formulas {
+        assert!(
+            l.chars().count() <= 80,
+            "{} columns: {l}",
+            l.chars().count()
+        );
+        // One notation: the user's names in the display notation, no
+        // standard ASCII names or SymPy syntax.
+        for machine in ["phi", "theta", "psi", "sin(", "cos(", "*", "omega"] {
+            assert!(!l.contains(machine), "{machine:?} in {l}");
+        }
+    }
+    // YXY frame intrinsic: t22 = cos(elevation) (Rx alone), listed.
+    assert!(formulas.contains(&"t22 = c(elevation)"));
+    // Parts laid out for the width have no TeX twin, which would run off
+    // the page.
+    assert!(!doc.contains("rotseq-tex"));
+    assert!(doc.contains("`elevation` in [0, π]"));
+    // The Rust examples fit too (the named-angles assert is split); lines
+    // starting with `# ` are hidden on the page.
+    assert!(rust.len() > 10, "{} Rust lines", rust.len());
+    for l in rust.into_iter().filter(|l| !l.starts_with("# ")) {
+        assert!(
+            l.chars().count() <= 80,
+            "{} columns: {l}",
+            l.chars().count()
+        );
+    }
+}
+
+#[test]
+fn standard_names_are_greek_on_the_page_and_ascii_where_machines_read() {
+    let doc = type_doc("pub struct Hip = ZXY;", "Hip");
+    assert!(doc.contains("φ (a1) about Z, then θ (a2) about X, then ψ (a3) about Y."));
+    assert!(doc.contains("they are spelled `phi`, `theta`, `psi`"));
+    // ZXY frame intrinsic, T = Ry(ψ) Rx(θ) Rz(φ): t23 = sin θ.
+    assert!(doc.contains("`T = Ry(ψ) Rx(θ) Rz(φ)`"));
+    assert!(doc.contains("θ = atan2(t23, hypot("), "{doc}");
+    // Every plain part has its TeX twin.
+    assert_eq!(doc.matches("<div class=\"rotseq-plain\">").count(), 16);
+    assert_eq!(doc.matches("<div class=\"rotseq-tex\" hidden>").count(), 16);
+}
