@@ -202,3 +202,36 @@ fn closed_stdout_in_a_shell_pipeline_exits_quietly() {
     assert_eq!(err, "", "stderr of rotseq: {err}");
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+/// Compose's bad-input rows: a NaN or infinite angle is refused with the
+/// field named; a huge finite angle (beyond the polynomial sin/cos's
+/// range, where libm takes over) still gives a rotation.
+#[test]
+fn compose_refuses_non_finite_angles_and_takes_huge_ones() {
+    for (input, want) in [
+        (&b"nan 0 0\n"[..], "error: line 1: field 1 is not finite: `nan`"),
+        (b"0 inf 0\n", "error: line 1: field 2 is not finite: `inf`"),
+        (b"0 0 1e309\n", "error: line 1: field 3 is not finite: `1e309`"),
+    ] {
+        let o = run(&["compose", "ZXY"], input);
+        assert_eq!(o.status.code(), Some(1), "{input:?}");
+        assert!(o.stdout.is_empty());
+        assert!(text(&o.stderr).starts_with(want), "{}", text(&o.stderr));
+    }
+    let o = run(&["compose", "ZXY"], b"1e300 -1e200 70000.5\n");
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let m: Vec<f64> = text(&o.stdout)
+        .trim_end()
+        .split(',')
+        .map(|v| v.parse().unwrap())
+        .collect();
+    assert_eq!(m.len(), 9);
+    // Rows orthonormal to a few eps: a rotation, whatever the angles.
+    for i in 0..3 {
+        for j in 0..3 {
+            let dot: f64 = (0..3).map(|k| m[3 * i + k] * m[3 * j + k]).sum();
+            let want = if i == j { 1.0 } else { 0.0 };
+            assert!((dot - want).abs() < 1e-15, "row {i}.{j}: {dot}");
+        }
+    }
+}
