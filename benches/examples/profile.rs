@@ -201,7 +201,7 @@ fn main() {
             acc = out[17].angles.a1;
         }
         "batch32" => {
-            let ms = to_f32(&ms);
+            let ms = to_f32(ms);
             let mut out = rotseq::batch::buffer(ms.len());
             Zxy::decompose_batch(VectorIntrinsic, black_box(&ms), &mut out).expect("equal lengths");
             acc = f64::from(out[17].angles.a1);
@@ -234,13 +234,13 @@ fn main() {
             }
         }
         "angles32" => {
-            let ms = to_f32(&ms);
+            let ms = to_f32(ms);
             let (mut a, mut l) = (vec![[0.0f32; 3]; ms.len()], vec![false; ms.len()]);
             Zxy::decompose_batch_angles(VectorIntrinsic, black_box(&ms), &mut a, &mut l)
                 .expect("equal lengths");
             acc = f64::from(a[17][0]);
         }
-        "interleave_batch" => interleave_batch(&ms),
+        "interleave_batch" => interleave_batch(ms),
         "big_batch" => big_batch(),
         "none" => {}
         _ => eprintln!(

@@ -209,9 +209,15 @@ fn closed_stdout_in_a_shell_pipeline_exits_quietly() {
 #[test]
 fn compose_refuses_non_finite_angles_and_takes_huge_ones() {
     for (input, want) in [
-        (&b"nan 0 0\n"[..], "error: line 1: field 1 is not finite: `nan`"),
+        (
+            &b"nan 0 0\n"[..],
+            "error: line 1: field 1 is not finite: `nan`",
+        ),
         (b"0 inf 0\n", "error: line 1: field 2 is not finite: `inf`"),
-        (b"0 0 1e309\n", "error: line 1: field 3 is not finite: `1e309`"),
+        (
+            b"0 0 1e309\n",
+            "error: line 1: field 3 is not finite: `1e309`",
+        ),
     ] {
         let o = run(&["compose", "ZXY"], input);
         assert_eq!(o.status.code(), Some(1), "{input:?}");
