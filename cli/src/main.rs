@@ -1,6 +1,7 @@
 //! `rotseq`: the derived formulas of the twelve rotation sequences, and
 //! streaming compose and decompose on the command line.
 
+mod decimal;
 mod emit;
 mod formula;
 mod joint_angles;

@@ -225,7 +225,14 @@ mod tests {
             assert_eq!(ours(v), display(v), "{v:e} (bits {:#x})", v.to_bits());
             checked += 1;
         };
-        for _ in 0..1_000_000 {
+        // A million random rounds in release; a fifth in debug, which is
+        // ten times slower (`cargo test --workspace` still runs them).
+        let rounds = if cfg!(debug_assertions) {
+            200_000
+        } else {
+            1_000_000
+        };
+        for _ in 0..rounds {
             let v = f64::from_bits(rng.next());
             check(v);
             let unit = (rng.next() >> 11) as f64 / (1u64 << 53) as f64;
@@ -262,6 +269,6 @@ mod tests {
                 check(-v);
             }
         }
-        assert!(checked > 4_000_000);
+        assert!(checked > 3 * rounds + 2_000_000, "{checked}");
     }
 }

@@ -18,6 +18,7 @@
 //!   character is `#`, is skipped. Comments after the numbers are not
 //!   supported (`#` there is a non-numeric field).
 
+use crate::decimal::{self, SEPARATOR};
 use std::fmt;
 
 /// How many characters of an offending field an error message quotes.
@@ -154,10 +155,11 @@ pub fn parse_numbers<const N: usize>(line: &[u8]) -> Result<[f64; N], LineError>
 /// before the first and at most one after the last. `None` for anything
 /// else, valid or not (then [`checked_numbers`] decides).
 ///
-/// Every byte it accepts is ASCII (separators, and what fast-float2 reads
-/// as a number), so a line it accepts is valid UTF-8; fast-float2 reads the
-/// same grammar as `str::parse::<f64>` to the same values (measured in
-/// `fast_path_agrees_with_the_rules`).
+/// Every byte it accepts is ASCII (separators, and what [`decimal`] or
+/// fast-float2 reads as a number), so a line it accepts is valid UTF-8;
+/// both read the same grammar as `str::parse::<f64>` to the same values
+/// (measured in `fast_path_agrees_with_the_rules` and in the tests of
+/// [`decimal`]).
 fn fast_numbers<const N: usize>(line: &[u8]) -> Option<[f64; N]> {
     let mut values = [0.0; N];
     let mut at = 0;
@@ -166,6 +168,13 @@ fn fast_numbers<const N: usize>(line: &[u8]) -> Option<[f64; N]> {
         // No comma before the first field, at most one between two.
         if commas > usize::from(k > 0) || next == line.len() {
             return None;
+        }
+        // Our parser for the usual field (it checks the separator after
+        // it), fast-float2 for any other.
+        if let Some((v, used)) = decimal::parse_field(&line[next..]) {
+            at = next + used;
+            *value = v;
+            continue;
         }
         let (v, used) = fast_float2::parse_partial::<f64, _>(&line[next..]).ok()?;
         at = next + used;
@@ -178,18 +187,6 @@ fn fast_numbers<const N: usize>(line: &[u8]) -> Option<[f64; N]> {
     let (end, commas) = skip_separators(line, at);
     (end == line.len() && commas <= 1).then_some(values)
 }
-
-/// Which bytes separate fields: the comma and ASCII whitespace (as
-/// `u8::is_ascii_whitespace`: space, `\t`, `\n`, `\x0c`, `\r`).
-const SEPARATOR: [bool; 256] = {
-    let mut table = [false; 256];
-    let mut b = 0;
-    while b < 256 {
-        table[b] = b == b',' as usize || (b as u8).is_ascii_whitespace();
-        b += 1;
-    }
-    table
-};
 
 /// The index of the first byte at or after `at` that is not a separator,
 /// and how many commas were passed.

@@ -7,8 +7,11 @@
 use libfuzzer_sys::fuzz_target;
 use std::io::Cursor;
 
-// The CLI is a binary crate; its three stream modules are compiled into the
+// The CLI is a binary crate; its four stream modules are compiled into the
 // fuzz target as they are.
+#[path = "../../cli/src/decimal.rs"]
+#[allow(dead_code)]
+mod decimal;
 #[path = "../../cli/src/number.rs"]
 #[allow(dead_code)]
 mod number;
