@@ -29,6 +29,9 @@ const INPUT_BUFFER: usize = 128 * 1024;
 /// the line that grew it.
 const KEEP_CAPACITY: usize = 64 * 1024;
 
+/// How many bytes of output lines [`run`] gathers before writing them.
+const OUTPUT_BATCH: usize = 64 * 1024;
+
 /// How the loop treats input.
 #[derive(Clone, Copy, Debug)]
 pub struct Options<'a> {
@@ -251,8 +254,8 @@ fn output_failed<D: Write>(diagnostics: &mut D, e: &io::Error) -> Outcome {
 
 /// Runs one conversion over every line of `input`: each data line must
 /// hold `N` finite numbers, which `convert` turns into one output line
-/// (written, with its `\n`, into the cleared buffer it is given) or
-/// refuses. Blank and comment lines are skipped (see [`crate::parse`]).
+/// (appended, with its `\n`, to the buffer it is given; a refusal's partial
+/// line is cut off again) or refuses. Blank and comment lines are skipped (see [`crate::parse`]).
 ///
 /// Invalid lines are reported on `diagnostics` as `error: line N: ...`
 /// (stopping, after flushing the output written so far) or, with
@@ -274,14 +277,23 @@ where
     E: Display,
 {
     let mut lines = LineReader::new(input, options.max_line_bytes);
-    let mut record = Vec::new();
+    // Output lines gather here and go to `output` [`OUTPUT_BATCH`] bytes
+    // at a time: a write that large bypasses a `BufWriter`'s buffer, where
+    // one write a line cost a copy and a call per line.
+    let mut record = Vec::with_capacity(OUTPUT_BATCH + 1024);
+    // Writes out what has gathered, then flushes.
+    fn drain<W: Write>(output: &mut W, record: &mut Vec<u8>) -> io::Result<()> {
+        output.write_all(record)?;
+        record.clear();
+        output.flush()
+    }
     let mut line_no: u64 = 0;
     let mut skipped: u64 = 0;
     loop {
         let read = match lines.next() {
             Ok(r) => r,
             Err(e) => {
-                if let Err(e) = output.flush() {
+                if let Err(e) = drain(&mut output, &mut record) {
                     return output_failed(&mut diagnostics, &e);
                 }
                 diagnose(
@@ -310,10 +322,11 @@ where
                     match parse::parse_numbers::<N>(line) {
                         Err(e) => Err(RecordError::Line(e)),
                         Ok(values) => {
-                            record.clear();
-                            convert(values, &mut record)
-                                .map(|()| true)
-                                .map_err(RecordError::Convert)
+                            let start = record.len();
+                            convert(values, &mut record).map(|()| true).map_err(|e| {
+                                record.truncate(start);
+                                RecordError::Convert(e)
+                            })
                         }
                     }
                 }
@@ -322,8 +335,11 @@ where
         match result {
             Ok(false) => {}
             Ok(true) => {
-                if let Err(e) = output.write_all(&record) {
-                    return output_failed(&mut diagnostics, &e);
+                if record.len() >= OUTPUT_BATCH {
+                    if let Err(e) = output.write_all(&record) {
+                        return output_failed(&mut diagnostics, &e);
+                    }
+                    record.clear();
                 }
             }
             Err(e) if options.skip_invalid => {
@@ -334,7 +350,7 @@ where
                 );
             }
             Err(e) => {
-                if let Err(e) = output.flush() {
+                if let Err(e) = drain(&mut output, &mut record) {
                     return output_failed(&mut diagnostics, &e);
                 }
                 diagnose(
@@ -345,7 +361,7 @@ where
             }
         }
     }
-    if let Err(e) = output.flush() {
+    if let Err(e) = drain(&mut output, &mut record) {
         return output_failed(&mut diagnostics, &e);
     }
     if skipped > 0 {
