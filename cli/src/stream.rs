@@ -176,7 +176,9 @@ impl<R: BufRead> LineReader<R> {
         match memchr::memchr(b'\n', available) {
             Some(i) if i <= max => {
                 self.lent = i + 1;
-                return Ok(Fetched::Line(&fill(&mut self.input)?[..=i]));
+                // The buffer is not empty: borrowed again without a read
+                // (so without the retry of `fill`).
+                return Ok(Fetched::Line(&self.input.fill_buf()?[..=i]));
             }
             Some(i) => {
                 self.input.consume(i + 1);
