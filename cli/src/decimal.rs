@@ -88,7 +88,9 @@ fn one_digit_point(bytes: &[u8], at: usize) -> Option<(f64, usize)> {
     let lo = u64::from_le_bytes(eighteen[2..10].try_into().expect("8 bytes")) ^ ZEROS;
     let hi = u64::from_le_bytes(eighteen[10..18].try_into().expect("8 bytes")) ^ ZEROS;
     let n_lo = stops(lo);
-    let (fraction, mut n) = if n_lo < 8 {
+    let (fraction, mut n) = if let Some(sixteen) = sixteen_digits(lo, hi) {
+        (sixteen, 16)
+    } else if n_lo < 8 {
         (eight_digits(leading(lo, n_lo)), n_lo)
     } else {
         let n_hi = stops(hi);
@@ -320,6 +322,43 @@ fn chunk(bytes: &[u8], at: usize) -> (u64, usize) {
     let x = load(bytes, at) ^ ZEROS;
     let n = stops(x);
     (eight_digits(leading(x, n)), n)
+}
+
+/// The value of 16 digit bytes (`lo` then `hi`, XORed with [`ZEROS`],
+/// the first in the lowest byte) if all are digits: with SSE2 (part of
+/// every x86-64), one compare for all 16 and three multiply-adds of
+/// neighbouring lanes (pairs, then groups of 4, then of 8) where the
+/// words take 2 x 16 instructions; `None` elsewhere (then the words).
+#[inline(always)]
+fn sixteen_digits(lo: u64, hi: u64) -> Option<u64> {
+    #[cfg(all(target_arch = "x86_64", target_feature = "sse2"))]
+    // SAFETY: the intrinsics only need SSE2, which this code is compiled
+    // for (the cfg above; every x86-64 has it); none touches memory.
+    unsafe {
+        use std::arch::x86_64::*;
+        // Lane 0 is the first byte of `lo`.
+        let x = _mm_set_epi64x(hi as i64, lo as i64);
+        let digits = _mm_cmpeq_epi8(_mm_min_epu8(x, _mm_set1_epi8(9)), x);
+        if _mm_movemask_epi8(digits) != 0xFFFF {
+            return None;
+        }
+        let zero = _mm_setzero_si128();
+        let tens = _mm_set1_epi32(0x0001_000A); // (10, 1) in each i16 pair
+        let first = _mm_madd_epi16(_mm_unpacklo_epi8(x, zero), tens);
+        let second = _mm_madd_epi16(_mm_unpackhi_epi8(x, zero), tens);
+        // Eight 2-digit numbers, then four of 4 digits, then two of 8.
+        let pairs = _mm_packs_epi32(first, second);
+        let fours = _mm_madd_epi16(pairs, _mm_set1_epi32(0x0001_0064));
+        let fours = _mm_packs_epi32(fours, fours);
+        let eights = _mm_madd_epi16(fours, _mm_set1_epi32(0x0001_2710));
+        let both = _mm_cvtsi128_si64(eights) as u64;
+        Some((both & 0xFFFF_FFFF) * 100_000_000 + (both >> 32))
+    }
+    #[cfg(not(all(target_arch = "x86_64", target_feature = "sse2")))]
+    {
+        let _ = (lo, hi);
+        None
+    }
 }
 
 /// The value of 8 digit bytes (each 0..=9), the first in the lowest byte.
@@ -884,5 +923,17 @@ mod tests {
         assert_eq!(stops(word(b"12\xff45678")), 2);
         assert_eq!(eight_digits(leading(word(b"123,5678"), 3)), 123);
         assert_eq!(leading(word(b",2345678"), 0), 0);
+        let sixteen = |s: &[u8; 16]| {
+            let (a, b) = s.split_at(8);
+            sixteen_digits(word(a.try_into().unwrap()), word(b.try_into().unwrap()))
+        };
+        if cfg!(all(target_arch = "x86_64", target_feature = "sse2")) {
+            assert_eq!(sixteen(b"1234567890123456"), Some(1_234_567_890_123_456));
+            assert_eq!(sixteen(b"9999999999999999"), Some(9_999_999_999_999_999));
+            assert_eq!(sixteen(b"0000000000000001"), Some(1));
+        }
+        assert_eq!(sixteen(b"123456789012345,"), None);
+        assert_eq!(sixteen(b":234567890123456"), None);
+        assert_eq!(sixteen(b"12345678/0123456"), None);
     }
 }
