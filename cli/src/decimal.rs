@@ -44,11 +44,12 @@ static EXACT_POW10: [f64; 23] = [
     1e17, 1e18, 1e19, 1e20, 1e21, 1e22,
 ];
 
-/// `10^n` for the digit counts of one or two chunks, 0..=16.
-static POW10_U64: [u64; 17] = {
-    let mut table = [1u64; 17];
+/// `10^n` for the digit counts of one or two chunks and of a fraction,
+/// 0..=18.
+static POW10_U64: [u64; 19] = {
+    let mut table = [1u64; 19];
     let mut n = 1;
-    while n < 17 {
+    while n < 19 {
         table[n] = table[n - 1] * 10;
         n += 1;
     }
@@ -123,7 +124,7 @@ fn one_digit_point(bytes: &[u8], at: usize) -> Option<(f64, usize)> {
         return None;
     }
     // At most 19 digits: exact in a `u64`.
-    let w = u64::from(d) * POW10_U64[n.min(16)] * POW10_U64[n - n.min(16)] + fraction;
+    let w = u64::from(d) * POW10_U64[n] + fraction;
     let q = -(n as i32);
     let magnitude = if w == 0 {
         0.0
