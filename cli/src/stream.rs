@@ -133,6 +133,9 @@ struct LineReader<R> {
     /// Bytes of the reader's buffer lent out by the last `next`, to be
     /// consumed by the next call.
     lent: usize,
+    /// Bytes known to be left in the reader's buffer once `lent` is
+    /// consumed (0: not known).
+    left: usize,
     /// The longest line accepted, without its `\n`.
     max: usize,
 }
@@ -155,6 +158,7 @@ impl<R: BufRead> LineReader<R> {
             input,
             carry: Vec::new(),
             lent: 0,
+            left: 0,
             max,
         }
     }
@@ -169,13 +173,20 @@ impl<R: BufRead> LineReader<R> {
         }
         self.carry.clear();
         let max = self.max;
-        let available = fill(&mut self.input)?;
+        // Bytes left in the buffer: no read, so nothing to retry.
+        let available = if std::mem::take(&mut self.left) > 0 {
+            self.input.fill_buf()?
+        } else {
+            fill(&mut self.input)?
+        };
         if available.is_empty() {
             return Ok(Fetched::Eof);
         }
+        let len = available.len();
         match memchr::memchr(b'\n', available) {
             Some(i) if i <= max => {
                 self.lent = i + 1;
+                self.left = len - (i + 1);
                 // The buffer is not empty: borrowed again without a read
                 // (so without the retry of `fill`).
                 return Ok(Fetched::Line(&self.input.fill_buf()?[..=i]));
