@@ -25,6 +25,9 @@ use std::io::Write as _;
 const DISPLAY_FROM: f64 = (1u64 << 26) as f64;
 
 /// Appends `v` as `{}` would write `v + 0.0` (so `-0` is `0`).
+// Inlined into the record loop: the call's saved registers cost compose
+// 54 instructions a line (callgrind).
+#[inline]
 pub fn write_shortest(out: &mut Vec<u8>, v: f64) {
     // Adding +0.0 turns -0.0 into +0.0 and leaves every other value, NaN
     // aside, as it is.
