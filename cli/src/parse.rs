@@ -191,6 +191,14 @@ fn fast_numbers<const N: usize>(line: &[u8]) -> Option<[f64; N]> {
 /// The index of the first byte at or after `at` that is not a separator,
 /// and how many commas were passed.
 fn skip_separators(line: &[u8], mut at: usize) -> (usize, usize) {
+    // The usual separator, one comma, without the loop.
+    if line.get(at) == Some(&b',')
+        && line
+            .get(at + 1)
+            .is_some_and(|&b| !SEPARATOR[usize::from(b)])
+    {
+        return (at + 1, 1);
+    }
     let mut commas = 0;
     while let Some(&b) = line.get(at) {
         if !SEPARATOR[usize::from(b)] {
