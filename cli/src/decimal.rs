@@ -4,13 +4,17 @@
 //! `str::parse::<f64>` gives, and declining (`None`) everything else so
 //! that the caller falls back to fast-float2.
 //!
-//! Why our own: fast-float2 spent ~220 instructions a value, half the
-//! parsing time of a 9-field line, on generality these fields do not need.
-//! Three steps, each exact:
+//! Why our own: fast-float2 spent ~220 instructions a value (~280 with the
+//! loop around it), most of the parsing time of a 9-field line, on
+//! generality these fields do not need; the whole field now takes ~135
+//! (callgrind, `scripts/bench_cli.py --callgrind`). Three steps, each exact:
 //!
-//! - digits: 8 bytes a load, the count of leading digits from a bit test
-//!   (no loop over bytes), their value from three multiplies; at most 19
-//!   significant digits, so the significand `w` is exact in a `u64`;
+//! - digits: the usual field, `[-]D.` and 16 or more digits (what `{}`
+//!   writes for a sine, a cosine or an angle in radians), has its 16
+//!   checked and combined with SSE2 on x86-64; otherwise 8 bytes a load,
+//!   the count of leading digits from a bit test (no loop over bytes), their
+//!   value from three multiplies. At most 19 significant digits, so the
+//!   significand `w` is exact in a `u64`;
 //! - Clinger's fast path: `w <= 2^53` and `|q| <= 22` (value `w * 10^q`):
 //!   `w` and `10^|q|` are exact `f64`s, so one multiply or divide,
 //!   correctly rounded, is the correctly rounded value;
