@@ -45,16 +45,17 @@
 //!
 //! `cargo run --release -p rotseq-benches --example quaternion_route`
 //! (`benches/examples/quaternion_route.rs`; ZXY, 4096 uniform quaternions,
-//! min of 300 interleaved rounds, on a shared 2-core machine): f64 38.8 ns
-//! per quaternion against 46.6 ns by the matrix route (0.83x; decomposing
-//! a ready matrix 37.5 ns), checked 41.4 ns against 61.0 ns (0.68x;
-//! `Zxy::decompose(&UnitQuaternion)`, which takes this route, 39.5 ns, by
-//! the matrix route 54.7 ns); f32 31.0 ns against 41.9 ns
-//! (0.74x). Instructions (callgrind, load
-//! independent): 394 against 438 (f64), 421 against 571 (checked), 310
-//! against 371 (f32). Accuracy over all 48 forms, 2000 quaternions each,
+//! min of 300 interleaved rounds, on a shared 2-core machine; the run in
+//! BENCHMARKS.md, with the scalar atan2 pair kernel): f64 28.6 ns per
+//! quaternion against 34.0 ns by the matrix route (0.84x; decomposing a
+//! ready matrix 24.8 ns), checked 30.9 ns against 47.6 ns (0.65x;
+//! `Zxy::decompose(&UnitQuaternion)`, which takes this route, 30.2 ns);
+//! f32 26.6 ns against 30.1 ns (0.89x). Instructions (callgrind, load
+//! independent, measured before the pair kernel): 394 against 438 (f64),
+//! 421 against 571 (checked), 310 against 371 (f32). Accuracy over all 48
+//! forms, 2000 quaternions each,
 //! uniform, 1e-13 to 1e-7 rad from lock and at lock: the rebuilt
-//! quaternion within 2.02 eps of the input (the matrix route 2.35) in
+//! quaternion within 2.02 eps of the input (the matrix route 2.14) in
 //! f64, 1.53 eps (1.58) in f32; the rebuilt matrix within 3.05 eps of the
 //! input's (f32, against f64 arithmetic; the matrix route 3.00): inside
 //! the 4 eps guarantee. Where the two routes' lock states differ (exact
