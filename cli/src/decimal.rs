@@ -574,25 +574,7 @@ static POW5: [(u64, u64); (MAX_Q - MIN_Q + 1) as usize] = [
 mod tests {
     use super::*;
 
-    /// xorshift64: reproducible strings without a dependency.
-    struct Rng(u64);
-
-    impl Rng {
-        fn next(&mut self) -> u64 {
-            self.0 ^= self.0 << 13;
-            self.0 ^= self.0 >> 7;
-            self.0 ^= self.0 << 17;
-            self.0
-        }
-        fn below(&mut self, n: u64) -> u64 {
-            self.next() % n
-        }
-        fn digits(&mut self, out: &mut String, n: u64) {
-            for _ in 0..n {
-                out.push(char::from(b'0' + self.below(10) as u8));
-            }
-        }
-    }
+    use crate::test_rng::Rng;
 
     /// Millions in release; fewer in debug, where the same sweep would
     /// take minutes (`cargo test --workspace` still runs it).

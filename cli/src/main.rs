@@ -11,6 +11,8 @@ mod output;
 mod parse;
 mod plot;
 mod stream;
+#[cfg(test)]
+mod test_rng;
 
 use clap::{ArgGroup, Args, Parser, Subcommand, ValueEnum};
 use rotseq::{Form, FormulaFormat, SequenceKind};

@@ -159,17 +159,7 @@ mod tests {
         String::from_utf8(out).unwrap()
     }
 
-    /// xorshift64: reproducible values without a dependency.
-    struct Rng(u64);
-
-    impl Rng {
-        fn next(&mut self) -> u64 {
-            self.0 ^= self.0 << 13;
-            self.0 ^= self.0 >> 7;
-            self.0 ^= self.0 << 17;
-            self.0
-        }
-    }
+    use crate::test_rng::Rng;
 
     #[test]
     fn examples_in_display_notation() {

@@ -385,20 +385,7 @@ mod tests {
         );
     }
 
-    /// xorshift64: reproducible random lines without a dependency.
-    struct Rng(u64);
-
-    impl Rng {
-        fn next(&mut self) -> u64 {
-            self.0 ^= self.0 << 13;
-            self.0 ^= self.0 >> 7;
-            self.0 ^= self.0 << 17;
-            self.0
-        }
-        fn pick<'a>(&mut self, from: &[&'a str]) -> &'a str {
-            from[(self.next() % from.len() as u64) as usize]
-        }
-    }
+    use crate::test_rng::Rng;
 
     /// The one-pass reading must give what the rules give, value for value
     /// (bit for bit) and error for error, on lines mixing every separator
