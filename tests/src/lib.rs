@@ -152,6 +152,19 @@ impl Rng {
     }
 }
 
+/// Random angles at least 0.05 rad from gimbal lock (a2 in the free part
+/// of its range: Cardan [-pi/2, pi/2], Euler [0, pi]; a1, a3 in [-pi, pi)),
+/// where every library's angles are determined by the matrix and must agree.
+pub fn free_angles(k: rotseq::SequenceKind, rng: &mut Rng) -> [f64; 3] {
+    use std::f64::consts::PI;
+    let a2 = if k.is_euler() {
+        rng.range(0.05, PI - 0.05)
+    } else {
+        rng.range(-PI / 2.0 + 0.05, PI / 2.0 - 0.05)
+    };
+    [rng.range(-PI, PI), a2, rng.range(-PI, PI)]
+}
+
 /// Axis indices of a built-in sequence.
 pub fn axis_indices(k: rotseq::SequenceKind) -> [usize; 3] {
     k.axes().map(|a| a as usize)

@@ -12,7 +12,7 @@ use rotseq::{
     VectorIntrinsic, Xyz, Zxy,
 };
 use rotseq_tests::plain::{M3, angle_diff, max_diff};
-use rotseq_tests::{Rng, all_forms, axis_indices};
+use rotseq_tests::{Rng, all_forms, axis_indices, free_angles};
 use std::f64::consts::PI;
 
 const ALL_ROT: [EulerRot; 24] = {
@@ -22,17 +22,6 @@ const ALL_ROT: [EulerRot; 24] = {
         XYZEx, XZYEx, ZYZEx, ZXZEx, YXYEx, YZYEx, XYXEx, XZXEx,
     ]
 };
-
-/// Angles 0.05 rad or more from gimbal lock, where every library's angles
-/// are determined by the matrix and must agree.
-fn free_angles(k: SequenceKind, rng: &mut Rng) -> [f64; 3] {
-    let a2 = if k.is_euler() {
-        rng.range(0.05, PI - 0.05)
-    } else {
-        rng.range(-PI / 2.0 + 0.05, PI / 2.0 - 0.05)
-    };
-    [rng.range(-PI, PI), a2, rng.range(-PI, PI)]
-}
 
 fn rows_of_dmat3(m: &DMat3) -> M3 {
     std::array::from_fn(|i| std::array::from_fn(|j| m.col(j)[i]))

@@ -14,7 +14,7 @@ use rotseq::{
     check,
 };
 use rotseq_tests::plain::angle_diff;
-use rotseq_tests::{Rng, all_forms, axis_indices, singular_middles};
+use rotseq_tests::{Rng, all_forms, axis_indices, free_angles, singular_middles};
 use std::f64::consts::PI;
 
 /// The quaternion of `a` in `form`, from elementary rotations: V_e(a) is
@@ -49,15 +49,6 @@ fn direct<T: Real>(k: SequenceKind, f: Form, q: [T; 4]) -> Decomposition<T> {
 
 fn matrix<T: Real>(k: SequenceKind, f: Form, q: [T; 4]) -> Decomposition<T> {
     k.decompose_unchecked(f, &quaternion_rows(q[0], q[1], q[2], q[3]))
-}
-
-fn free_angles(k: SequenceKind, rng: &mut Rng) -> [f64; 3] {
-    let a2 = if k.is_euler() {
-        rng.range(0.05, PI - 0.05)
-    } else {
-        rng.range(-PI / 2.0 + 0.05, PI / 2.0 - 0.05)
-    };
-    [rng.range(-PI, PI), a2, rng.range(-PI, PI)]
 }
 
 /// Away from lock the direct route gives back the angles the quaternion

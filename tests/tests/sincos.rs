@@ -6,23 +6,7 @@
 //! itself and the non-finite values.
 
 use rotseq::{SIN_COS_BOUND, sin_cos};
-use rotseq_tests::{ulps32, ulps64};
-
-/// A small deterministic generator (splitmix64), so failures reproduce.
-struct Rng(u64);
-impl Rng {
-    fn next(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-    /// Uniform in [-r, r].
-    fn uniform(&mut self, r: f64) -> f64 {
-        ((self.next() >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0) * r
-    }
-}
+use rotseq_tests::{Rng, ulps32, ulps64};
 
 /// Worst ulp distance from libm's sin and cos over `xs` (f64), with the
 /// argument where it occurs.
@@ -55,9 +39,12 @@ fn f64_within_one_ulp_of_libm_on_dense_and_random_sets() {
     assert!(w <= 1, "grid: {w} ulp at {at:e}");
     // Uniform over the whole range, and over a few magnitudes near zero.
     let mut rng = Rng(1);
-    let (w, at) = worst64((0..200_000).map(|_| rng.uniform(SIN_COS_BOUND)));
+    let (w, at) = worst64((0..200_000).map(|_| rng.range(-SIN_COS_BOUND, SIN_COS_BOUND)));
     assert!(w <= 1, "uniform: {w} ulp at {at:e}");
-    let (w, at) = worst64((0..200_000).map(|i| rng.uniform(10f64.powi(-(i % 20)))));
+    let (w, at) = worst64((0..200_000).map(|i| {
+        let r = 10f64.powi(-(i % 20));
+        rng.range(-r, r)
+    }));
     assert!(w <= 1, "small: {w} ulp at {at:e}");
 }
 
@@ -124,7 +111,7 @@ fn f64_special_values() {
     // Every result is in [-1, 1] (the rounding never overshoots).
     let mut rng = Rng(2);
     for _ in 0..100_000 {
-        let (s, c) = sin_cos(rng.uniform(100.0));
+        let (s, c) = sin_cos(rng.range(-100.0, 100.0));
         assert!(s.abs() <= 1.0 && c.abs() <= 1.0);
     }
 }
@@ -144,9 +131,9 @@ fn f32_within_one_ulp_of_the_correctly_rounded_value() {
     let n = 400_000;
     for i in 0..n {
         let x = if i % 2 == 0 {
-            rng.uniform(30.0) as f32
+            rng.range(-30.0, 30.0) as f32
         } else {
-            rng.uniform(SIN_COS_BOUND) as f32
+            rng.range(-SIN_COS_BOUND, SIN_COS_BOUND) as f32
         };
         let d = check(x);
         assert!(d <= 1, "{d} ulp at {x:e}");
