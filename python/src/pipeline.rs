@@ -5,7 +5,7 @@
 
 use rayon::prelude::*;
 use rotseq::batch::{self, BatchReal};
-use rotseq::{Angles, Decomposition, Form, RotationError, SequenceKind, check_rotation};
+use rotseq::{Decomposition, Form, RotationError, SequenceKind, check_rotation};
 
 /// A row-major 3x3 matrix, as rotseq takes it.
 pub type Matrix<T> = [[T; 3]; 3];
@@ -334,7 +334,11 @@ pub fn decompose_trial<T: Float>(
 }
 
 /// Composes every angle triple of `angles` (radians, or degrees when
-/// `degrees`) in `form` into `out`.
+/// `degrees`) in `form` into `out`, by rotseq's SIMD batch compose
+/// (`SequenceKind::compose_batch`: vector sin/cos on the widest lanes the
+/// CPU has, the scalar compose for blocks holding a non-finite or huge
+/// angle), a block of [`BLOCK`] triples at a time; degrees are scaled into
+/// a per-block buffer first, so the input array is never copied whole.
 pub fn compose<T: Float>(
     angles: &[[T; 3]],
     kind: SequenceKind,
@@ -343,11 +347,14 @@ pub fn compose<T: Float>(
     out: &mut [Matrix<T>],
 ) {
     debug_assert_eq!(angles.len(), out.len());
-    let scale = if degrees { T::RAD_PER_DEG } else { T::ONE };
     let block = |(a, o): (&[[T; 3]], &mut [Matrix<T>])| {
-        for (a, o) in a.iter().zip(o) {
-            *o = kind.compose_rows(form, Angles::new(a[0] * scale, a[1] * scale, a[2] * scale));
-        }
+        // Lengths are equal block by block, so compose_batch cannot refuse.
+        let _ = if degrees {
+            let scaled: Vec<[T; 3]> = a.iter().map(|t| t.map(|x| x * T::RAD_PER_DEG)).collect();
+            kind.compose_batch(form, &scaled, o)
+        } else {
+            kind.compose_batch(form, a, o)
+        };
     };
     if angles.len() >= PARALLEL_MIN {
         angles
@@ -355,7 +362,9 @@ pub fn compose<T: Float>(
             .zip(out.par_chunks_mut(BLOCK))
             .for_each(block);
     } else {
-        block((angles, out));
+        for pair in angles.chunks(BLOCK).zip(out.chunks_mut(BLOCK)) {
+            block(pair);
+        }
     }
 }
 

@@ -160,6 +160,26 @@ def test_degrees(rng):
     assert np.abs(d.angles - np.rad2deg(a)).max() < 1e-10
 
 
+def test_compose_batch_paths(rng):
+    """compose runs rotseq's SIMD batch compose block by block (in parallel
+    from 65,536 triples); every block, the degrees buffer, the blocks that
+    hold a huge or non-finite angle (the scalar compose) and float32 agree
+    with SciPy."""
+    n = 70_001
+    a = rng.uniform(-720, 720, size=(n, 3))
+    a[5, 0] = 1e6  # beyond the lanes' reduction: that block goes scalar
+    a[70_000, 2] = np.nan
+    m = rotseq.compose(a, "YXZ", "vector-extrinsic", degrees=True)
+    want = scipy_compose("YXZ", "vector-extrinsic", np.deg2rad(a))
+    finite = np.isfinite(a).all(axis=1)
+    assert np.abs(m[finite] - want[finite]).max() < 4 * EPS64
+    assert np.isnan(m[~finite]).any(axis=(1, 2)).all()
+    m32 = rotseq.compose(np.deg2rad(a[:9000]).astype(np.float32), "YXZ", "vector-extrinsic")
+    assert m32.dtype == np.float32
+    want32 = scipy_compose("YXZ", "vector-extrinsic", np.deg2rad(a[:9000]).astype(np.float32))
+    assert np.abs(m32 - want32).max() < 4 * EPS32
+
+
 def test_joint_angles(rng):
     n = 50
     prox = Rotation.random(n, random_state=1).as_matrix()
