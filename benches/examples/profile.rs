@@ -242,9 +242,10 @@ fn main() {
         }
         "interleave_batch" => interleave_batch(ms),
         "big_batch" => big_batch(),
+        "stream_sizes" => stream_sizes(),
         "none" => {}
         _ => eprintln!(
-            "usage: profile floor|scalar|checked|scalar32|glam|glam32 [SEQ]|batch|angles|batch32|angles32|ratios [SEQ|all]|interleave_batch|big_batch|compose|compose_glam|compose_batch|compose_none|none"
+            "usage: profile floor|scalar|checked|scalar32|glam|glam32 [SEQ]|batch|angles|batch32|angles32|ratios [SEQ|all]|interleave_batch|big_batch|stream_sizes|compose|compose_glam|compose_batch|compose_none|none"
         ),
     }
     println!("{acc}");
@@ -349,6 +350,7 @@ fn big_batch() {
     let ms = rotseq_benches::rotations(BIG, 43);
     let mut out = rotseq::batch::buffer::<f64>(BIG);
     let (mut angles, mut locked) = (vec![[0.0; 3]; BIG], vec![false; BIG]);
+    let (mut angles2, mut locked2) = (vec![[0.0; 3]; BIG], vec![false; BIG]);
     let (mut out24, mut out48) = (vec![[0.0f64; 3]; BIG], vec![[0.0f64; 6]; BIG]);
     let t = interleaved(
         40,
@@ -375,6 +377,18 @@ fn big_batch() {
                 Zxy::decompose_batch(VectorIntrinsic, black_box(&ms), &mut out).expect("lengths")
             },
             &mut || {
+                // The angles layout with normal stores (streaming off).
+                rotseq::batch::set_stream_min_bytes(usize::MAX);
+                Zxy::decompose_batch_angles(
+                    VectorIntrinsic,
+                    black_box(&ms),
+                    &mut angles2,
+                    &mut locked2,
+                )
+                .expect("lengths");
+                rotseq::batch::set_stream_min_bytes(1 << 20);
+            },
+            &mut || {
                 for (m, o) in black_box(&ms).iter().zip(&mut out48) {
                     let r = [m[0][0] + m[0][1], m[0][2] + m[1][0], m[1][1] + m[1][2]];
                     *o = [r[0], r[1], r[2], m[2][0], m[2][1], m[2][2]];
@@ -393,7 +407,72 @@ fn big_batch() {
     println!(
         "Decomposition {:.2} ns, floor read 72 + write 48 {:.2} ns, ratio {:.3}",
         ns[2],
-        ns[3],
-        t[2] / t[3]
+        ns[4],
+        t[2] / t[4]
     );
+    println!(
+        "angles, normal stores (streaming off) {:.2} ns, ratio to the floor {:.3}, streamed/normal {:.3}",
+        ns[3],
+        t[3] / t[1],
+        t[0] / t[3]
+    );
+    assert_eq!(
+        (&angles, &locked),
+        (&angles2, &locked2),
+        "streamed and normal differ"
+    );
+}
+
+/// The angles layout (ZXY vector intrinsic, f64) with and without
+/// streaming stores, at sizes around the streaming threshold (1 MiB of
+/// angles, 43,691 matrices), interleaved with its read+write floor (normal
+/// stores): ns per matrix, minimum of the rounds.
+fn stream_sizes() {
+    use rotseq::batch::set_stream_min_bytes;
+    for n in [
+        4096usize, 16_384, 32_768, 65_536, 131_072, 524_288, 2_000_000,
+    ] {
+        let ms = rotseq_benches::rotations(n, 43);
+        let (mut a1, mut l1) = (vec![[0.0; 3]; n], vec![false; n]);
+        let (mut a2, mut l2) = (vec![[0.0; 3]; n], vec![false; n]);
+        let mut out24 = vec![[0.0f64; 3]; n];
+        let rounds = (200_000_000 / (n * 100)).clamp(20, 2000);
+        let t = interleaved(
+            rounds,
+            [
+                &mut || {
+                    set_stream_min_bytes(0);
+                    Zxy::decompose_batch_angles(VectorIntrinsic, black_box(&ms), &mut a1, &mut l1)
+                        .expect("lengths");
+                },
+                &mut || {
+                    set_stream_min_bytes(usize::MAX);
+                    Zxy::decompose_batch_angles(VectorIntrinsic, black_box(&ms), &mut a2, &mut l2)
+                        .expect("lengths");
+                },
+                &mut || {
+                    for (m, o) in black_box(&ms).iter().zip(&mut out24) {
+                        *o = [
+                            m[0][0] + m[0][1] + m[0][2],
+                            m[1][0] + m[1][1] + m[1][2],
+                            m[2][0] + m[2][1] + m[2][2],
+                        ];
+                    }
+                },
+            ],
+        );
+        set_stream_min_bytes(1 << 20);
+        assert_eq!((&a1, &l1), (&a2, &l2), "streamed and normal differ");
+        black_box(&out24);
+        let ns = t.map(|s| s / n as f64 * 1e9);
+        println!(
+            "{n:>9} matrices: streamed {:.2} ns, normal {:.2} ns, streamed/normal {:.3}, floor {:.2} ns, streamed/floor {:.3}, normal/floor {:.3}",
+            ns[0],
+            ns[1],
+            t[0] / t[1],
+            ns[2],
+            t[0] / t[2],
+            t[1] / t[2]
+        );
+    }
 }

@@ -65,6 +65,7 @@ use crate::{
     VectorExtrinsic, VectorIntrinsic,
 };
 use core::fmt;
+use core::sync::atomic::{AtomicUsize, Ordering};
 use decompose::LaneDecomposition;
 use lanes::Lanes;
 
@@ -277,7 +278,7 @@ fn scalar_slice<S: Sequence, F: LaneForm, T: Real>(
 macro_rules! batch_real {
     (
         $t:ty, $decompose:ident, $angles:ident, $atan2_slice:ident,
-        $decompose512:ident, $angles512:ident, $atan2_slice512:ident,
+        $decompose512:ident, $angles512:ident, $angles512_stream:ident, $atan2_slice512:ident,
         $compose:ident, $compose512:ident
     ) => {
         impl BatchReal for $t {
@@ -360,6 +361,11 @@ macro_rules! batch_real {
                     match level {
                         // SAFETY (both): as in `decompose_slice_at`.
                         SimdLevel::Avx512 => {
+                            if streams(core::mem::size_of_val(angles)) {
+                                return unsafe {
+                                    x86::$angles512_stream::<S, F>(input, angles, locked)
+                                };
+                            }
                             return unsafe { x86::$angles512::<S, F>(input, angles, locked) };
                         }
                         SimdLevel::Avx2Fma => {
@@ -395,6 +401,7 @@ batch_real!(
     atan2_slice_f64,
     decompose_f64_512,
     angles_f64_512,
+    angles_f64_512_stream,
     atan2_slice_f64_512,
     compose_f64,
     compose_f64_512
@@ -406,10 +413,35 @@ batch_real!(
     atan2_slice_f32,
     decompose_f32_512,
     angles_f32_512,
+    angles_f32_512_stream,
     atan2_slice_f32_512,
     compose_f32,
     compose_f32_512
 );
+
+/// Angle output size in bytes from which the AVX-512 angles layout writes
+/// with streaming stores (which skip reading the output's cache lines
+/// before writing them, but leave the output out of cache): 1 MiB, where
+/// the 72-byte-per-matrix input (3 MiB) is already past a 2 MiB L2.
+const STREAM_MIN_BYTES: usize = 1 << 20;
+
+/// The threshold in use (hidden: tests and benches lower it to run the
+/// streaming path on small batches, or raise it to switch it off).
+static STREAM_MIN: AtomicUsize = AtomicUsize::new(STREAM_MIN_BYTES);
+
+/// Sets the angle output size in bytes from which the AVX-512 angles
+/// layout streams (hidden, for tests and benches: 1 MiB by default, 0
+/// always, `usize::MAX` never). Results are the same bits
+/// either way; only speed differs.
+#[doc(hidden)]
+pub fn set_stream_min_bytes(bytes: usize) {
+    STREAM_MIN.store(bytes, Ordering::Relaxed);
+}
+
+#[cfg_attr(not(target_arch = "x86_64"), allow(dead_code))]
+fn streams(out_bytes: usize) -> bool {
+    out_bytes >= STREAM_MIN.load(Ordering::Relaxed)
+}
 
 fn check_len(input: usize, output: usize) -> Result<(), LengthMismatch> {
     if input == output {

@@ -697,3 +697,162 @@ runs!(
     f32,
     16
 );
+
+// Streaming (non-temporal) stores for the angles layout on AVX-512, for
+// batches far larger than the caches: a normal store first reads the
+// output's cache line for ownership (24 bytes more read per f64 matrix,
+// on top of the 72 read and 24 written); a streaming store writes whole
+// lines without reading them. Whole lines need the block's three angle
+// vectors interleaved into `[a1, a2, a3]` order in registers (two
+// two-source permutes per output vector) and a 64-byte aligned
+// destination: a block of 8 f64 or 16 f32 matrices is exactly three
+// lines, so once the first streamed block is aligned all are.
+
+/// The permute tables that interleave three vectors of `N` lanes (a1, a2,
+/// a3) into the three vectors of `[a1, a2, a3]` per lane: for output
+/// vector j, first a1 and a2 into place (`[2j]`, a3's slots don't care),
+/// then a3 over that (`[2j + 1]`). In a two-source permute, index i < N
+/// takes lane i of the first source, N + i lane i of the second.
+const fn interleave3<const N: usize>() -> [[u32; N]; 6] {
+    let mut t = [[0u32; N]; 6];
+    let mut j = 0;
+    while j < 3 {
+        let mut i = 0;
+        while i < N {
+            let p = N * j + i;
+            let (m, c) = ((p / 3) as u32, p % 3);
+            let n = N as u32;
+            t[2 * j][i] = match c {
+                0 => m,
+                1 => n + m,
+                _ => 0,
+            };
+            t[2 * j + 1][i] = if c == 2 { n + m } else { i as u32 };
+            i += 1;
+        }
+        j += 1;
+    }
+    t
+}
+
+/// [`interleave3`] for 8 f64 lanes, widened to the 64-bit indices
+/// `_mm512_permutex2var_pd` reads.
+const IDX_F64: [[u64; 8]; 6] = {
+    let t = interleave3::<8>();
+    let mut w = [[0u64; 8]; 6];
+    let mut j = 0;
+    while j < 6 {
+        let mut i = 0;
+        while i < 8 {
+            w[j][i] = t[j][i] as u64;
+            i += 1;
+        }
+        j += 1;
+    }
+    w
+};
+
+/// [`interleave3`] for 16 f32 lanes.
+const IDX_F32: [[u32; 16]; 6] = interleave3::<16>();
+
+impl F64x8 {
+    /// Streams `[a1, a2, a3]` of the 8 lanes to the three 64-byte lines at
+    /// `dst`.
+    ///
+    /// # Safety
+    /// `dst` is 64-byte aligned and 24 f64 are writable there; AVX-512 F.
+    #[inline(always)]
+    unsafe fn stream3(a: [Self; 3], dst: *mut f64) {
+        // SAFETY: as the caller promised; the tables are 64 bytes each.
+        unsafe {
+            for j in 0..3 {
+                let i0 = _mm512_loadu_si512(IDX_F64[2 * j].as_ptr().cast());
+                let i1 = _mm512_loadu_si512(IDX_F64[2 * j + 1].as_ptr().cast());
+                let t = _mm512_permutex2var_pd(a[0].0, i0, a[1].0);
+                _mm512_stream_pd(dst.add(8 * j), _mm512_permutex2var_pd(t, i1, a[2].0));
+            }
+        }
+    }
+}
+
+impl F32x16 {
+    /// Streams `[a1, a2, a3]` of the 16 lanes to the three 64-byte lines at
+    /// `dst`.
+    ///
+    /// # Safety
+    /// `dst` is 64-byte aligned and 48 f32 are writable there; AVX-512 F.
+    #[inline(always)]
+    unsafe fn stream3(a: [Self; 3], dst: *mut f32) {
+        // SAFETY: as the caller promised; the tables are 64 bytes each.
+        unsafe {
+            for j in 0..3 {
+                let i0 = _mm512_loadu_si512(IDX_F32[2 * j].as_ptr().cast());
+                let i1 = _mm512_loadu_si512(IDX_F32[2 * j + 1].as_ptr().cast());
+                let t = _mm512_permutex2var_ps(a[0].0, i0, a[1].0);
+                _mm512_stream_ps(dst.add(16 * j), _mm512_permutex2var_ps(t, i1, a[2].0));
+            }
+        }
+    }
+}
+
+macro_rules! streams {
+    ($angles_stream:ident, $angles:ident, $name:ident, $t:ty, $n:literal) => {
+        /// The angles-only slice loop with streaming stores (see above):
+        /// the leading matrices up to the first 64-byte boundary of
+        /// `angles` and the tail go through the normal loop, the blocks in
+        /// between are streamed. The same lane code on the same blocks'
+        /// values, so the results are bit for bit those of the normal
+        /// loop (a block's lanes do not depend on each other).
+        ///
+        /// # Safety
+        /// AVX-512 F + DQ must be available; the three slices have equal
+        /// lengths.
+        #[target_feature(enable = "avx512f,avx512dq")]
+        pub(super) unsafe fn $angles_stream<S: BatchSequence, F: LaneForm>(
+            input: &[[[$t; 3]; 3]],
+            angles: &mut [[$t; 3]],
+            locked: &mut [bool],
+        ) {
+            // 3 * size_of::<$t>() * k mod 64 reaches every multiple of
+            // align_of::<$t>() for k < $n, so some k < $n aligns.
+            let addr = angles.as_ptr() as usize;
+            let peel = (0..$n)
+                .find(|k| (addr + k * core::mem::size_of::<[$t; 3]>()) % 64 == 0)
+                .unwrap_or(0)
+                .min(input.len());
+            let (head_in, input) = input.split_at(peel);
+            let (head_a, angles) = angles.split_at_mut(peel);
+            let (head_l, locked) = locked.split_at_mut(peel);
+            // SAFETY: the features as promised; equal lengths.
+            unsafe { $angles::<S, F>(head_in, head_a, head_l) };
+            let mut blocks = input.chunks_exact($n);
+            let mut outs = angles.chunks_exact_mut($n);
+            let mut locks = locked.chunks_exact_mut($n);
+            for ((ms, a), l) in (&mut blocks).zip(&mut outs).zip(&mut locks) {
+                let ms: &[[[$t; 3]; 3]; $n] = ms.try_into().expect("chunks_exact");
+                let m = $name::block(ms);
+                let d: LaneDecomposition<$name> = F::lanes::<S, $name>(&m);
+                // SAFETY: `a` is $n angle triples (three 64-byte lines),
+                // 64-byte aligned after the peel.
+                unsafe { $name::stream3([d.a1, d.a2, d.a3], a.as_mut_ptr().cast::<$t>()) };
+                for (l, h) in l.iter_mut().zip(d.h.store()) {
+                    *l = is_locked(h);
+                }
+            }
+            // Streaming stores are weakly ordered: fence them before the
+            // caller (or another thread) can read the output.
+            _mm_sfence();
+            // SAFETY: as for the head.
+            unsafe {
+                $angles::<S, F>(
+                    blocks.remainder(),
+                    outs.into_remainder(),
+                    locks.into_remainder(),
+                )
+            };
+        }
+    };
+}
+
+streams!(angles_f64_512_stream, angles_f64_512, F64x8, f64, 8);
+streams!(angles_f32_512_stream, angles_f32_512, F32x16, f32, 16);
