@@ -795,6 +795,8 @@ impl F32x16 {
     }
 }
 
+const PREFETCH: usize = 4;
+
 macro_rules! streams {
     ($angles_stream:ident, $angles:ident, $name:ident, $t:ty, $n:literal) => {
         /// The angles-only slice loop with streaming stores (see above):
@@ -830,6 +832,11 @@ macro_rules! streams {
             let mut locks = locked.chunks_exact_mut($n);
             for ((ms, a), l) in (&mut blocks).zip(&mut outs).zip(&mut locks) {
                 let ms: &[[[$t; 3]; 3]; $n] = ms.try_into().expect("chunks_exact");
+                let ahead = ms.as_ptr().wrapping_add(PREFETCH * $n).cast::<i8>();
+                for line in 0..core::mem::size_of_val(ms) / 64 {
+                    // A hint, never a fault: past the end it is dropped.
+                    _mm_prefetch::<_MM_HINT_T0>(ahead.wrapping_add(64 * line));
+                }
                 let m = $name::block(ms);
                 let d: LaneDecomposition<$name> = F::lanes::<S, $name>(&m);
                 // SAFETY: `a` is $n angle triples (three 64-byte lines),
