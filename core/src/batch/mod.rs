@@ -332,14 +332,18 @@ macro_rules! batch_real {
                 assert_eq!(input.len(), out.len());
                 #[cfg(target_arch = "x86_64")]
                 if available(level) {
+                    // Far out of cache: as many matrices as the angles
+                    // layout streams from (its output is a third of the
+                    // input).
+                    let far = streams(core::mem::size_of_val(input) / 3);
                     match level {
                         // SAFETY (both): the lanes' features were detected
                         // (`available`); the lengths are equal.
                         SimdLevel::Avx512 => {
-                            return unsafe { x86::$decompose512::<S, F>(input, out) };
+                            return unsafe { x86::$decompose512::<S, F>(input, out, far) };
                         }
                         SimdLevel::Avx2Fma => {
-                            return unsafe { x86::$decompose::<S, F>(input, out) };
+                            return unsafe { x86::$decompose::<S, F>(input, out, far) };
                         }
                         SimdLevel::Scalar => {}
                     }

@@ -541,6 +541,23 @@ impl F32x16 {
     }
 }
 
+/// How many blocks ahead the loops for batches far larger than the caches
+/// prefetch their input: 4 (2.3 KB) measured best on the streaming angles
+/// loop (`profile big_batch`: angles over its floor 1.02-1.06; 2 blocks
+/// 1.12-1.18, 8 blocks 1.12-1.14, 16 blocks 1.24-1.27, none 1.13-1.46).
+const PREFETCH: usize = 4;
+
+/// Prefetches the block [`PREFETCH`] blocks after `ms` (a hint: past the
+/// end of the input it is dropped, never a fault).
+#[inline(always)]
+fn prefetch_ahead<B>(ms: &B) {
+    let ahead = (ms as *const B).wrapping_add(PREFETCH).cast::<i8>();
+    for line in 0..core::mem::size_of::<B>() / 64 {
+        // SAFETY: SSE is part of x86_64; a prefetch reads nothing.
+        unsafe { _mm_prefetch::<_MM_HINT_T0>(ahead.wrapping_add(64 * line)) };
+    }
+}
+
 macro_rules! runs {
     (
         $feat:literal, $decompose:ident, $angles:ident, $atan2_slice:ident,
@@ -552,6 +569,9 @@ macro_rules! runs {
         /// writes one scalar `Decomposition` per matrix. The tail is padded
         /// with identity matrices.
         ///
+        /// With `far` (a batch far larger than the caches) each block also
+        /// prefetches the input [`PREFETCH`] blocks ahead.
+        ///
         /// # Safety
         /// The lanes' features must be available; `input` and `out` have
         /// equal lengths.
@@ -559,6 +579,7 @@ macro_rules! runs {
         pub(super) unsafe fn $decompose<S: BatchSequence, F: LaneForm>(
             input: &[[[$t; 3]; 3]],
             out: &mut [Decomposition<$t>],
+            far: bool,
         ) {
             #[inline(always)]
             fn block<S: BatchSequence, F: LaneForm>(
@@ -577,6 +598,9 @@ macro_rules! runs {
             let mut outs = out.chunks_exact_mut($n);
             for (ms, o) in (&mut blocks).zip(&mut outs) {
                 let ms: &[[[$t; 3]; 3]; $n] = ms.try_into().expect("chunks_exact");
+                if far {
+                    prefetch_ahead(ms);
+                }
                 block::<S, F>(ms, o);
             }
             let rest = blocks.remainder();
@@ -795,8 +819,6 @@ impl F32x16 {
     }
 }
 
-const PREFETCH: usize = 4;
-
 macro_rules! streams {
     ($angles_stream:ident, $angles:ident, $name:ident, $t:ty, $n:literal) => {
         /// The angles-only slice loop with streaming stores (see above):
@@ -832,11 +854,7 @@ macro_rules! streams {
             let mut locks = locked.chunks_exact_mut($n);
             for ((ms, a), l) in (&mut blocks).zip(&mut outs).zip(&mut locks) {
                 let ms: &[[[$t; 3]; 3]; $n] = ms.try_into().expect("chunks_exact");
-                let ahead = ms.as_ptr().wrapping_add(PREFETCH * $n).cast::<i8>();
-                for line in 0..core::mem::size_of_val(ms) / 64 {
-                    // A hint, never a fault: past the end it is dropped.
-                    _mm_prefetch::<_MM_HINT_T0>(ahead.wrapping_add(64 * line));
-                }
+                prefetch_ahead(ms);
                 let m = $name::block(ms);
                 let d: LaneDecomposition<$name> = F::lanes::<S, $name>(&m);
                 // SAFETY: `a` is $n angle triples (three 64-byte lines),
