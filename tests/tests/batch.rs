@@ -718,3 +718,85 @@ fn multiples_of_rotations_in_mixed_blocks_f64_and_f32() {
     multiples_in_mixed_blocks::<rotseq::Zxy, VectorIntrinsic, f32>(|x| x as f32);
     multiples_in_mixed_blocks::<rotseq::Yzy, FrameExtrinsic, f32>(|x| x as f32);
 }
+
+/// `n` matrices of `inputs` (free, near lock with noise, exactly locked,
+/// mixed within blocks) in `T`.
+fn many<T: batch::BatchReal>(
+    k: SequenceKind,
+    f: Form,
+    n: usize,
+    cast: fn(f64) -> T,
+) -> Vec<[[T; 3]; 3]> {
+    let mut rng = Rng(29);
+    let mut v = Vec::with_capacity(n);
+    while v.len() < n {
+        v.extend(
+            inputs(k, f, &mut rng)
+                .iter()
+                .map(|m| m.map(|r| r.map(cast))),
+        );
+    }
+    v.truncate(n);
+    v
+}
+
+/// The AVX-512 angles layout's streaming stores (large batches; forced on
+/// small ones with the hidden threshold), with the destination starting
+/// at every offset within a 64-byte line and tails of every length: bit
+/// for bit the angles and lock flags of the AVX2 lanes (which never
+/// stream, and agree with AVX-512 bit for bit) and of the `Decomposition`
+/// layout (which prefetches at these sizes), the lock flags those of the
+/// scalar path.
+fn streamed_angles<S: BatchSequence, F: rotseq::batch::LaneForm, T: batch::BatchReal>(
+    cast: fn(f64) -> T,
+) {
+    let large = (1 << 20) / core::mem::size_of::<[T; 3]>() + 37;
+    let ms = many::<T>(S::KIND, F::default().form(), large + 64, cast);
+    let check = |ms: &[[[T; 3]; 3]], off: usize| {
+        let n = ms.len();
+        let mut want = vec![[T::ZERO; 3]; n];
+        let mut want_l = vec![false; n];
+        T::angles_slice_at::<S, F>(SimdLevel::Avx2Fma, ms, &mut want, &mut want_l);
+        // The destination `off` triples into its buffer: every alignment.
+        let mut buf = vec![[T::ONE; 3]; n + off];
+        let mut locked = vec![true; n];
+        S::decompose_batch_angles(F::default(), ms, &mut buf[off..], &mut locked).unwrap();
+        assert!(
+            buf[..off].iter().all(|a| *a == [T::ONE; 3]),
+            "{} off {off}",
+            S::NAME
+        );
+        let what = format!("{} n {n} off {off}", S::NAME);
+        assert_eq!(buf[off..], want[..], "{what}");
+        assert_eq!(locked, want_l, "{what}");
+        let mut out = batch::buffer::<T>(n);
+        S::decompose_batch(F::default(), ms, &mut out).unwrap();
+        for (i, (d, m)) in out.iter().zip(ms).enumerate() {
+            assert_eq!(d.angles.to_array(), want[i], "{what} #{i}");
+            let s = S::decompose_rows_unchecked(F::default(), m);
+            assert_eq!(s.lock.is_locked(), locked[i], "{what} #{i}");
+        }
+    };
+    // Past the default threshold: the public path streams by itself.
+    for off in [0, 1, 5] {
+        check(&ms[..large + off], off);
+    }
+    // Streaming forced on small batches: every offset, short and long
+    // tails, and batches shorter than the peel.
+    batch::set_stream_min_bytes(0);
+    for off in 0..16 {
+        for n in [0, 1, 3, 15, 16, 17, 40, 203, 1000 + off] {
+            check(&ms[..n], off);
+        }
+    }
+    batch::set_stream_min_bytes(1 << 20);
+}
+
+#[test]
+fn streamed_angles_match_the_lanes_bit_for_bit_f64_and_f32() {
+    use rotseq::{VectorIntrinsic, Zxy, Zyz};
+    streamed_angles::<Zxy, VectorIntrinsic, f64>(|x| x);
+    streamed_angles::<Zyz, FrameIntrinsic, f64>(|x| x);
+    streamed_angles::<Zxy, VectorIntrinsic, f32>(|x| x as f32);
+    streamed_angles::<Zyz, FrameIntrinsic, f32>(|x| x as f32);
+}
