@@ -612,6 +612,12 @@ pub trait BatchSequence: Sequence {
     /// bit for bit, without building a 48-byte [`Decomposition`] per
     /// matrix: 25 bytes written per f64 matrix instead of 48.
     ///
+    /// From 1 MiB of angles (43,691 f64 or 87,382 f32 matrices) on AVX-512
+    /// the angles are written with streaming stores, which do not read the
+    /// output's cache lines first (for batches this large the input has
+    /// already pushed them out of L2) and leave the output in memory, not
+    /// in cache; the values are the same bits.
+    ///
     /// ```
     /// use rotseq::batch::BatchSequence;
     /// use rotseq::{Angles, FrameIntrinsic, Sequence, Zxy};
