@@ -120,22 +120,34 @@ pub fn orthonormality_deviation<T: Real>(m: &[[T; 3]; 3]) -> T {
 ///
 /// The accepting path is straight-line and inlined into the checked
 /// decompositions, where it overlaps with the decomposition itself (which
-/// does not wait for it: the one branch is predicted). It accepts only
-/// what the ordered checks accept: the largest of the six distinct entries
-/// of |M M^T - I| (the symmetric M M^T) against the tolerance, with one
-/// compare, and the sign of the determinant. A finite trace of M M^T (a
-/// sum of squares) means finite entries, and so a finite maximum; a
-/// non-finite trace makes the maximum NaN (trace - trace), which no
-/// tolerance accepts. Everything else takes the ordered, out-of-line path,
-/// whose answer is returned as it is: the first problem named as before,
-/// or `Ok` where only the fast test was too strict (a trace that overflows
-/// under an infinite tolerance).
+/// does not wait for it: the one branch is predicted). Everything it does
+/// not accept takes the ordered, out-of-line path, whose answer is
+/// returned as it is: the first problem named, or `Ok` where only the fast
+/// test was too strict. See [`accepted_generic`] and [`accepted_f64`] for
+/// the two accepting tests and why they never accept what the ordered
+/// checks refuse.
 ///
 /// `inline(always)`: with a plain `#[inline]` LLVM kept it out of line
 /// (callgrind: about 105 instructions a call, plus the call and the
 /// `Result` through memory).
 #[inline(always)]
 pub fn check_rotation<T: Real>(m: &[[T; 3]; 3], tolerance: T) -> Result<(), RotationError> {
+    if T::rotation_accepted(m, tolerance) {
+        Ok(())
+    } else {
+        refusal(*m, tolerance)
+    }
+}
+
+/// The accepting test for f32, and for f64 off x86-64: the largest of the
+/// six distinct entries of |M M^T - I| (the symmetric M M^T) against the
+/// tolerance, with one compare, and the sign of the determinant. A finite
+/// trace of M M^T (a sum of squares) means finite entries, and so a finite
+/// maximum; a non-finite trace makes the maximum NaN (trace - trace), which
+/// no tolerance accepts. The dots and the determinant are the ones
+/// [`refusal`] computes, so what this accepts, it accepts too.
+#[inline(always)]
+pub(crate) fn accepted_generic<T: Real>(m: &[[T; 3]; 3], tolerance: T) -> bool {
     let dot = |i: usize, j: usize| m[i][0] * m[j][0] + m[i][1] * m[j][1] + m[i][2] * m[j][2];
     // Comparisons, not `max`: every operand is finite or the sum below is
     // NaN anyway, so `max`'s NaN handling would be wasted instructions.
@@ -154,10 +166,126 @@ pub fn check_rotation<T: Real>(m: &[[T; 3]; 3], tolerance: T) -> Result<(), Rota
     let deviation = max(diagonal, off) + (trace - trace);
     #[allow(clippy::neg_cmp_op_on_partial_ord)]
     let positive = !(det(m) < T::ZERO);
-    if (deviation <= tolerance) & positive {
-        Ok(())
-    } else {
-        refusal(*m, tolerance)
+    (deviation <= tolerance) & positive
+}
+
+/// The accepting test for f64: on x86-64 in SSE2 (part of the baseline
+/// target, so no run-time detection), elsewhere [`accepted_generic`].
+///
+/// Not M M^T and det M (27 products, and the shuffles and copies pairs of
+/// lanes need: no faster than [`accepted_generic`]), but a certificate with
+/// 15 products: rows 0 and 1 orthonormal, and row 2 equal to their cross
+/// product c = r0 x r1. With the tolerance t in [2^-44, 1/16] (else the
+/// limit is NaN, nothing passes and [`refusal`] answers), accepted iff,
+/// in floating point,
+/// |d0 - 1|^2 + |r2_0 - c_0|^2 + |e8 - c_2|^2 <= (t/8)^2 and
+/// |d1 - 1|^2 + |r2_1 - c_1|^2 + |o01|^2 <= (t/8)^2, the lanes of three
+/// SSE2 pairs: (d0 - 1, d1 - 1), (e6 - c0, e7 - c1), (e8 - c2, o01).
+///
+/// Why that never accepts what [`refusal`] refuses (u = 2^-53):
+/// * a NaN or infinity anywhere makes a lane's sum NaN or infinite, which
+///   `<=` refuses: an entry of row 0 or 1 enters c0 or c1 (e0, e3 in c1;
+///   e1, e4 in c0; e2, e5 in both), and a non-finite operand makes its
+///   product and difference non-finite (inf * 0 is NaN); e6, e7 and e8
+///   are in a lane themselves. So accepted means every entry finite.
+/// * Each of the six values is then within t/8 (1 + u) in magnitude. With
+///   rounding (each at most a few u, against t >= 2^-44), in exact
+///   arithmetic: |d0 - 1|, |d1 - 1|, |o01| <= a = t/8 + 4u, and
+///   delta = r2 - c has |delta_k| <= b = t/8 + 6u.
+/// * |c|^2 = d0 d1 - o01^2 (Lagrange) lies in [1 - 2a - a^2, (1 + a)^2].
+///   d2 = |c + delta|^2, so |d2 - 1| <= 2a + a^2 + 2 sqrt(3) b (1 + a)
+///   + 3 b^2 <= 0.69 t + 30u; o02 = r0 . r2 = r0 . delta (r0 . c = 0), so
+///   |o02| <= sqrt(3 (1 + a)) b <= 0.22 t + 12u, and o12 alike. The dots
+///   as [`refusal`] computes them differ by at most 4u more: all six are
+///   <= t (the margin 0.3 t is 2^12 times 30u at t = 2^-44).
+/// * det M = r2 . c = |c|^2 + delta . c >= 1 - 2a - a^2 - sqrt(3) b (1 + a)
+///   > 0.96, and [`det`]'s rounding is below 100u: not a reflection.
+///
+/// Stricter than the ordered checks (answered exactly by [`refusal`]):
+/// deviations between about t/8 and t, tolerances outside [2^-44, 1/16].
+/// Measured (callgrind, `profile checked ZXY`): 67 instructions a check,
+/// was 109 with the generic test.
+#[inline(always)]
+pub(crate) fn accepted_f64(m: &[[f64; 3]; 3], tolerance: f64) -> bool {
+    #[cfg(target_arch = "x86_64")]
+    {
+        sse2::accepted(m, tolerance)
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    {
+        accepted_generic(m, tolerance)
+    }
+}
+
+#[cfg(target_arch = "x86_64")]
+mod sse2 {
+    use core::arch::x86_64::*;
+
+    /// The tolerances the SSE2 test is proven for (see
+    /// [`super::accepted_f64`]): 2^-44 (about 5.7e-14) to 1/16.
+    pub(super) const RANGE: (f64, f64) = (1.0 / 17_592_186_044_416.0, 0.0625);
+
+    /// [`super::accepted_f64`] in SSE2.
+    #[inline(always)]
+    pub(super) fn accepted(m: &[[f64; 3]; 3], tolerance: f64) -> bool {
+        // Outside the proven range (or NaN) the limit is NaN, which no
+        // value passes, so that the ordered checks answer.
+        let limit = if (tolerance >= RANGE.0) & (tolerance <= RANGE.1) {
+            tolerance * 0.125
+        } else {
+            f64::NAN
+        };
+        let p = m.as_flattened().as_ptr();
+        // SAFETY: SSE2 is part of the x86-64 baseline; every load reads
+        // within the nine entries. Pairs at even offsets only: the
+        // caller's copy of the rows may be on the stack, stored in pairs,
+        // and a load across two stores misses store forwarding.
+        unsafe {
+            let a = _mm_loadu_pd(p); // (e0, e1)
+            let b = _mm_loadu_pd(p.add(2)); // (e2, e3)
+            let c = _mm_loadu_pd(p.add(4)); // (e4, e5)
+            let d = _mm_loadu_pd(p.add(6)); // (e6, e7)
+            let e8 = _mm_load_sd(p.add(8)); // (e8, 0)
+            let x = _mm_shuffle_pd::<0b10>(a, b); // (e0, e3)
+            let y = _mm_shuffle_pd::<0b01>(a, c); // (e1, e4)
+            let z = _mm_shuffle_pd::<0b10>(b, c); // (e2, e5)
+            // (d0, d1), summed as `orthonormality_deviation` sums them
+            let v1 = _mm_add_pd(
+                _mm_add_pd(_mm_mul_pd(x, x), _mm_mul_pd(y, y)),
+                _mm_mul_pd(z, z),
+            );
+            // (c0, c1) of c = row 0 x row 1: (e1 e5 - e2 e4, e2 e3 - e0 e5)
+            let c01 = _mm_sub_pd(
+                _mm_mul_pd(_mm_shuffle_pd::<0b01>(a, b), _mm_shuffle_pd::<0b11>(c, b)),
+                _mm_mul_pd(_mm_unpacklo_pd(b, a), c),
+            );
+            // (e6 - c0, e7 - c1)
+            let r01 = _mm_sub_pd(d, c01);
+            let g = _mm_shuffle_pd::<0b01>(b, c); // (e3, e4)
+            let pp = _mm_mul_pd(x, _mm_shuffle_pd::<0b01>(y, y)); // (e0 e4, e3 e1)
+            let qq = _mm_mul_pd(a, g); // (e0 e3, e1 e4)
+            // (e1 e3 - e0 e4, e0 e3 + e1 e4) = (-c2, first two terms of o01)
+            let v = _mm_add_pd(
+                _mm_unpackhi_pd(pp, qq),
+                _mm_xor_pd(_mm_unpacklo_pd(pp, qq), _mm_setr_pd(-0.0, 0.0)),
+            );
+            // (e8 - c2, o01): + (e8 1, e2 e5)
+            let w = _mm_add_pd(
+                v,
+                _mm_mul_pd(
+                    _mm_unpacklo_pd(e8, b),
+                    _mm_shuffle_pd::<0b10>(_mm_set1_pd(1.0), c),
+                ),
+            );
+            // The sum of the three squares in each lane against limit^2:
+            // false (a set sign bit after the compare) for NaN and for
+            // infinity, which limit^2 (finite, or NaN) never passes.
+            let sq = |v: __m128d| _mm_mul_pd(v, v);
+            let u = _mm_sub_pd(v1, _mm_set1_pd(1.0));
+            let sum = _mm_add_pd(_mm_add_pd(sq(u), sq(r01)), sq(w));
+            let bad = _mm_cmpnle_pd(sum, _mm_set1_pd(limit * limit));
+            _mm_movemask_pd(bad) == 0
+        }
     }
 }
 

@@ -81,10 +81,15 @@ pub trait Real:
     fn from_f64(x: f64) -> Self;
     /// Conversion to f64.
     fn to_f64(self) -> f64;
+    /// The accepting test of [`crate::check_rotation`]: `true` only if the
+    /// check accepts `m` (see there); `false` sends the caller to the exact,
+    /// ordered answer. Per type, so that f64 on x86-64 can take SSE2.
+    #[doc(hidden)]
+    fn rotation_accepted(m: &[[Self; 3]; 3], tolerance: Self) -> bool;
 }
 
 macro_rules! impl_real {
-    ($t:ident, $tol:expr, $poly:path, $pair:path) => {
+    ($t:ident, $tol:expr, $poly:path, $pair:path, $accepted:path) => {
         impl Real for $t {
             const ZERO: Self = 0.0;
             const ONE: Self = 1.0;
@@ -128,6 +133,10 @@ macro_rules! impl_real {
             fn to_f64(self) -> f64 {
                 f64::from(self)
             }
+            #[inline(always)]
+            fn rotation_accepted(m: &[[Self; 3]; 3], tolerance: Self) -> bool {
+                $accepted(m, tolerance)
+            }
         }
     };
 }
@@ -136,11 +145,13 @@ impl_real!(
     f32,
     1e-4,
     crate::atan::atan2_f32,
-    crate::atan::atan2_pair_f32
+    crate::atan::atan2_pair_f32,
+    crate::check::accepted_generic
 );
 impl_real!(
     f64,
     1e-6,
     crate::atan::atan2_f64,
-    crate::atan::atan2_pair_f64
+    crate::atan::atan2_pair_f64,
+    crate::check::accepted_f64
 );
