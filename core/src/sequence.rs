@@ -280,8 +280,13 @@ pub trait Sequence: Copy + Default + 'static {
             return crate::interop::quaternion::checked(Self::AXES, form.form(), q, tolerance);
         }
         let rows = m.to_rows();
+        // Decomposed first, checked after (the decomposition reads any
+        // matrix without panicking, and its result is dropped if refused):
+        // the same instructions, scheduled better (interleaved
+        // checked/unchecked 1.12-1.18 -> 1.08-1.16, callgrind 4 fewer).
+        let d = form.decompose::<Self, T>(&rows);
         check::check_rotation(&rows, tolerance)?;
-        Ok(form.decompose::<Self, T>(&rows))
+        Ok(d)
     }
 
     /// Decomposes without checking: the fast path for callers who know
@@ -487,8 +492,10 @@ impl SequenceKind {
             return crate::interop::quaternion::checked(self.axes(), form.form(), q, tolerance);
         }
         let rows = m.to_rows();
+        // Decomposed first, checked after: see `Sequence::decompose_with_tolerance`.
+        let d = self.decompose_rows_unchecked(form, &rows);
         check::check_rotation(&rows, tolerance)?;
-        Ok(self.decompose_rows_unchecked(form, &rows))
+        Ok(d)
     }
 
     /// Unchecked decomposition, as [`Sequence::decompose_unchecked`].
