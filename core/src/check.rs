@@ -123,9 +123,13 @@ pub fn orthonormality_deviation<T: Real>(m: &[[T; 3]; 3]) -> T {
 /// does not wait for it: the one branch is predicted). Everything it does
 /// not accept takes the ordered, out-of-line path, whose answer is
 /// returned as it is: the first problem named, or `Ok` where only the fast
-/// test was too strict. See [`accepted_generic`] and [`accepted_f64`] for
-/// the two accepting tests and why they never accept what the ordered
-/// checks refuse.
+/// test was too strict. The accepting test is, for f64 on x86-64, an SSE2
+/// certificate (rows 0 and 1 orthonormal, row 2 their cross product, to
+/// within an eighth of the tolerance, for tolerances from 2^-44 to 1/16;
+/// about 40% fewer instructions than the entries of M M^T and the
+/// determinant), else those entries and the determinant themselves; the
+/// proofs that neither accepts what the ordered checks refuse are at
+/// `accepted_f64` and `accepted_generic` in `core/src/check.rs`.
 ///
 /// `inline(always)`: with a plain `#[inline]` LLVM kept it out of line
 /// (callgrind: about 105 instructions a call, plus the call and the
@@ -188,16 +192,18 @@ pub(crate) fn accepted_generic<T: Real>(m: &[[T; 3]; 3], tolerance: T) -> bool {
 ///   e1, e4 in c0; e2, e5 in both), and a non-finite operand makes its
 ///   product and difference non-finite (inf * 0 is NaN); e6, e7 and e8
 ///   are in a lane themselves. So accepted means every entry finite.
-/// * Each of the six values is then within t/8 (1 + u) in magnitude. With
-///   rounding (each at most a few u, against t >= 2^-44), in exact
-///   arithmetic: |d0 - 1|, |d1 - 1|, |o01| <= a = t/8 + 4u, and
-///   delta = r2 - c has |delta_k| <= b = t/8 + 6u.
-/// * |c|^2 = d0 d1 - o01^2 (Lagrange) lies in [1 - 2a - a^2, (1 + a)^2].
-///   d2 = |c + delta|^2, so |d2 - 1| <= 2a + a^2 + 2 sqrt(3) b (1 + a)
-///   + 3 b^2 <= 0.69 t + 30u; o02 = r0 . r2 = r0 . delta (r0 . c = 0), so
-///   |o02| <= sqrt(3 (1 + a)) b <= 0.22 t + 12u, and o12 alike. The dots
-///   as [`refusal`] computes them differ by at most 4u more: all six are
-///   <= t (the margin 0.3 t is 2^12 times 30u at t = 2^-44).
+/// * Each of the six values is then within t/8 (1 + 2u) in magnitude (a
+///   sum of squares within (t/8)^2 bounds each). With rounding (each at
+///   most a few u, against t >= 2^-44 = 512u), in exact arithmetic:
+///   |d0 - 1|, |d1 - 1|, |o01| <= a = t/8 + 4u, and delta = r2 - c has
+///   |delta_k| <= b = t/8 + 6u.
+/// * |c|^2 = d0 d1 - o01^2 (Lagrange) lies in [1 - 2a, (1 + a)^2], and
+///   d2 = |c + delta|^2, so |d2 - 1| is at most
+///   2a + a^2 + 2 sqrt(3) b (1 + a) + 3 b^2 <= 0.7 t + 30u (t <= 1/16).
+///   o02 = r0 . r2 = r0 . delta (as r0 . c = 0), so |o02| is at most
+///   sqrt(3 (1 + a)) b <= 0.22 t + 12u, and o12 alike. The dots as
+///   [`refusal`] computes them differ by at most 4u more: all six are
+///   <= t, as 34u <= 0.3 t for t >= 2^-44.
 /// * det M = r2 . c = |c|^2 + delta . c >= 1 - 2a - a^2 - sqrt(3) b (1 + a)
 ///   > 0.96, and [`det`]'s rounding is below 100u: not a reflection.
 ///

@@ -53,7 +53,11 @@ fn agree(m: &[[f64; 3]; 3], tolerance: f64) -> bool {
         "fast test accepted {m:?} at tolerance {tolerance:e}: {want:?}"
     );
     let got = check_rotation(m, tolerance);
-    assert_eq!(format!("{got:?}"), format!("{want:?}"), "{m:?} at {tolerance:e}");
+    assert_eq!(
+        format!("{got:?}"),
+        format!("{want:?}"),
+        "{m:?} at {tolerance:e}"
+    );
     let m32 = m.map(|r| r.map(|x| x as f32));
     let fast32 = <f32 as Real>::rotation_accepted(&m32, tolerance as f32);
     assert!(!fast32 || check_rotation(&m32, tolerance as f32).is_ok());
@@ -162,8 +166,8 @@ fn deviations_either_side_of_the_tolerance() {
                 // The third row as the cross product of the first two
                 // plus a deviation: what the fast test bounds.
                 let mut third = r;
-                for j in 0..3 {
-                    third[2][j] += rng.range(-1.0, 1.0) * f * t;
+                for x in &mut third[2] {
+                    *x += rng.range(-1.0, 1.0) * f * t;
                 }
                 agree(&third, t);
             }
@@ -207,7 +211,10 @@ fn huge_entries_and_odd_tolerances() {
             agree(&m, t);
         }
     }
-    for m in [[[0.0; 3]; 3], [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]] {
+    for m in [
+        [[0.0; 3]; 3],
+        [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]],
+    ] {
         for t in TOLERANCES {
             agree(&m, t);
         }
