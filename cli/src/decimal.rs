@@ -85,6 +85,45 @@ pub fn parse_field(bytes: &[u8]) -> Option<(f64, usize)> {
 /// anything else, left to [`general`].
 #[inline(always)]
 fn one_digit_point(bytes: &[u8], at: usize) -> Option<(f64, usize)> {
+    // The usual field with room after it: `D.`, 16 to 18 digits, from 20
+    // bytes (one bounds check), the 17th and 18th digit tested directly
+    // rather than in a loop (about 20 instructions a field less,
+    // callgrind).
+    if let Some(twenty) = bytes.get(at..at + 20) {
+        let d = twenty[0].wrapping_sub(b'0');
+        if d <= 9 && twenty[1] == b'.' {
+            let lo = u64::from_le_bytes(twenty[2..10].try_into().expect("8 bytes")) ^ ZEROS;
+            let hi = u64::from_le_bytes(twenty[10..18].try_into().expect("8 bytes")) ^ ZEROS;
+            if let Some(sixteen) = sixteen_digits(lo, hi) {
+                let (e0, e1) = (twenty[18].wrapping_sub(b'0'), twenty[19].wrapping_sub(b'0'));
+                let (fraction, n, after) = if e0 > 9 {
+                    (sixteen, 16, Some(twenty[18]))
+                } else if e1 > 9 {
+                    (sixteen * 10 + u64::from(e0), 17, Some(twenty[19]))
+                } else {
+                    (
+                        sixteen * 100 + u64::from(e0) * 10 + u64::from(e1),
+                        18,
+                        bytes.get(at + 20).copied(),
+                    )
+                };
+                // A 19th digit or anything else glued on: the general rules.
+                if after.is_some_and(|b| !SEPARATOR[usize::from(b)]) {
+                    return None;
+                }
+                // At most 19 digits: exact in a `u64`.
+                let w = u64::from(d) * POW10_U64[n] + fraction;
+                let magnitude = if w <= 1 << 53 {
+                    // n <= 18 <= 22: both operands exact, one correctly
+                    // rounded division (0 gives +0, signed by the caller).
+                    w as f64 / EXACT_POW10[n]
+                } else {
+                    eisel_lemire_fraction(w, n)?
+                };
+                return Some((magnitude, at + 2 + n));
+            }
+        }
+    }
     let eighteen = bytes.get(at..at + 18)?;
     let d = eighteen[0].wrapping_sub(b'0');
     if d > 9 || eighteen[1] != b'.' {
@@ -430,6 +469,42 @@ fn eisel_lemire(w: u64, q: i32) -> Option<f64> {
     }
     if power2 >= 0x7ff {
         return None;
+    }
+    Some(f64::from_bits((mantissa & !(1 << 52)) | (power2 << 52)))
+}
+
+/// [`eisel_lemire`] for `w * 10^-n` with `2^53 < w < 10^19` and `n` in
+/// 16..=18 (the usual field): the value lies in (0.009, 10), so it is
+/// normal and finite, and no exact half-way case exists for q <= -16 (the
+/// general function's `-4..=23`); those checks go. `None` when the
+/// truncated product cannot decide the rounding.
+#[inline(always)]
+fn eisel_lemire_fraction(w: u64, n: usize) -> Option<f64> {
+    debug_assert!((16..=18).contains(&n) && w > 1 << 53);
+    let q = -(n as i32);
+    let (hi5, lo5) = POW5[(q - MIN_Q) as usize];
+    let lz = w.leading_zeros();
+    let w = w << lz;
+    let first = u128::from(w) * u128::from(hi5);
+    let (mut hi, mut lo) = ((first >> 64) as u64, first as u64);
+    const MASK: u64 = u64::MAX >> 55;
+    if hi & MASK == MASK {
+        let second = u128::from(w) * u128::from(lo5);
+        let (sum, carry) = lo.overflowing_add((second >> 64) as u64);
+        lo = sum;
+        hi += u64::from(carry);
+    }
+    if lo == u64::MAX {
+        return None;
+    }
+    let upper = (hi >> 63) as u32;
+    let mut mantissa = hi >> (upper + 9);
+    let mut power2 = (((217_706 * q) >> 16) + 63 + upper as i32 - lz as i32 + 1023) as u64;
+    mantissa += mantissa & 1;
+    mantissa >>= 1;
+    if mantissa >= 2 << 52 {
+        mantissa = 1 << 52;
+        power2 += 1;
     }
     Some(f64::from_bits((mantissa & !(1 << 52)) | (power2 << 52)))
 }
@@ -786,6 +861,40 @@ mod tests {
             }
         }
         assert!(decided > total / 2, "{decided} of {total}");
+    }
+
+    /// The 20-byte path of `one_digit_point` (`D.`, 16 to 18 digits, a
+    /// separator, room after it) and its specialised Eisel-Lemire: random
+    /// digits, doubles written to 16-18 places (many just off a half-way
+    /// point), all-nines and all-zeros runs, every terminator (separators,
+    /// a 19th digit, `e`, `x`, `.`) and the end of the line right after it.
+    #[test]
+    fn agrees_with_str_parse_on_the_twenty_byte_path() {
+        let mut rng = Rng(0x5EED_0F_2020_2020);
+        let mut decided = 0;
+        let rounds = 50_000 * SCALE;
+        for _ in 0..rounds {
+            let n = 14 + rng.below(7);
+            let unit = (rng.next() >> 11) as f64 / (1u64 << 53) as f64;
+            let places = 16 + rng.below(3) as usize;
+            let mut bodies = vec![format!("{:.places$}", 10.0 * unit)];
+            let mut s = String::new();
+            rng.digits(&mut s, 1);
+            s.push('.');
+            rng.digits(&mut s, n);
+            bodies.push(s);
+            let d = rng.below(10);
+            bodies.push(format!("{d}.{}", "9".repeat(n as usize)));
+            bodies.push(format!("{d}.{}", "0".repeat(n as usize)));
+            for body in bodies {
+                let sign = ["", "-", "+"][rng.below(3) as usize];
+                let end = ["", ",", " ", "\n", "\r\n", "\t", "x", ".", "e", "e-2", "7"]
+                    [rng.below(11) as usize];
+                let tail = ["", " 1 2", ",0.5,0.25\n"][rng.below(3) as usize];
+                decided += usize::from(check(&format!("{sign}{body}{end}{tail}")));
+            }
+        }
+        assert!(decided > rounds * 2, "{decided} of {}", rounds * 4);
     }
 
     /// A little unsigned big integer (base 2^32, least significant first):

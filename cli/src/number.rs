@@ -32,6 +32,52 @@ pub fn write_shortest(out: &mut Vec<u8>, v: f64) {
     // Adding +0.0 turns -0.0 into +0.0 and leaves every other value, NaN
     // aside, as it is.
     let v = v + 0.0;
+    let magnitude = v.abs();
+    // The usual value (an angle, a sine): zmij's plain notation is `{}`'s
+    // unless it is an integer (`.0`) or a tie is possible.
+    if (PLAIN_FROM..DISPLAY_FROM).contains(&magnitude) && exact_digits(v).is_none() {
+        let mut buffer = zmij::Buffer::new();
+        let text = buffer.format_finite(v).as_bytes();
+        if !text.ends_with(b".0") {
+            copy_short(out, text);
+            return;
+        }
+    }
+    write_other(out, v);
+}
+
+/// From this magnitude (10^-5) up to [`DISPLAY_FROM`], zmij writes plain
+/// notation (its fixed range of decimal exponents, -5..=15), as `{}` does.
+const PLAIN_FROM: f64 = 1e-5;
+
+/// The most bytes zmij writes for an `f64` (its buffer's size).
+const MAX_TEXT: usize = 24;
+
+/// Appends `text` (at most [`MAX_TEXT`] bytes) with fixed-size copies: two
+/// overlapping 16- or 8-byte moves rather than a `memcpy` call, which cost
+/// about 28 instructions a value (callgrind).
+#[inline(always)]
+fn copy_short(out: &mut Vec<u8>, text: &[u8]) {
+    let len = text.len();
+    let start = out.len();
+    out.extend_from_slice(&[0u8; MAX_TEXT]);
+    let dst = &mut out[start..start + MAX_TEXT];
+    if len >= 16 {
+        dst[..16].copy_from_slice(&text[..16]);
+        dst[len - 16..len].copy_from_slice(&text[len - 16..]);
+    } else if len >= 8 {
+        dst[..8].copy_from_slice(&text[..8]);
+        dst[len - 8..len].copy_from_slice(&text[len - 8..]);
+    } else {
+        dst[..len].copy_from_slice(text);
+    }
+    out.truncate(start + len);
+}
+
+/// [`write_shortest`] for every other value: zero, integers, magnitudes
+/// outside [`PLAIN_FROM`]..[`DISPLAY_FROM`], possible ties, NaN, infinities.
+#[inline(never)]
+fn write_other(out: &mut Vec<u8>, v: f64) {
     if v.is_nan() || v.abs() >= DISPLAY_FROM {
         // Large, infinite or NaN (never produced from valid input): `{}`.
         let _ = write!(out, "{v}");
