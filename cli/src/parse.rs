@@ -161,10 +161,42 @@ pub fn parse_numbers<const N: usize>(line: &[u8]) -> Result<[f64; N], LineError>
 /// (measured in `fast_path_agrees_with_the_rules` and in the tests of
 /// [`decimal`]).
 fn fast_numbers<const N: usize>(line: &[u8]) -> Option<[f64; N]> {
+    let (values, end) = fast_fields::<N, false>(line)?;
+    (end == line.len()).then_some(values)
+}
+
+/// The first line of `buffer` (lines, the last perhaps cut off) read as
+/// [`fast_numbers`] reads a line: its `N` numbers and its length with the
+/// `\n`. `None` when [`fast_numbers`] would not accept it, when its `\n`
+/// is not in `buffer`, or when it is longer than `max` bytes without the
+/// `\n`: then it is read as a line ([`parse_numbers`]).
+///
+/// Why: reading a line in place, without first finding its end with
+/// `memchr` and lending it out, saves about 140 instructions a line of
+/// `rotseq decompose` (callgrind). `fast_line_agrees_with_parse_numbers`
+/// compares it with [`parse_numbers`] on buffers of random lines.
+pub fn fast_line<const N: usize>(buffer: &[u8], max: usize) -> Option<([f64; N], usize)> {
+    let (values, end) = fast_fields::<N, true>(buffer)?;
+    (buffer.get(end) == Some(&b'\n') && end <= max).then_some((values, end + 1))
+}
+
+/// The separators within a line: [`SEPARATOR`] without `\n`.
+const IN_LINE: [bool; 256] = {
+    let mut table = SEPARATOR;
+    table[b'\n' as usize] = false;
+    table
+};
+
+/// [`fast_numbers`]'s pass: the `N` values and where the separators after
+/// the last field end (at most one comma among them). With `LINE`, `\n`
+/// is not skipped as a separator, so the pass stops at the end of the
+/// first line; without it, at the end of `line`.
+#[inline(always)]
+fn fast_fields<const N: usize, const LINE: bool>(line: &[u8]) -> Option<([f64; N], usize)> {
     let mut values = [0.0; N];
     let mut at = 0;
     for (k, value) in values.iter_mut().enumerate() {
-        let (next, commas) = skip_separators(line, at);
+        let (next, commas) = skip_separators::<LINE>(line, at);
         // No comma before the first field, at most one between two.
         if commas > usize::from(k > 0) || next == line.len() {
             return None;
@@ -184,13 +216,16 @@ fn fast_numbers<const N: usize>(line: &[u8]) -> Option<[f64; N]> {
         }
         *value = v;
     }
-    let (end, commas) = skip_separators(line, at);
-    (end == line.len() && commas <= 1).then_some(values)
+    let (end, commas) = skip_separators::<LINE>(line, at);
+    (commas <= 1).then_some((values, end))
 }
 
-/// The index of the first byte at or after `at` that is not a separator,
-/// and how many commas were passed.
-fn skip_separators(line: &[u8], mut at: usize) -> (usize, usize) {
+/// The index of the first byte at or after `at` that is not a separator
+/// (with `LINE`, that is not a separator or is `\n`), and how many commas
+/// were passed.
+#[inline(always)]
+fn skip_separators<const LINE: bool>(line: &[u8], mut at: usize) -> (usize, usize) {
+    let separator = if LINE { &IN_LINE } else { &SEPARATOR };
     // The usual separator, one comma, without the loop.
     if line.get(at) == Some(&b',')
         && line
@@ -201,7 +236,7 @@ fn skip_separators(line: &[u8], mut at: usize) -> (usize, usize) {
     }
     let mut commas = 0;
     while let Some(&b) = line.get(at) {
-        if !SEPARATOR[usize::from(b)] {
+        if !separator[usize::from(b)] {
             break;
         }
         commas += usize::from(b == b',');
@@ -440,6 +475,7 @@ mod tests {
             " ", ",", ", ", " ,", " , ", "\t", ",,", ", ,", "  ", "\r", "\x0b",
         ];
         let mut fast = 0;
+        let mut lines_in_place = 0;
         for _ in 0..lines {
             let mut line = String::new();
             if rng.next().is_multiple_of(8) {
@@ -485,8 +521,37 @@ mod tests {
                 String::from_utf8_lossy(&bytes)
             );
             fast += usize::from(fast_numbers::<N>(&bytes).is_some());
+            lines_in_place += check_fast_line::<N>(&bytes);
         }
+        assert!(lines_in_place * 10 > fast * 9, "{lines_in_place} of {fast}");
         fast
+    }
+
+    /// [`fast_line`] on `line` (given a `\n`) followed by another line:
+    /// when it decides, it read exactly that line, to [`parse_numbers`]'s
+    /// values; it decides whenever [`fast_numbers`] accepts the line; and
+    /// it never decides on a line cut off before its `\n` or longer than
+    /// the limit. Returns whether it decided.
+    fn check_fast_line<const N: usize>(line: &[u8]) -> usize {
+        let mut buffer = line.to_vec();
+        if !buffer.ends_with(b"\n") {
+            buffer.push(b'\n');
+        }
+        buffer.extend_from_slice(b"1 2 3 4 5 6 7 8 9\n");
+        // The first line as the reader cuts it (a `\n` may come early).
+        let first = buffer.iter().position(|&b| b == b'\n').expect("a line") + 1;
+        let text = String::from_utf8_lossy(&buffer).into_owned();
+        let Some((values, used)) = fast_line::<N>(&buffer, usize::MAX) else {
+            assert!(fast_numbers::<N>(&buffer[..first]).is_none(), "{text:?}");
+            return 0;
+        };
+        assert_eq!(used, first, "{text:?}");
+        let expected = parse_numbers::<N>(&buffer[..first]).map(|v| v.map(f64::to_bits));
+        assert_eq!(Ok(values.map(f64::to_bits)), expected, "{text:?}");
+        assert!(fast_line::<N>(&buffer[..first - 1], usize::MAX).is_none());
+        assert!(fast_line::<N>(&buffer, first - 1).is_some());
+        assert!(fast_line::<N>(&buffer, first - 2).is_none());
+        1
     }
 
     #[test]

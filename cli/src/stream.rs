@@ -223,6 +223,24 @@ impl<R: BufRead> LineReader<R> {
         }
     }
 
+    /// The next line's `N` numbers when [`parse::fast_line`] reads it in
+    /// place, in the bytes already buffered (no read here): the line is
+    /// then consumed. `None` otherwise, consuming nothing more, so that
+    /// [`LineReader::next`] reads the same line as usual.
+    #[inline(always)]
+    fn fast<const N: usize>(&mut self) -> Option<[f64; N]> {
+        if self.left == 0 {
+            return None;
+        }
+        self.input.consume(std::mem::take(&mut self.lent));
+        // Bytes left in the buffer: no read, hence no error to report.
+        let available = self.input.fill_buf().ok()?;
+        let (values, used) = parse::fast_line::<N>(available, self.max)?;
+        self.left = available.len() - used;
+        self.lent = used;
+        Some(values)
+    }
+
     /// Consumes the rest of a line, up to and including its `\n`.
     fn skip_line(&mut self) -> io::Result<()> {
         loop {
@@ -303,6 +321,43 @@ where
     let mut line_no: u64 = 0;
     let mut skipped: u64 = 0;
     loop {
+        // The usual line, read in place; on any doubt the same line is
+        // read below as a line.
+        if let Some(values) = lines.fast::<N>() {
+            line_no += 1;
+            let start = record.len();
+            match convert(values, &mut record) {
+                Ok(()) => {
+                    if record.len() >= OUTPUT_BATCH {
+                        if let Err(e) = output.write_all(&record) {
+                            return output_failed(&mut diagnostics, &e);
+                        }
+                        record.clear();
+                    }
+                    continue;
+                }
+                Err(e) => {
+                    record.truncate(start);
+                    let e = RecordError::<E>::Convert(e);
+                    if options.skip_invalid {
+                        skipped += 1;
+                        diagnose(
+                            &mut diagnostics,
+                            format_args!("skipped: {}: {e}\n", At(options.source, line_no)),
+                        );
+                        continue;
+                    }
+                    if let Err(e) = drain(&mut output, &mut record) {
+                        return output_failed(&mut diagnostics, &e);
+                    }
+                    diagnose(
+                        &mut diagnostics,
+                        format_args!("error: {}: {e}\n", At(options.source, line_no)),
+                    );
+                    return Outcome::Invalid;
+                }
+            }
+        }
         let read = match lines.next() {
             Ok(r) => r,
             Err(e) => {
@@ -678,6 +733,52 @@ mod tests {
         let (o, _, err) = run_decompose(b"-1 0 0 0 1 0 0 0 1\n", false, 100);
         assert!(matches!(o, Outcome::Invalid));
         assert!(err.contains("reflection"), "{err}");
+    }
+
+    /// Lines read in place ([`LineReader::fast`]) report refusals as lines
+    /// read as lines do: the same line numbers, skipped or stopping, and
+    /// the same output, whatever the buffer size (1 byte: every line is
+    /// read as a line).
+    #[test]
+    fn refusals_read_in_place_are_reported_alike() {
+        let input = "1 0 0 0 1 0 0 0 1\n2 0 0 0 2 0 0 0 2\n# c\n0 0 1 0 1 0 -1 0 0\n\
+                     -1 0 0 0 1 0 0 0 1\n1,0,0,0,1,0,0,0,1\n";
+        let read = |capacity: usize, skip: bool| {
+            let (mut out, mut err) = (Vec::new(), Vec::new());
+            let conversion = Conversion {
+                kind: SequenceKind::Zyz,
+                form: Form::VectorExtrinsic,
+                degrees: false,
+            };
+            let o = Decomposer::new(conversion, DEFAULT_TOLERANCE, false).run(
+                std::io::BufReader::with_capacity(capacity, input.as_bytes()),
+                &mut out,
+                &mut err,
+                Options::new(skip),
+            );
+            (
+                o.exit_code(),
+                String::from_utf8(out).unwrap(),
+                String::from_utf8(err).unwrap(),
+            )
+        };
+        let (code, out, err) = read(1 << 16, true);
+        assert_eq!(code, 0);
+        assert_eq!(out.lines().count(), 3, "{out}");
+        let lines: Vec<&str> = err.lines().collect();
+        assert!(
+            lines[0].starts_with("skipped: line 2: not a rotation"),
+            "{err}"
+        );
+        assert!(lines[1].starts_with("skipped: line 5: "), "{err}");
+        assert_eq!(lines[2], "2 line(s) skipped");
+        let (code, out, err) = read(1 << 16, false);
+        assert_eq!((code, out.lines().count()), (1, 1));
+        assert!(err.starts_with("error: line 2: not a rotation"), "{err}");
+        for capacity in [1, 7, 19, 40] {
+            assert_eq!(read(capacity, true), read(1 << 16, true), "{capacity}");
+            assert_eq!(read(capacity, false), read(1 << 16, false), "{capacity}");
+        }
     }
 
     /// Lines that straddle a refill of the reader's buffer (gathered in
