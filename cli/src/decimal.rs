@@ -870,7 +870,7 @@ mod tests {
     /// a 19th digit, `e`, `x`, `.`) and the end of the line right after it.
     #[test]
     fn agrees_with_str_parse_on_the_twenty_byte_path() {
-        let mut rng = Rng(0x5EED_0F_2020_2020);
+        let mut rng = Rng(0x5EED_0F20_2020_2020);
         let mut decided = 0;
         let rounds = 50_000 * SCALE;
         for _ in 0..rounds {
