@@ -35,7 +35,7 @@ pub fn write_shortest(out: &mut Vec<u8>, v: f64) {
     let magnitude = v.abs();
     // The usual value (an angle, a sine): zmij's plain notation is `{}`'s
     // unless it is an integer (`.0`) or a tie is possible.
-    if (PLAIN_FROM..DISPLAY_FROM).contains(&magnitude) && exact_digits(v).is_none() {
+    if (PLAIN_FROM..DISPLAY_FROM).contains(&magnitude) && beyond_27_fraction_bits(v) {
         let mut buffer = zmij::Buffer::new();
         let text = buffer.format_finite(v).as_bytes();
         if !text.ends_with(b".0") {
@@ -44,6 +44,21 @@ pub fn write_shortest(out: &mut Vec<u8>, v: f64) {
         }
     }
     write_other(out, v);
+}
+
+/// Whether `v` (normal, `PLAIN_FROM <= |v| < DISPLAY_FROM`) has more than
+/// 27 binary fraction digits, so that no tie is possible and it is no
+/// integer ([`exact_digits`] is `None` and the text has no `.0`): one mask
+/// test where [`exact_digits`] counts trailing zeros. With `k = 1048 -
+/// biased exponent`, the bits of weight below 2^-27 are the lowest `k` of
+/// the significand (0 <= k <= 42 in that range).
+#[inline(always)]
+fn beyond_27_fraction_bits(v: f64) -> bool {
+    let bits = v.to_bits();
+    // Saturating: out of the range (never, by the caller's test) it says
+    // false, which only sends `v` to the general path.
+    let k = 1048u32.saturating_sub(((bits >> 52) & 0x7ff) as u32);
+    bits & ((1u64 << k) - 1) != 0
 }
 
 /// From this magnitude (10^-5) up to [`DISPLAY_FROM`], zmij writes plain
@@ -249,6 +264,44 @@ mod tests {
         assert_eq!(exact_digits(22.5), Some(3));
         assert_eq!(exact_digits(0.1), None);
         assert_eq!(exact_digits(3.0), None);
+    }
+
+    /// The mask test of the fast path says exactly what `exact_digits`
+    /// and the integer test say, across the range it is used in: random
+    /// values at every exponent there, values with 20-30 fraction bits,
+    /// integers, and both ends of the range.
+    #[test]
+    fn mask_test_matches_exact_digits() {
+        let mut rng = Rng(0x0123_4567_89AB_CDEF);
+        let mut check = |v: f64| {
+            if !(PLAIN_FROM..DISPLAY_FROM).contains(&v.abs()) {
+                return;
+            }
+            let expected = exact_digits(v).is_none() && v.fract() != 0.0;
+            assert_eq!(beyond_27_fraction_bits(v), expected, "{v:e}");
+        };
+        for _ in 0..200_000 {
+            let e = rng.below(44) as i32 - 17;
+            let unit = 1.0 + (rng.next() >> 12) as f64 / (1u64 << 52) as f64;
+            let v = unit * 2f64.powi(e);
+            check(v);
+            check(-v);
+            let bits = 20 + rng.below(11) as i32;
+            check((v * 2f64.powi(bits)).trunc() / 2f64.powi(bits));
+            check(v.trunc());
+        }
+        for v in [
+            PLAIN_FROM,
+            DISPLAY_FROM,
+            1.0,
+            0.5,
+            2f64.powi(-27),
+            3.0 + 2f64.powi(-27),
+        ] {
+            for d in -3i64..=3 {
+                check(f64::from_bits(v.to_bits().wrapping_add_signed(d)));
+            }
+        }
     }
 
     /// Every class of value where notation or rounding could differ:
