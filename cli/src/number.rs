@@ -273,7 +273,7 @@ mod tests {
     #[test]
     fn mask_test_matches_exact_digits() {
         let mut rng = Rng(0x0123_4567_89AB_CDEF);
-        let mut check = |v: f64| {
+        let check = |v: f64| {
             if !(PLAIN_FROM..DISPLAY_FROM).contains(&v.abs()) {
                 return;
             }
