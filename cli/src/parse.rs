@@ -172,7 +172,7 @@ fn fast_numbers<const N: usize>(line: &[u8]) -> Option<[f64; N]> {
 /// `\n`: then it is read as a line ([`parse_numbers`]).
 ///
 /// Why: reading a line in place, without first finding its end with
-/// `memchr` and lending it out, saves about 140 instructions a line of
+/// `memchr` and lending it out, saves about 120 instructions a line of
 /// `rotseq decompose` (callgrind). `fast_line_agrees_with_parse_numbers`
 /// compares it with [`parse_numbers`] on buffers of random lines.
 pub fn fast_line<const N: usize>(buffer: &[u8], max: usize) -> Option<([f64; N], usize)> {

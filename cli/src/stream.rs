@@ -6,7 +6,9 @@
 //! line that straddles a refill, and a line longer than [`MAX_LINE_BYTES`]
 //! is reported as malformed and skipped over without being stored
 //! (measured: about 4 MiB peak resident set for 100 000 or 3 000 000
-//! lines, `python3 scripts/bench_cli.py`).
+//! lines, `python3 scripts/bench_cli.py`). The usual line is parsed
+//! straight out of that buffer ([`parse::fast_line`]) without first being
+//! found with `memchr`; any other goes through [`LineReader::next`].
 
 use crate::number;
 use crate::parse::{self, LineError};
