@@ -173,8 +173,8 @@ fn fast_numbers<const N: usize>(line: &[u8]) -> Option<[f64; N]> {
 ///
 /// Why: reading a line in place, without first finding its end with
 /// `memchr` and lending it out, saves about 120 instructions a line of
-/// `rotseq decompose` (callgrind). `fast_line_agrees_with_parse_numbers`
-/// compares it with [`parse_numbers`] on buffers of random lines.
+/// `rotseq decompose` (callgrind). `fast_path_agrees_with_the_rules` (its
+/// `check_fast_line`) compares it with [`parse_numbers`] on random lines.
 pub fn fast_line<const N: usize>(buffer: &[u8], max: usize) -> Option<([f64; N], usize)> {
     let (values, end) = fast_fields::<N, true>(buffer)?;
     (buffer.get(end) == Some(&b'\n') && end <= max).then_some((values, end + 1))
