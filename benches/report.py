@@ -63,9 +63,9 @@ def both(x, digits=1):
 
 print(f"Clock used for cycles: {GHZ:.2f} GHz (nominal)\n" if GHZ else "")
 fl = median("floor", "atan2x3_sqrt")
-rd, rw24, rw48 = median("floor", "read_72_bytes"), median("floor", "read_write_24"), median("floor", "read_write_48")
+rd, rw24, rw56 = median("floor", "read_72_bytes"), median("floor", "read_write_24"), median("floor", "read_write_56")
 print(f"floor group, ns (cycles) per matrix: libm 3 atan2 + sqrt {both(fl)}; read 72 bytes {both(rd, 2)}; "
-      f"read 72 + write 24 {both(rw24, 2)}; read 72 + write 48 {both(rw48, 2)}; ZXY hand f64 (libm) "
+      f"read 72 + write 24 {both(rw24, 2)}; read 72 + write 56 {both(rw56, 2)}; ZXY hand f64 (libm) "
       f"{fmt(median('floor', 'zxy_hand_f64'))} vs generated {fmt(median('floor', 'zxy_generated_f64'))}\n")
 print("ns per matrix (cycles in parentheses), 4096 matrices in L2:\n")
 print("| seq | libm floor | scalar | checked | batch | batch angles | glam | nalgebra |")
@@ -108,12 +108,12 @@ print(f"| rotseq scalar | {both(f['zxy_scalar'])} | {both(f['zyz_scalar'])} |")
 print(f"| glam Mat3 to_euler | {both(f['zxy_glam'])} | {both(f['zyz_glam'])} |")
 print(f"| glam / rotseq scalar | {ratio(f['zxy_glam'], f['zxy_scalar'])} | {ratio(f['zyz_glam'], f['zyz_scalar'])} |")
 print(f"| glam / rotseq batch | {ratio(f['zxy_glam'], f['zxy_batch'])} | {ratio(f['zyz_glam'], f['zyz_batch'])} |")
-b = {k: median("big", k, BIG) for k in ["zxy_batch", "zxy_batch_angles", "read_72_bytes", "read_write_24", "read_write_48", "zxy_glam"]}
+b = {k: median("big", k, BIG) for k in ["zxy_batch", "zxy_batch_angles", "read_72_bytes", "read_write_24", "read_write_56", "zxy_glam"]}
 print("\nOut of cache (4,000,000 ZXY matrices, 288 MB), ns (cycles) per matrix:\n")
-print("| batch | batch angles | glam | read 72 | read 72 + write 24 | read 72 + write 48 | batch / rw 48 | angles / rw 24 | angles / read | glam / batch | glam / angles |")
+print("| batch | batch angles | glam | read 72 | read 72 + write 24 | read 72 + write 56 | batch / rw 56 | angles / rw 24 | angles / read | glam / batch | glam / angles |")
 print("|---|---|---|---|---|---|---|---|---|---|---|")
 print(f"| {both(b['zxy_batch'])} | {both(b['zxy_batch_angles'])} | {both(b['zxy_glam'])} | {both(b['read_72_bytes'], 2)} | "
-      f"{both(b['read_write_24'], 2)} | {both(b['read_write_48'], 2)} | {ratio(b['zxy_batch'], b['read_write_48'])} | "
+      f"{both(b['read_write_24'], 2)} | {both(b['read_write_56'], 2)} | {ratio(b['zxy_batch'], b['read_write_56'])} | "
       f"{ratio(b['zxy_batch_angles'], b['read_write_24'])} | {ratio(b['zxy_batch_angles'], b['read_72_bytes'])} | "
       f"{ratio(b['zxy_glam'], b['zxy_batch'])} | {ratio(b['zxy_glam'], b['zxy_batch_angles'])} |")
 one = median("rayon", "zxy_1M/1", 1_000_000)

@@ -11,7 +11,7 @@
 //! - `floor`: 3 libm atan2 + 1 sqrt per matrix; reading the 72 bytes (nine
 //!   independent accumulators, so the floor is the load rate, not the
 //!   latency of one chain of additions); reading them and writing 24 bytes
-//!   (the angles layout) or 48 (a `Decomposition`); the hand-monomorphised
+//!   (the angles layout) or 56 (a `Decomposition<f64>`); the hand-monomorphised
 //!   f64 ZXY decomposition (is generic `Real` free?).
 //! - `big`: 4,000,000 matrices (288 MB, out of cache): batch in both
 //!   layouts, glam, and the read and read+write floors.
@@ -207,11 +207,14 @@ fn read_write_floor(ms: &[M3], out: &mut [[f64; 3]]) {
     }
 }
 
-/// Read+write floor of the `Decomposition` layout: read 72 bytes, write 48.
-fn read_write_48_floor(ms: &[M3], out: &mut [[f64; 6]]) {
+/// Read+write floor of the `Decomposition` layout: read 72 bytes, write 56
+/// (`size_of::<Decomposition<f64>>()`: three angles, the lock's value and
+/// tags, the distance and the Euler flag, padded to 8).
+fn read_write_56_floor(ms: &[M3], out: &mut [[f64; 7]]) {
+    const _: () = assert!(size_of::<rotseq::Decomposition<f64>>() == 56);
     for (m, o) in ms.iter().zip(out) {
         let r = [m[0][0] + m[0][1], m[0][2] + m[1][0], m[1][1] + m[1][2]];
-        *o = [r[0], r[1], r[2], m[2][0], m[2][1], m[2][2]];
+        *o = [r[0], r[1], r[2], m[2][0], m[2][1], m[2][2], r[0]];
     }
 }
 
@@ -221,12 +224,12 @@ fn floors(c: &mut Criterion, ms: &[M3]) {
     g.bench_function("atan2x3_sqrt", |b| b.iter(|| atan2_floor(black_box(ms))));
     g.bench_function("read_72_bytes", |b| b.iter(|| read_floor(black_box(ms))));
     let mut out24 = vec![[0.0; 3]; ms.len()];
-    let mut out48 = vec![[0.0; 6]; ms.len()];
+    let mut out56 = vec![[0.0; 7]; ms.len()];
     g.bench_function("read_write_24", |b| {
         b.iter(|| read_write_floor(black_box(ms), &mut out24))
     });
-    g.bench_function("read_write_48", |b| {
-        b.iter(|| read_write_48_floor(black_box(ms), &mut out48))
+    g.bench_function("read_write_56", |b| {
+        b.iter(|| read_write_56_floor(black_box(ms), &mut out56))
     });
     g.bench_function("zxy_hand_f64", |b| {
         b.iter(|| {
@@ -376,7 +379,7 @@ fn big(c: &mut Criterion) {
     let glam_ms: Vec<glam::DMat3> = ms.iter().map(to_glam).collect();
     let mut out: Vec<Decomposition<f64>> = rotseq::batch::buffer(BIG);
     let (mut angles, mut locked) = (vec![[0.0; 3]; BIG], vec![false; BIG]);
-    let mut out48 = vec![[0.0; 6]; BIG];
+    let mut out56 = vec![[0.0; 7]; BIG];
     let mut g = c.benchmark_group("big");
     g.sample_size(10);
     g.throughput(Throughput::Elements(BIG as u64));
@@ -397,8 +400,8 @@ fn big(c: &mut Criterion) {
     g.bench_function("read_write_24", |b| {
         b.iter(|| read_write_floor(black_box(&ms), &mut angles))
     });
-    g.bench_function("read_write_48", |b| {
-        b.iter(|| read_write_48_floor(black_box(&ms), &mut out48))
+    g.bench_function("read_write_56", |b| {
+        b.iter(|| read_write_56_floor(black_box(&ms), &mut out56))
     });
     g.bench_function("zxy_glam", |b| {
         b.iter(|| {

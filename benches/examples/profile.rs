@@ -343,7 +343,7 @@ fn interleave_batch(ms: &[[[f64; 3]; 3]]) {
 
 /// Out of cache (4,000,000 matrices: 288 MB in): the angles layout and the
 /// `Decomposition` layout against their read+write floors (read 72 bytes,
-/// write 24 or 48), ZXY vector intrinsic, interleaved, the minimum of 40
+/// write 24 or 56, the size of `Decomposition<f64>`), ZXY vector intrinsic, interleaved, the minimum of 40
 /// rounds.
 fn big_batch() {
     const BIG: usize = 4_000_000;
@@ -351,7 +351,7 @@ fn big_batch() {
     let mut out = rotseq::batch::buffer::<f64>(BIG);
     let (mut angles, mut locked) = (vec![[0.0; 3]; BIG], vec![false; BIG]);
     let (mut angles2, mut locked2) = (vec![[0.0; 3]; BIG], vec![false; BIG]);
-    let (mut out24, mut out48) = (vec![[0.0f64; 3]; BIG], vec![[0.0f64; 6]; BIG]);
+    let (mut out24, mut out56) = (vec![[0.0f64; 3]; BIG], vec![[0.0f64; 7]; BIG]);
     let t = interleaved(
         40,
         [
@@ -389,14 +389,14 @@ fn big_batch() {
                 rotseq::batch::set_stream_min_bytes(1 << 20);
             },
             &mut || {
-                for (m, o) in black_box(&ms).iter().zip(&mut out48) {
+                for (m, o) in black_box(&ms).iter().zip(&mut out56) {
                     let r = [m[0][0] + m[0][1], m[0][2] + m[1][0], m[1][1] + m[1][2]];
-                    *o = [r[0], r[1], r[2], m[2][0], m[2][1], m[2][2]];
+                    *o = [r[0], r[1], r[2], m[2][0], m[2][1], m[2][2], r[0]];
                 }
             },
         ],
     );
-    black_box((&out24, &out48));
+    black_box((&out24, &out56));
     let ns = t.map(|s| s / BIG as f64 * 1e9);
     println!(
         "angles {:.2} ns, floor read 72 + write 24 {:.2} ns, ratio {:.3}",
@@ -405,7 +405,7 @@ fn big_batch() {
         t[0] / t[1]
     );
     println!(
-        "Decomposition {:.2} ns, floor read 72 + write 48 {:.2} ns, ratio {:.3}",
+        "Decomposition {:.2} ns, floor read 72 + write 56 {:.2} ns, ratio {:.3}",
         ns[2],
         ns[4],
         t[2] / t[4]

@@ -609,8 +609,8 @@ pub trait BatchSequence: Sequence {
     /// lock (then a3 = 0, a1 holds the combination and a2 is at the singular
     /// value; the full [`Lock`](crate::Lock) is what `decompose_batch`
     /// reports). The same angles and lock decision as `decompose_batch`,
-    /// bit for bit, without building a 48-byte [`Decomposition`] per
-    /// matrix: 25 bytes written per f64 matrix instead of 48.
+    /// bit for bit, without building a 56-byte (f64) [`Decomposition`] per
+    /// matrix: 25 bytes written per f64 matrix instead of 56.
     ///
     /// From 1 MiB of angles (43,691 f64 or 87,382 f32 matrices) on AVX-512
     /// the angles are written with streaming stores, which do not read the
