@@ -427,26 +427,7 @@ fn eisel_lemire(w: u64, q: i32) -> Option<f64> {
     if !(MIN_Q..=MAX_Q).contains(&q) {
         return None;
     }
-    let (hi5, lo5) = POW5[(q - MIN_Q) as usize];
-    // Normalised: the top bit set.
-    let lz = w.leading_zeros();
-    let w = w << lz;
-    let first = u128::from(w) * u128::from(hi5);
-    let (mut hi, mut lo) = ((first >> 64) as u64, first as u64);
-    // 54 result bits plus the rounding bit need the top 64 + 9 bits
-    // exact; when the 9 bits below are all ones, a carry from the low
-    // half of the power could still change them: add it.
-    const MASK: u64 = u64::MAX >> 55;
-    if hi & MASK == MASK {
-        let second = u128::from(w) * u128::from(lo5);
-        let (sum, carry) = lo.overflowing_add((second >> 64) as u64);
-        lo = sum;
-        hi += u64::from(carry);
-    }
-    // The truncation of 5^q could hide a carry into the bits kept.
-    if lo == u64::MAX {
-        return None;
-    }
+    let (hi, lo, lz) = truncated_product(w, q)?;
     let upper = (hi >> 63) as u32;
     let mut mantissa = hi >> (upper + 9);
     // The binary exponent, biased: floor(q log2 10) + 63 (the
@@ -473,20 +454,21 @@ fn eisel_lemire(w: u64, q: i32) -> Option<f64> {
     Some(f64::from_bits((mantissa & !(1 << 52)) | (power2 << 52)))
 }
 
-/// [`eisel_lemire`] for `w * 10^-n` with `2^53 < w < 10^19` and `n` in
-/// 16..=18 (the usual field): the value lies in (0.009, 10), so it is
-/// normal and finite, and no exact half-way case exists for q <= -16 (the
-/// general function's `-4..=23`); those checks go. `None` when the
-/// truncated product cannot decide the rounding.
+/// Eisel-Lemire's product of the normalised `w` (shifted left by the
+/// returned leading-zero count) with the 128-bit 5^q of [`POW5`]: the
+/// high and low 64 bits of its top half, or `None` when the truncation of
+/// 5^q could hide a carry into the bits kept. `q` in [`MIN_Q`]..=[`MAX_Q`].
 #[inline(always)]
-fn eisel_lemire_fraction(w: u64, n: usize) -> Option<f64> {
-    debug_assert!((16..=18).contains(&n) && w > 1 << 53);
-    let q = -(n as i32);
+fn truncated_product(w: u64, q: i32) -> Option<(u64, u64, u32)> {
     let (hi5, lo5) = POW5[(q - MIN_Q) as usize];
+    // Normalised: the top bit set.
     let lz = w.leading_zeros();
     let w = w << lz;
     let first = u128::from(w) * u128::from(hi5);
     let (mut hi, mut lo) = ((first >> 64) as u64, first as u64);
+    // 54 result bits plus the rounding bit need the top 64 + 9 bits
+    // exact; when the 9 bits below are all ones, a carry from the low
+    // half of the power could still change them: add it.
     const MASK: u64 = u64::MAX >> 55;
     if hi & MASK == MASK {
         let second = u128::from(w) * u128::from(lo5);
@@ -497,6 +479,19 @@ fn eisel_lemire_fraction(w: u64, n: usize) -> Option<f64> {
     if lo == u64::MAX {
         return None;
     }
+    Some((hi, lo, lz))
+}
+
+/// [`eisel_lemire`] for `w * 10^-n` with `2^53 < w < 10^19` and `n` in
+/// 16..=18 (the usual field): the value lies in (0.009, 10), so it is
+/// normal and finite, and no exact half-way case exists for q <= -16 (the
+/// general function's `-4..=23`); those checks go. `None` when the
+/// truncated product cannot decide the rounding.
+#[inline(always)]
+fn eisel_lemire_fraction(w: u64, n: usize) -> Option<f64> {
+    debug_assert!((16..=18).contains(&n) && w > 1 << 53);
+    let q = -(n as i32);
+    let (hi, _, lz) = truncated_product(w, q)?;
     let upper = (hi >> 63) as u32;
     let mut mantissa = hi >> (upper + 9);
     let mut power2 = (((217_706 * q) >> 16) + 63 + upper as i32 - lz as i32 + 1023) as u64;

@@ -189,3 +189,42 @@ pub fn ulps32(a: f32, b: f32) -> u32 {
     };
     key(a).abs_diff(key(b))
 }
+
+/// `check_rotation`'s contract written out plainly, as the checks were
+/// before any fast path (the reference of the `properties` and
+/// `check_fast` tests): the first non-finite entry (row by row), then the
+/// sign of the determinant, then the largest entry of |M M^T - I| against
+/// the tolerance.
+pub fn ordered_check(m: &[[f64; 3]; 3], tolerance: f64) -> Result<(), rotseq::RotationError> {
+    for (row, r) in m.iter().enumerate() {
+        for (col, x) in r.iter().enumerate() {
+            if !x.is_finite() {
+                return Err(rotseq::RotationError::NonFinite { row, col });
+            }
+        }
+    }
+    let d = m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1])
+        - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0])
+        + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
+    if d < 0.0 {
+        return Err(rotseq::RotationError::Reflection { determinant: d });
+    }
+    let mut dev = 0.0f64;
+    for i in 0..3 {
+        for j in 0..3 {
+            let dot = m[i][0] * m[j][0] + m[i][1] * m[j][1] + m[i][2] * m[j][2];
+            let e = (dot - if i == j { 1.0 } else { 0.0 }).abs();
+            if e > dev {
+                dev = e;
+            }
+        }
+    }
+    if dev <= tolerance {
+        Ok(())
+    } else {
+        Err(rotseq::RotationError::NotOrthonormal {
+            deviation: dev,
+            tolerance,
+        })
+    }
+}

@@ -4,49 +4,13 @@
 //! accept what the contract refuses, and `check_rotation` must answer
 //! exactly as the ordered checks do, error and all, for every input.
 
-use rotseq::{Angles, Real, RotationError, SequenceKind, check_rotation};
-use rotseq_tests::Rng;
-
-/// The contract, written out plainly: finite entries (first, row by row),
-/// then the sign of the determinant, then the largest |M M^T - I|.
-fn ordered(m: &[[f64; 3]; 3], tolerance: f64) -> Result<(), RotationError> {
-    for (row, r) in m.iter().enumerate() {
-        for (col, x) in r.iter().enumerate() {
-            if !x.is_finite() {
-                return Err(RotationError::NonFinite { row, col });
-            }
-        }
-    }
-    let d = m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1])
-        - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0])
-        + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
-    if d < 0.0 {
-        return Err(RotationError::Reflection { determinant: d });
-    }
-    let mut dev = 0.0f64;
-    for i in 0..3 {
-        for j in 0..3 {
-            let dot = m[i][0] * m[j][0] + m[i][1] * m[j][1] + m[i][2] * m[j][2];
-            let e = (dot - if i == j { 1.0 } else { 0.0 }).abs();
-            if e > dev {
-                dev = e;
-            }
-        }
-    }
-    if dev <= tolerance {
-        Ok(())
-    } else {
-        Err(RotationError::NotOrthonormal {
-            deviation: dev,
-            tolerance,
-        })
-    }
-}
+use rotseq::{Angles, Real, SequenceKind, check_rotation};
+use rotseq_tests::{Rng, ordered_check};
 
 /// The fast test never accepts what the contract refuses, and the checked
 /// answer is the ordered one (as text: NaN is not == itself).
 fn agree(m: &[[f64; 3]; 3], tolerance: f64) -> bool {
-    let want = ordered(m, tolerance);
+    let want = ordered_check(m, tolerance);
     let fast = <f64 as Real>::rotation_accepted(m, tolerance);
     assert!(
         !fast || want.is_ok(),

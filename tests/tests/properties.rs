@@ -6,9 +6,9 @@
 //! answers exactly as the ordered checks it replaced.
 
 use proptest::prelude::*;
-use rotseq::{Angles, Form, Lock, Real, RotationError, SequenceKind, check_rotation};
+use rotseq::{Angles, Form, Lock, Real, SequenceKind, check_rotation};
 use rotseq_tests::plain::{angle_diff, max_diff};
-use rotseq_tests::{ulps32, ulps64};
+use rotseq_tests::{ordered_check, ulps32, ulps64};
 use std::f64::consts::{FRAC_PI_2, PI};
 
 fn kind() -> impl Strategy<Value = SequenceKind> {
@@ -78,43 +78,6 @@ fn wild() -> impl Strategy<Value = f64> {
         Just(5e-324),
         Just(f64::MAX),
     ]
-}
-
-/// The checks as they were written before the inlined fast path: the
-/// first non-finite entry, then the sign of the determinant, then the
-/// largest entry of |M M^T - I| against the tolerance.
-fn ordered_check(m: &[[f64; 3]; 3], tolerance: f64) -> Result<(), RotationError> {
-    for (row, r) in m.iter().enumerate() {
-        for (col, x) in r.iter().enumerate() {
-            if !x.is_finite() {
-                return Err(RotationError::NonFinite { row, col });
-            }
-        }
-    }
-    let d = m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1])
-        - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0])
-        + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
-    if d < 0.0 {
-        return Err(RotationError::Reflection { determinant: d });
-    }
-    let mut dev = 0.0f64;
-    for i in 0..3 {
-        for j in 0..3 {
-            let dot = m[i][0] * m[j][0] + m[i][1] * m[j][1] + m[i][2] * m[j][2];
-            let e = (dot - if i == j { 1.0 } else { 0.0 }).abs();
-            if e > dev {
-                dev = e;
-            }
-        }
-    }
-    if dev <= tolerance {
-        Ok(())
-    } else {
-        Err(RotationError::NotOrthonormal {
-            deviation: dev,
-            tolerance,
-        })
-    }
 }
 
 proptest! {
