@@ -32,18 +32,118 @@ pub fn write_shortest(out: &mut Vec<u8>, v: f64) {
     // Adding +0.0 turns -0.0 into +0.0 and leaves every other value, NaN
     // aside, as it is.
     let v = v + 0.0;
-    let magnitude = v.abs();
     // The usual value (an angle, a sine): zmij's plain notation is `{}`'s
     // unless it is an integer (`.0`) or a tie is possible.
-    if (PLAIN_FROM..DISPLAY_FROM).contains(&magnitude) && beyond_27_fraction_bits(v) {
-        let mut buffer = zmij::Buffer::new();
-        let text = buffer.format_finite(v).as_bytes();
-        if !text.ends_with(b".0") {
-            copy_short(out, text);
-            return;
-        }
+    let mut buffer = zmij::Buffer::new();
+    if let Some(text) = plain_text(&mut buffer, v) {
+        let start = out.len();
+        out.resize(start + MAX_TEXT, 0);
+        let room: &mut [u8; MAX_TEXT] = (&mut out[start..])
+            .try_into()
+            .expect("MAX_TEXT bytes were added");
+        copy_short(room, text);
+        out.truncate(start + text.len());
+        return;
     }
     write_other(out, v);
+}
+
+/// The most bytes a line's end (`,LABEL\n` or `\n`) may take to be
+/// copied with one fixed-size move by [`write_line`]; longer ends (never
+/// the usual `,none\n`) are appended as a slice.
+pub const SHORT_END: usize = 16;
+
+/// The end of an output line after its last value, padded to
+/// [`SHORT_END`] bytes so that it is copied with one fixed-size move
+/// rather than a `memcpy` call of a variable length.
+#[derive(Clone, Copy, Debug)]
+pub struct LineEnd {
+    bytes: [u8; SHORT_END],
+    len: usize,
+}
+
+impl LineEnd {
+    /// The end `text` (`,none\n`, `\n`); if longer than [`SHORT_END`],
+    /// `None` (then [`write_line_long`]).
+    pub fn new(text: &[u8]) -> Option<LineEnd> {
+        let mut bytes = [0u8; SHORT_END];
+        bytes.get_mut(..text.len())?.copy_from_slice(text);
+        Some(LineEnd {
+            bytes,
+            len: text.len(),
+        })
+    }
+}
+
+/// Room for one value written by the fast path, and the `,` after it.
+const ROOM: usize = MAX_TEXT + 1;
+
+/// Appends `values` ([`write_shortest`] each), `,`-separated, then `end`.
+///
+/// Why not `write_shortest` in a loop: the room of the whole line is made
+/// once (one capacity check and fixed-size stores) rather than once per
+/// value and per separator; measured in the commit that added it.
+#[inline(always)]
+pub fn write_line<const N: usize>(out: &mut Vec<u8>, values: &[f64; N], end: &LineEnd) {
+    let start = out.len();
+    let full = N * ROOM + SHORT_END;
+    out.resize(start + full, 0);
+    let mut at = start;
+    for &v in values {
+        // Adding +0.0 turns -0.0 into +0.0 and leaves every other value,
+        // NaN aside, as it is.
+        let v = v + 0.0;
+        let mut buffer = zmij::Buffer::new();
+        match plain_text(&mut buffer, v) {
+            Some(text) => {
+                let room: &mut [u8; MAX_TEXT] = (&mut out[at..at + MAX_TEXT])
+                    .try_into()
+                    .expect("the room of the line was made above");
+                copy_short(room, text);
+                at += text.len();
+            }
+            None => {
+                // Rare (zero, integers, ties, tiny or huge values): written
+                // as a slice, then the room of the rest made again.
+                out.truncate(at);
+                write_other(out, v);
+                at = out.len();
+                out.resize(at + full, 0);
+            }
+        }
+        out[at] = b',';
+        at += 1;
+    }
+    // The last `,` is where the end goes.
+    at -= 1;
+    out[at..at + SHORT_END].copy_from_slice(&end.bytes);
+    out.truncate(at + end.len);
+}
+
+/// [`write_line`] with an end longer than [`SHORT_END`] (a long lock
+/// label): the values, then `end` appended.
+pub fn write_line_long<const N: usize>(out: &mut Vec<u8>, values: &[f64; N], end: &[u8]) {
+    for (i, &v) in values.iter().enumerate() {
+        if i > 0 {
+            out.push(b',');
+        }
+        write_shortest(out, v);
+    }
+    out.extend_from_slice(end);
+}
+
+/// zmij's text of `v` (`v + 0.0` already) when it is `{}`'s: the usual
+/// value, in zmij's plain range, no integer (`.0`) and no tie possible.
+#[inline(always)]
+fn plain_text(buffer: &mut zmij::Buffer, v: f64) -> Option<&[u8]> {
+    let magnitude = v.abs();
+    if (PLAIN_FROM..DISPLAY_FROM).contains(&magnitude) && beyond_27_fraction_bits(v) {
+        let text = buffer.format_finite(v).as_bytes();
+        if !text.ends_with(b".0") {
+            return Some(text);
+        }
+    }
+    None
 }
 
 /// Whether `v` (normal, `PLAIN_FROM <= |v| < DISPLAY_FROM`) has more than
@@ -68,15 +168,13 @@ const PLAIN_FROM: f64 = 1e-5;
 /// The most bytes zmij writes for an `f64` (its buffer's size).
 const MAX_TEXT: usize = 24;
 
-/// Appends `text` (at most [`MAX_TEXT`] bytes) with fixed-size copies: two
+/// Copies `text` (at most [`MAX_TEXT`] bytes) to the start of `dst` with
+/// fixed-size copies: two
 /// overlapping 16- or 8-byte moves rather than a `memcpy` call, which cost
 /// about 28 instructions a value (callgrind).
 #[inline(always)]
-fn copy_short(out: &mut Vec<u8>, text: &[u8]) {
+fn copy_short(dst: &mut [u8; MAX_TEXT], text: &[u8]) {
     let len = text.len();
-    let start = out.len();
-    out.extend_from_slice(&[0u8; MAX_TEXT]);
-    let dst = &mut out[start..start + MAX_TEXT];
     if len >= 16 {
         dst[..16].copy_from_slice(&text[..16]);
         dst[len - 16..len].copy_from_slice(&text[len - 16..]);
@@ -86,7 +184,6 @@ fn copy_short(out: &mut Vec<u8>, text: &[u8]) {
     } else {
         dst[..len].copy_from_slice(text);
     }
-    out.truncate(start + len);
 }
 
 /// [`write_shortest`] for every other value: zero, integers, magnitudes

@@ -132,8 +132,8 @@ struct LineReader<R> {
     input: R,
     /// The straddling line, when there is one.
     carry: Vec<u8>,
-    /// Bytes of the reader's buffer lent out by the last `next`, to be
-    /// consumed by the next call.
+    /// Bytes of the reader's buffer lent out by the last `next` or read in
+    /// place by `fast` since, to be consumed by the next `next`.
     lent: usize,
     /// Bytes known to be left in the reader's buffer once `lent` is
     /// consumed (0: not known).
@@ -226,20 +226,21 @@ impl<R: BufRead> LineReader<R> {
     }
 
     /// The next line's `N` numbers when [`parse::fast_line`] reads it in
-    /// place, in the bytes already buffered (no read here): the line is
-    /// then consumed. `None` otherwise, consuming nothing more, so that
+    /// place, in the bytes already buffered (no read here): the line then
+    /// counts as consumed. `None` otherwise, consuming nothing more, so that
     /// [`LineReader::next`] reads the same line as usual.
     #[inline(always)]
     fn fast<const N: usize>(&mut self) -> Option<[f64; N]> {
         if self.left == 0 {
             return None;
         }
-        self.input.consume(std::mem::take(&mut self.lent));
         // Bytes left in the buffer: no read, hence no error to report.
-        let available = self.input.fill_buf().ok()?;
+        // The lines read here are consumed together by the next `next`
+        // (one call of the reader's `consume`, not one a line).
+        let available = self.input.fill_buf().ok()?.get(self.lent..)?;
         let (values, used) = parse::fast_line::<N>(available, self.max)?;
         self.left = available.len() - used;
-        self.lent = used;
+        self.lent += used;
         Some(values)
     }
 
@@ -468,6 +469,7 @@ pub fn compose<R: BufRead, W: Write, D: Write>(
     diagnostics: D,
     options: Options<'_>,
 ) -> Outcome {
+    let newline = number::LineEnd::new(b"\n").expect("one byte is short");
     run::<3, _, _, _, _, _>(input, output, diagnostics, options, |[a1, a2, a3], out| {
         let angles = if degrees {
             Angles::from_degrees(a1, a2, a3)
@@ -475,7 +477,8 @@ pub fn compose<R: BufRead, W: Write, D: Write>(
             Angles::new(a1, a2, a3)
         };
         let m = kind.compose_rows(form, angles);
-        write_record(out, m.as_flattened(), None);
+        let flat: &[f64; 9] = m.as_flattened().try_into().expect("3 x 3 entries");
+        number::write_line(out, flat, &newline);
         Ok::<(), std::convert::Infallible>(())
     })
 }
@@ -524,7 +527,8 @@ impl Decomposer {
         let tolerance = self.tolerance;
         let continuity = &mut self.continuity;
         // The label of nearly every line, made once rather than per line.
-        let free = Lock::<f64>::Free.label();
+        let free = number::LineEnd::new(format!(",{}\n", Lock::<f64>::Free.label()).as_bytes())
+            .expect("`,none\n` is short");
         run::<9, _, _, _, _, _>(input, output, diagnostics, options, |v, out| {
             let m = [[v[0], v[1], v[2]], [v[3], v[4], v[5]], [v[6], v[7], v[8]]];
             let mut d = kind.decompose_with_tolerance(form, &m, tolerance)?;
@@ -537,8 +541,14 @@ impl Decomposer {
                 d.angles.to_array()
             };
             match d.lock {
-                Lock::Free => write_record(out, &angles, Some(&free)),
-                locked => write_record(out, &angles, Some(&locked.label())),
+                Lock::Free => number::write_line(out, &angles, &free),
+                locked => {
+                    let end = format!(",{}\n", locked.label());
+                    match number::LineEnd::new(end.as_bytes()) {
+                        Some(end) => number::write_line(out, &angles, &end),
+                        None => number::write_line_long(out, &angles, end.as_bytes()),
+                    }
+                }
             }
             Ok::<(), rotseq::RotationError>(())
         })
@@ -625,23 +635,6 @@ pub fn run_inputs<D: Write>(
 
 /// The default `--tolerance` of decompose.
 pub const DEFAULT_TOLERANCE: f64 = <f64 as Real>::DEFAULT_TOLERANCE;
-
-/// Writes `values` as `{}` would (shortest round-trip form, `-0` as `0`:
-/// [`number::write_shortest`]), `,`-separated, then `,label` if given, then
-/// `\n`.
-fn write_record(out: &mut Vec<u8>, values: &[f64], label: Option<&str>) {
-    for (i, &v) in values.iter().enumerate() {
-        if i > 0 {
-            out.push(b',');
-        }
-        number::write_shortest(out, v);
-    }
-    if let Some(label) = label {
-        out.push(b',');
-        out.extend_from_slice(label.as_bytes());
-    }
-    out.push(b'\n');
-}
 
 #[cfg(test)]
 mod tests {
