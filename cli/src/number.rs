@@ -460,4 +460,74 @@ mod tests {
         }
         assert!(checked > 3 * rounds + 2_000_000, "{checked}");
     }
+
+    /// The line `write_line` writes: each value as `{}` writes it,
+    /// `,`-separated, then the end.
+    fn expected_line(values: &[f64], end: &str) -> String {
+        let texts: Vec<String> = values.iter().map(|&v| display(v)).collect();
+        texts.join(",") + end
+    }
+
+    #[test]
+    fn write_line_is_display_joined() {
+        let mut rng = Rng(0x2545_F491_4F6C_DD1D);
+        let short = LineEnd::new(b",none\n").unwrap();
+        let newline = LineEnd::new(b"\n").unwrap();
+        // Longer than SHORT_END: the slice path.
+        let long = ",a2=+90:difference,0123456789\n";
+        assert!(LineEnd::new(long.as_bytes()).is_none());
+        // Every value is drawn from the usual (fast) kind and the others
+        // (zero, integers, ties, tiny, huge, NaN, infinities), so that the
+        // fast and the general path alternate within a line, after
+        // output already gathered.
+        let specials = [
+            0.0,
+            -0.0,
+            1.0,
+            -3.0,
+            0.5,
+            0.125,
+            1e-7,
+            -6.123233995736766e-17,
+            1e21,
+            f64::NAN,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            5e-324,
+            0.3,
+        ];
+        let mut draw = |rng: &mut Rng| {
+            let r = rng.next();
+            match r % 4 {
+                0 => specials[(r >> 8) as usize % specials.len()],
+                1 => f64::from_bits(rng.next()),
+                _ => 6.3 * ((rng.next() >> 11) as f64 / (1u64 << 53) as f64) - 3.15,
+            }
+        };
+        for round in 0..100_000 {
+            let mut out = b"previous line\n".to_vec();
+            let mut expected = String::from("previous line\n");
+            let three = [draw(&mut rng), draw(&mut rng), draw(&mut rng)];
+            let nine: [f64; 9] = std::array::from_fn(|_| draw(&mut rng));
+            match round % 3 {
+                0 => {
+                    write_line(&mut out, &three, &short);
+                    expected += &expected_line(&three, ",none\n");
+                }
+                1 => {
+                    write_line(&mut out, &nine, &newline);
+                    expected += &expected_line(&nine, "\n");
+                }
+                _ => {
+                    write_line_long(&mut out, &three, long.as_bytes());
+                    expected += &expected_line(&three, long);
+                }
+            }
+            assert_eq!(
+                String::from_utf8(out).unwrap(),
+                expected,
+                "{three:?} {nine:?}"
+            );
+        }
+    }
 }
