@@ -79,50 +79,74 @@ pub fn parse_field(bytes: &[u8]) -> Option<(f64, usize)> {
     general(bytes, at, negative)
 }
 
+/// The usual field of the usual line: [`parse_field`] without its
+/// general rules, so `None` for any field that is not `D.` and 1 to 18
+/// digits (after an optional sign) and for the rare undecided rounding
+/// (the caller then reads the line by [`parse_field`]). `Some` only with
+/// `parse_field`'s value and length.
+#[inline(always)]
+pub fn usual_field(bytes: &[u8]) -> Option<(f64, usize)> {
+    let negative = bytes.first() == Some(&b'-');
+    let at = usize::from(negative || bytes.first() == Some(&b'+'));
+    let (v, used) = one_digit_point(bytes, at)?;
+    Some((if negative { -v } else { v }, used))
+}
+
+/// The usual field with room after it: `D.`, 16 to 18 digits, from 20
+/// bytes (one bounds check), the 17th and 18th digit tested directly
+/// rather than in a loop (about 20 instructions a field less, callgrind).
+/// `None` when the field is not of that shape (then the 18-byte path of
+/// [`one_digit_point`]); `Some(None)` when it is but is left to the
+/// general rules; else the magnitude and where the field ends.
+#[inline(always)]
+fn twenty_bytes(bytes: &[u8], at: usize) -> Option<Option<(f64, usize)>> {
+    let twenty = bytes.get(at..at + 20)?;
+    let d = twenty[0].wrapping_sub(b'0');
+    if d > 9 || twenty[1] != b'.' {
+        return None;
+    }
+    let lo = u64::from_le_bytes(twenty[2..10].try_into().expect("8 bytes")) ^ ZEROS;
+    let hi = u64::from_le_bytes(twenty[10..18].try_into().expect("8 bytes")) ^ ZEROS;
+    let sixteen = sixteen_digits(lo, hi)?;
+    let (e0, e1) = (twenty[18].wrapping_sub(b'0'), twenty[19].wrapping_sub(b'0'));
+    let (fraction, n, after) = if e0 > 9 {
+        (sixteen, 16, Some(twenty[18]))
+    } else if e1 > 9 {
+        (sixteen * 10 + u64::from(e0), 17, Some(twenty[19]))
+    } else {
+        (
+            sixteen * 100 + u64::from(e0) * 10 + u64::from(e1),
+            18,
+            bytes.get(at + 20).copied(),
+        )
+    };
+    // A 19th digit or anything else glued on: the general rules.
+    if after.is_some_and(|b| !SEPARATOR[usize::from(b)]) {
+        return Some(None);
+    }
+    // At most 19 digits: exact in a `u64`.
+    let w = u64::from(d) * POW10_U64[n] + fraction;
+    let magnitude = if w <= 1 << 53 {
+        // n <= 18 <= 22: both operands exact, one correctly rounded
+        // division (0 gives +0, signed by the caller).
+        w as f64 / EXACT_POW10[n]
+    } else {
+        match eisel_lemire_fraction(w, n) {
+            Some(m) => m,
+            None => return Some(None),
+        }
+    };
+    Some(Some((magnitude, at + 2 + n)))
+}
+
 /// The usual field, `D.` and 1 to 18 more digits then a separator (what
 /// `{}` writes for a sine, a cosine or an angle in radians), from 18 bytes
 /// read as two words: the magnitude and where the field ends. `None` for
 /// anything else, left to [`general`].
 #[inline(always)]
 fn one_digit_point(bytes: &[u8], at: usize) -> Option<(f64, usize)> {
-    // The usual field with room after it: `D.`, 16 to 18 digits, from 20
-    // bytes (one bounds check), the 17th and 18th digit tested directly
-    // rather than in a loop (about 20 instructions a field less,
-    // callgrind).
-    if let Some(twenty) = bytes.get(at..at + 20) {
-        let d = twenty[0].wrapping_sub(b'0');
-        if d <= 9 && twenty[1] == b'.' {
-            let lo = u64::from_le_bytes(twenty[2..10].try_into().expect("8 bytes")) ^ ZEROS;
-            let hi = u64::from_le_bytes(twenty[10..18].try_into().expect("8 bytes")) ^ ZEROS;
-            if let Some(sixteen) = sixteen_digits(lo, hi) {
-                let (e0, e1) = (twenty[18].wrapping_sub(b'0'), twenty[19].wrapping_sub(b'0'));
-                let (fraction, n, after) = if e0 > 9 {
-                    (sixteen, 16, Some(twenty[18]))
-                } else if e1 > 9 {
-                    (sixteen * 10 + u64::from(e0), 17, Some(twenty[19]))
-                } else {
-                    (
-                        sixteen * 100 + u64::from(e0) * 10 + u64::from(e1),
-                        18,
-                        bytes.get(at + 20).copied(),
-                    )
-                };
-                // A 19th digit or anything else glued on: the general rules.
-                if after.is_some_and(|b| !SEPARATOR[usize::from(b)]) {
-                    return None;
-                }
-                // At most 19 digits: exact in a `u64`.
-                let w = u64::from(d) * POW10_U64[n] + fraction;
-                let magnitude = if w <= 1 << 53 {
-                    // n <= 18 <= 22: both operands exact, one correctly
-                    // rounded division (0 gives +0, signed by the caller).
-                    w as f64 / EXACT_POW10[n]
-                } else {
-                    eisel_lemire_fraction(w, n)?
-                };
-                return Some((magnitude, at + 2 + n));
-            }
-        }
+    if let Some(decided) = twenty_bytes(bytes, at) {
+        return decided;
     }
     let eighteen = bytes.get(at..at + 18)?;
     let d = eighteen[0].wrapping_sub(b'0');

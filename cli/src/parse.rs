@@ -176,8 +176,52 @@ fn fast_numbers<const N: usize>(line: &[u8]) -> Option<[f64; N]> {
 /// `rotseq decompose` (callgrind). `fast_path_agrees_with_the_rules` (its
 /// `check_fast_line`) compares it with [`parse_numbers`] on random lines.
 pub fn fast_line<const N: usize>(buffer: &[u8], max: usize) -> Option<([f64; N], usize)> {
+    if let Some((values, end)) = usual_line::<N>(buffer) {
+        if end <= max {
+            return Some((values, end + 1));
+        }
+    }
+    fields_line::<N>(buffer, max)
+}
+
+/// [`fast_line`] by [`fast_fields`], for any line [`usual_line`] does not
+/// read. Not inlined, so that its registers and constants (for the
+/// other spellings) are not held across the loop of the usual line.
+#[inline(never)]
+fn fields_line<const N: usize>(buffer: &[u8], max: usize) -> Option<([f64; N], usize)> {
     let (values, end) = fast_fields::<N, true>(buffer)?;
     (buffer.get(end) == Some(&b'\n') && end <= max).then_some((values, end + 1))
+}
+
+/// The usual line (`{}`'s text of a sine or cosine, `D.` and up to 18
+/// fraction digits, one `,` between fields, `\n` right after the last): its `N`
+/// values and where its `\n` is; `None` for any other line, which
+/// [`fast_fields`] then reads. Where it reads a line, `fast_fields` reads
+/// the same (its usual separator is one `,` before a non-separator, its
+/// usual field [`decimal::usual_field`]), so the values are the same.
+///
+/// Why: without the branches and constants of the other spellings the
+/// loop keeps its state in registers; measured in the commit that added
+/// it (callgrind).
+#[inline(always)]
+fn usual_line<const N: usize>(buffer: &[u8]) -> Option<([f64; N], usize)> {
+    let mut values = [0.0; N];
+    let mut at = 0;
+    for (k, value) in values.iter_mut().enumerate() {
+        let (v, used) = decimal::usual_field(buffer.get(at..)?)?;
+        *value = v;
+        at += used;
+        if k + 1 < N {
+            // One comma, then the next field's first byte.
+            if buffer.get(at) != Some(&b',') || SEPARATOR[usize::from(*buffer.get(at + 1)?)] {
+                return None;
+            }
+            at += 1;
+        } else if buffer.get(at) != Some(&b'\n') {
+            return None;
+        }
+    }
+    Some((values, at))
 }
 
 /// The separators within a line: [`SEPARATOR`] without `\n`.
