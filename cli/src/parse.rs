@@ -631,4 +631,86 @@ mod tests {
         assert!(!is_skippable(b" 1 # late comment"));
         assert!(!is_skippable(b","));
     }
+
+    /// `usual_line` against `fields_line` (the loop it stands in for) on
+    /// `{}`-written lines, most with one byte changed, inserted or
+    /// removed: wherever `usual_line` reads a line, `fields_line` reads
+    /// the same values, bit for bit, and the same end; and every value
+    /// is `str::parse`'s.
+    fn usual_agrees<const N: usize>(rng: &mut Rng, lines: usize) -> usize {
+        const BYTES: &[u8] = b",, \t\n\r+-.e0123456789x";
+        let mut usual = 0;
+        for _ in 0..lines {
+            let values: [f64; N] = std::array::from_fn(|_| {
+                let r = rng.next();
+                let unit = (rng.next() >> 11) as f64 / (1u64 << 53) as f64;
+                match r % 8 {
+                    0 => unit * 1e-3,
+                    1 => (unit * 8.0).round() / 4.0,
+                    2 => f64::from_bits(rng.next()),
+                    _ => 2.0 * unit - 1.0,
+                }
+            });
+            let texts: Vec<String> = values.iter().map(|v| format!("{v}")).collect();
+            let mut line = (texts.join(",") + "\n").into_bytes();
+            let at = (rng.next() % line.len() as u64) as usize;
+            let b = BYTES[(rng.next() % BYTES.len() as u64) as usize];
+            match rng.next() % 5 {
+                0 => line[at] = b,
+                1 => line.insert(at, b),
+                2 => {
+                    line.remove(at);
+                }
+                _ => {}
+            }
+            line.extend_from_slice(b"1,2,3,4,5,6,7,8,9\n");
+            let text = String::from_utf8_lossy(&line).into_owned();
+            let Some((values, end)) = usual_line::<N>(&line) else {
+                continue;
+            };
+            usual += 1;
+            let (expected, used) = fields_line::<N>(&line, usize::MAX).expect(&text);
+            assert_eq!(
+                values.map(f64::to_bits),
+                expected.map(f64::to_bits),
+                "{text:?}"
+            );
+            assert_eq!(end + 1, used, "{text:?}");
+            let first = std::str::from_utf8(&line[..end]).expect(&text);
+            for (field, v) in first.split(',').zip(values) {
+                assert_eq!(
+                    field.parse::<f64>().map(f64::to_bits),
+                    Ok(v.to_bits()),
+                    "{text:?}"
+                );
+            }
+        }
+        usual
+    }
+
+    #[test]
+    fn usual_line_agrees_with_the_fields_loop() {
+        let mut rng = Rng(0x9E37_79B9_7F4A_7C15);
+        let lines = 50_000;
+        let usual3 = usual_agrees::<3>(&mut rng, lines);
+        let usual9 = usual_agrees::<9>(&mut rng, lines);
+        // Not vacuous: many lines are usual, many are not.
+        for usual in [usual3, usual9] {
+            assert!(
+                usual > lines / 50 && usual < lines * 9 / 10,
+                "{usual3} {usual9}"
+            );
+        }
+        // A next line follows, as in the reader's buffer (the short
+        // field's path reads 18 bytes from its first digit on).
+        let usual = |line: &str| usual_line::<3>(format!("{line}1,2,3,4,5,6,7,8,9\n").as_bytes());
+        let row = "0.7005725319569264,-0.5067632567377198,-0.5023834482624218\n";
+        assert_eq!(usual(row).map(|(_, end)| end), Some(row.len() - 1));
+        assert!(usual("0.5,0.25,-0.125\n").is_some());
+        assert!(usual("0.5, 0.25,-0.125\n").is_none());
+        assert!(usual("0.5,0.25,-0.125 \n").is_none());
+        assert!(usual("1,0.25,-0.125\n").is_none());
+        assert!(usual("0.5,0.25,-0.125,\n").is_none());
+        assert!(usual_line::<3>(b"0.5,0.25,-0.125").is_none());
+    }
 }
