@@ -496,7 +496,7 @@ mod tests {
             5e-324,
             0.3,
         ];
-        let mut draw = |rng: &mut Rng| {
+        let draw = |rng: &mut Rng| {
             let r = rng.next();
             match r % 4 {
                 0 => specials[(r >> 8) as usize % specials.len()],

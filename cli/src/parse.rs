@@ -176,10 +176,10 @@ fn fast_numbers<const N: usize>(line: &[u8]) -> Option<[f64; N]> {
 /// `rotseq decompose` (callgrind). `fast_path_agrees_with_the_rules` (its
 /// `check_fast_line`) compares it with [`parse_numbers`] on random lines.
 pub fn fast_line<const N: usize>(buffer: &[u8], max: usize) -> Option<([f64; N], usize)> {
-    if let Some((values, end)) = usual_line::<N>(buffer) {
-        if end <= max {
-            return Some((values, end + 1));
-        }
+    if let Some((values, end)) = usual_line::<N>(buffer)
+        && end <= max
+    {
+        return Some((values, end + 1));
     }
     fields_line::<N>(buffer, max)
 }
