@@ -194,11 +194,12 @@ fn fields_line<const N: usize>(buffer: &[u8], max: usize) -> Option<([f64; N], u
 }
 
 /// The usual line (`{}`'s text of a sine or cosine, `D.` and up to 18
-/// fraction digits, one `,` between fields, `\n` right after the last): its `N`
-/// values and where its `\n` is; `None` for any other line, which
-/// [`fast_fields`] then reads. Where it reads a line, `fast_fields` reads
-/// the same (its usual separator is one `,` before a non-separator, its
-/// usual field [`decimal::usual_field`]), so the values are the same.
+/// fraction digits, one separator (`,`, a space) between fields, `\n`
+/// right after the last): its `N` values and where its `\n` is; `None`
+/// for any other line, which [`fast_fields`] then reads. Where it reads a
+/// line, `fast_fields` reads the same (one separator other than `\n`
+/// before a non-separator is its usual separator too, its usual field
+/// [`decimal::usual_field`]), so the values are the same.
 ///
 /// Why: without the branches and constants of the other spellings the
 /// loop keeps its state in registers; measured in the commit that added
@@ -212,8 +213,11 @@ fn usual_line<const N: usize>(buffer: &[u8]) -> Option<([f64; N], usize)> {
         *value = v;
         at += used;
         if k + 1 < N {
-            // One comma, then the next field's first byte.
-            if buffer.get(at) != Some(&b',') || SEPARATOR[usize::from(*buffer.get(at + 1)?)] {
+            // One separator (a comma, or a space as in compose's usual
+            // input), then the next field's first byte.
+            if !IN_LINE[usize::from(*buffer.get(at)?)]
+                || SEPARATOR[usize::from(*buffer.get(at + 1)?)]
+            {
                 return None;
             }
             at += 1;
@@ -652,7 +656,8 @@ mod tests {
                 }
             });
             let texts: Vec<String> = values.iter().map(|v| format!("{v}")).collect();
-            let mut line = (texts.join(",") + "\n").into_bytes();
+            let separator = [",", ",", " ", "\t"][(rng.next() % 4) as usize];
+            let mut line = (texts.join(separator) + "\n").into_bytes();
             let at = (rng.next() % line.len() as u64) as usize;
             let b = BYTES[(rng.next() % BYTES.len() as u64) as usize];
             match rng.next() % 5 {
@@ -707,7 +712,9 @@ mod tests {
         let row = "0.7005725319569264,-0.5067632567377198,-0.5023834482624218\n";
         assert_eq!(usual(row).map(|(_, end)| end), Some(row.len() - 1));
         assert!(usual("0.5,0.25,-0.125\n").is_some());
+        assert!(usual("0.5 0.25,-0.125\n").is_some());
         assert!(usual("0.5, 0.25,-0.125\n").is_none());
+        assert!(usual("0.5  0.25,-0.125\n").is_none());
         assert!(usual("0.5,0.25,-0.125 \n").is_none());
         assert!(usual("1,0.25,-0.125\n").is_none());
         assert!(usual("0.5,0.25,-0.125,\n").is_none());
