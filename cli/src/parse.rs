@@ -682,7 +682,10 @@ mod tests {
             );
             assert_eq!(end + 1, used, "{text:?}");
             let first = std::str::from_utf8(&line[..end]).expect(&text);
-            for (field, v) in first.split(',').zip(values) {
+            for (field, v) in first
+                .split(|c: char| c == ',' || c.is_ascii_whitespace())
+                .zip(values)
+            {
                 assert_eq!(
                     field.parse::<f64>().map(f64::to_bits),
                     Ok(v.to_bits()),
