@@ -74,7 +74,7 @@ pub fn parse_field(bytes: &[u8]) -> Option<(f64, usize)> {
     let negative = bytes.first() == Some(&b'-');
     let at = usize::from(negative || bytes.first() == Some(&b'+'));
     if let Some(v) = one_digit_point(bytes, at) {
-        return Some((if negative { -v.0 } else { v.0 }, v.1));
+        return Some((signed(v.0, negative), v.1));
     }
     general(bytes, at, negative)
 }
@@ -89,7 +89,15 @@ pub fn usual_field(bytes: &[u8]) -> Option<(f64, usize)> {
     let negative = bytes.first() == Some(&b'-');
     let at = usize::from(negative || bytes.first() == Some(&b'+'));
     let (v, used) = one_digit_point(bytes, at)?;
-    Some((if negative { -v } else { v }, used))
+    Some((signed(v, negative), used))
+}
+
+/// `-magnitude` if `negative`, else `magnitude` (`+0` or more): the sign
+/// bit set without a branch, which the random signs of a rotation's
+/// entries mispredict half the time.
+#[inline(always)]
+fn signed(magnitude: f64, negative: bool) -> f64 {
+    f64::from_bits(magnitude.to_bits() | (u64::from(negative) << 63))
 }
 
 /// The usual field with room after it: `D.`, 16 to 18 digits, from 20
