@@ -33,7 +33,7 @@ pub const SIN_COS_BOUND: f64 = 65536.0;
 
 /// 1.5 * 2^52: x + SHIFT - SHIFT rounds x to an integer (ties to even) for
 /// |x| < 2^51, and the low bits of x + SHIFT hold that integer.
-const SHIFT: f64 = 6755399441055744.0;
+pub(crate) const SHIFT: f64 = 6755399441055744.0;
 /// pi/2 = P1 + P2 + P3 + P4 to about 2^-156: P1..P3 have 33 significant
 /// bits (so k Pi is exact for |k| < 2^20), P4 is the rounded rest.
 const P1: f64 = 1.5707963267341256;
@@ -44,7 +44,7 @@ const P4: f64 = 8.4784276603689e-32;
 const P2_F32: f64 = 6.077100506506192e-11;
 
 /// sin r = r + r^3 S(r^2), f64 (`fit_sincos.py`, "f64").
-const S64: [f64; 7] = [
+pub(crate) const S64: [f64; 7] = [
     -0.16666666666666666,
     0.008333333333333331,
     -0.00019841269841264567,
@@ -54,7 +54,7 @@ const S64: [f64; 7] = [
     -7.585486485235938e-13,
 ];
 /// cos r = 1 - r^2/2 + r^4 C(r^2), f64.
-const C64: [f64; 6] = [
+pub(crate) const C64: [f64; 6] = [
     0.041666666666666664,
     -0.0013888888888887241,
     2.480158729853226e-05,

@@ -29,30 +29,17 @@ struct SinCosConsts {
     c: &'static [f64],
 }
 
+/// f64 lanes: pi/2 in three parts for the FMA reduction; the shift and the
+/// polynomials are the scalar kernel's own (`sincos.rs`, one fit).
 const F64: SinCosConsts = SinCosConsts {
     p: [
         core::f64::consts::FRAC_PI_2,
         6.123233995736766e-17,
         -1.4973849048591698e-33,
     ],
-    shift: 6755399441055744.0,
-    s: &[
-        -0.16666666666666666,
-        0.008333333333333331,
-        -0.00019841269841264567,
-        2.7557319218954762e-06,
-        -2.505210610025599e-08,
-        1.6058510875319195e-10,
-        -7.585486485235938e-13,
-    ],
-    c: &[
-        0.041666666666666664,
-        -0.0013888888888887241,
-        2.480158729853226e-05,
-        -2.7557317151858866e-07,
-        2.0876121534608454e-09,
-        -1.1380868171449914e-11,
-    ],
+    shift: crate::sincos::SHIFT,
+    s: &crate::sincos::S64,
+    c: &crate::sincos::C64,
 };
 
 const F32: SinCosConsts = SinCosConsts {
