@@ -35,6 +35,12 @@ const COLOURS: [RGBColor; 3] = [
     RGBColor(0x2c, 0xa0, 0x2c),
 ];
 const MISSING: RGBColor = RGBColor(0xbb, 0xbb, 0xbb);
+/// Tick labels per axis at most: plotters' default, set here so that the
+/// mesh's size, however large the axis range, is bounded by us and a test
+/// can rely on it.
+const LABELS: usize = 11;
+/// Light grid lines per tick label at most (plotters' default, likewise).
+const LIGHT_LINES_PER_LABEL: usize = 10;
 const LOCK: RGBColor = RGBColor(0xd6, 0x27, 0x28);
 
 /// The plot as SVG text.
@@ -137,6 +143,9 @@ fn draw(s: &Series, out: &mut String) -> Result<(), Box<dyn std::error::Error>> 
         } else {
             format!("angle ({})", s.unit)
         })
+        .x_labels(LABELS)
+        .y_labels(LABELS)
+        .max_light_lines(LIGHT_LINES_PER_LABEL)
         .light_line_style(RGBColor(0xee, 0xee, 0xee))
         .label_style(("sans-serif", 14))
         .axis_desc_style(("sans-serif", 16))
@@ -331,8 +340,9 @@ mod tests {
     }
 
     #[test]
-    fn huge_times_draw_quickly() {
-        let start = std::time::Instant::now();
+    fn huge_ranges_draw_a_bounded_mesh() {
+        // x and y spanning +-f64::MAX: the mesh's key points are what a
+        // huge range could multiply, so count what they draw.
         let svg = svg(&Series {
             title: "t".into(),
             names: ["p".into(), "q".into(), "r".into()],
@@ -346,7 +356,19 @@ mod tests {
         })
         .unwrap();
         assert!(svg.starts_with("<svg"));
-        assert!(start.elapsed().as_secs() < 5, "{:?}", start.elapsed());
+        // Light grid lines (the light line colour in `draw`): at most
+        // LIGHT_LINES_PER_LABEL per label on each of the two axes.
+        let light = svg.matches(r##"stroke="#EEEEEE""##).count();
+        assert!(
+            light <= 2 * LABELS * LIGHT_LINES_PER_LABEL,
+            "{light} light grid lines"
+        );
+        // Text: the caption, two axis descriptions, five legend entries
+        // (missing, a1..a3, lock) and at most LABELS tick labels an axis.
+        let text = svg.matches("<text").count();
+        assert!(text <= 3 + 5 + 2 * LABELS, "{text} text elements");
+        // Both axes do get ticks: the range is drawn, not dropped.
+        assert!(text > 3 + 5 + 2, "{text} text elements");
     }
 
     #[test]
