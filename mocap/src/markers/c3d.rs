@@ -227,12 +227,31 @@ fn parameters(s: &[u8], base: u64, proc_: Processor) -> Result<Vec<(String, Para
     // parameters is linear.
     let mut names: Vec<Option<String>> = vec![None; 129];
     for (id, name) in groups {
+        group_step();
         names[usize::from(id)].get_or_insert(name);
     }
     Ok(params
         .into_iter()
-        .filter_map(|prm| Some((names[usize::from(prm.group)].clone()?, prm)))
+        .filter_map(|prm| {
+            group_step();
+            Some((names[usize::from(prm.group)].clone()?, prm))
+        })
         .collect())
+}
+
+// Group-table steps taken while naming parameters (an entry written or
+// looked up), counted in tests only, so that the naming is checked to be
+// linear by count rather than by the clock.
+#[cfg(test)]
+thread_local! {
+    static GROUP_STEPS: std::cell::Cell<usize> = const { std::cell::Cell::new(0) };
+}
+
+/// One step over the group table: counted in tests, nothing otherwise.
+#[inline(always)]
+fn group_step() {
+    #[cfg(test)]
+    GROUP_STEPS.with(|n| n.set(n.get() + 1));
 }
 
 impl Param<'_> {
@@ -734,13 +753,15 @@ mod tests {
     }
 
     #[test]
-    fn a_section_full_of_records_is_walked_in_linear_time() {
+    fn naming_parameters_takes_at_most_two_steps_a_record() {
         // 255 blocks of alternating one-letter groups and parameters
-        // (about 10 000 of each): naming them was groups x parameters.
+        // (about 8 700 of each): naming them by a scan of the groups for
+        // each parameter was groups x parameters.
         let mut s = vec![0u8; 255 * 512];
         s[3] = 84;
         let mut p = 4;
         let mut k = 0u8;
+        let mut records = 0;
         while p + 16 < s.len() {
             let id = 1 + k % 127;
             // Group: name `G`, offset 3, no description.
@@ -750,11 +771,16 @@ mod tests {
             s[p..p + 9].copy_from_slice(&[1, id, b'P', 6, 0, 1, 0, 7, 0]);
             p += 9;
             k = k.wrapping_add(1);
+            records += 2;
         }
-        let start = std::time::Instant::now();
+        let before = GROUP_STEPS.with(|n| n.get());
         let params = parameters(&s, 512, Processor::Intel).unwrap();
-        assert!(params.len() > 8000, "{}", params.len());
-        assert!(start.elapsed().as_secs_f64() < 2.0, "{:?}", start.elapsed());
+        let steps = GROUP_STEPS.with(|n| n.get()) - before;
+        assert_eq!(params.len(), records / 2);
+        // Linear: at most two steps over the group table a record (one
+        // is what the walk takes); a scan of the groups per parameter
+        // takes dozens a parameter here.
+        assert!(steps <= 2 * records, "{steps} steps for {records} records");
     }
 
     #[test]
