@@ -42,24 +42,38 @@ fn checked<S: Sequence>(ms: &[M3]) -> f64 {
     acc
 }
 
-#[inline(never)]
-fn glam64<S: Sequence>(g: &[glam::DMat3]) -> f64 {
-    let order = glam_order(S::KIND);
-    let mut acc = 0.0;
-    for m in black_box(g) {
-        let (x, y, z) = m.to_euler(order);
-        acc += x + y + z;
-    }
-    acc
+/// glam's `to_euler` on its f64 and f32 matrices, so that one timing body
+/// serves both; inlined, so the loop is glam's call as before.
+trait ToEuler {
+    type Scalar: rotseq::Real;
+    fn to_euler(&self, order: glam::EulerRot) -> (Self::Scalar, Self::Scalar, Self::Scalar);
 }
 
+impl ToEuler for glam::DMat3 {
+    type Scalar = f64;
+    #[inline(always)]
+    fn to_euler(&self, order: glam::EulerRot) -> (f64, f64, f64) {
+        glam::DMat3::to_euler(self, order)
+    }
+}
+
+impl ToEuler for glam::Mat3 {
+    type Scalar = f32;
+    #[inline(always)]
+    fn to_euler(&self, order: glam::EulerRot) -> (f32, f32, f32) {
+        glam::Mat3::to_euler(self, order)
+    }
+}
+
+/// glam's decomposition of every matrix, summed: the `glam` (DMat3) and
+/// `glam32` (Mat3) bodies.
 #[inline(never)]
-fn glam32<S: Sequence>(g: &[glam::Mat3]) -> f32 {
+fn glam_euler<S: Sequence, M: ToEuler>(g: &[M]) -> M::Scalar {
     let order = glam_order(S::KIND);
-    let mut acc = 0.0;
+    let mut acc = <M::Scalar as rotseq::Real>::ZERO;
     for m in black_box(g) {
         let (x, y, z) = m.to_euler(order);
-        acc += x + y + z;
+        acc = acc + (x + y + z);
     }
     acc
 }
@@ -90,8 +104,8 @@ fn once<S: Sequence>(mode: &str, i: &Inputs) -> f64 {
         "scalar" => scalar::<S, f64>(&i.ms),
         "checked" => checked::<S>(&i.ms),
         "scalar32" => f64::from(scalar::<S, f32>(&i.ms32)),
-        "glam" => glam64::<S>(&i.g),
-        "glam32" => f64::from(glam32::<S>(&i.g32)),
+        "glam" => glam_euler::<S, _>(&i.g),
+        "glam32" => f64::from(glam_euler::<S, _>(&i.g32)),
         _ => unreachable!("checked by the caller"),
     }
 }
@@ -108,9 +122,9 @@ fn ratios<S: Sequence>(i: &Inputs, rounds: usize) -> f64 {
             best[k] = best[k].min(t.elapsed().as_secs_f64());
         };
         time(0, &|| scalar::<S, f64>(&i.ms));
-        time(1, &|| glam64::<S>(&i.g));
+        time(1, &|| glam_euler::<S, _>(&i.g));
         time(2, &|| f64::from(scalar::<S, f32>(&i.ms32)));
-        time(3, &|| f64::from(glam32::<S>(&i.g32)));
+        time(3, &|| f64::from(glam_euler::<S, _>(&i.g32)));
         time(4, &|| checked::<S>(&i.ms));
         time(5, &|| floor(&i.ms));
     }
