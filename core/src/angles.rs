@@ -3,8 +3,13 @@
 
 /// Three angles in radians, named by order of application: `a1` about the
 /// sequence's first axis, `a2` about the second, `a3` about the third.
+///
+/// `repr(C)` (a1, a2, a3 in that order, no padding), as for the other
+/// types of a [`Decomposition`]: the AVX-512 batch writes whole records
+/// with vector stores (see [`Decomposition`]).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[repr(C)]
 pub struct Angles<T> {
     /// First applied angle (phi), radians.
     pub a1: T,
@@ -45,8 +50,11 @@ impl<T> From<[T; 3]> for Angles<T> {
 }
 
 /// Which singular middle angle a locked decomposition sits at.
+///
+/// `repr(u8)`: one byte of a [`Lock`], written as `LockAt as u8`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[repr(u8)]
 pub enum LockAt {
     /// a2 = pi/2 (Cardan).
     HalfPi,
@@ -71,8 +79,11 @@ impl LockAt {
 }
 
 /// The one combination of the outer angles a singular matrix determines.
+///
+/// `repr(u8)`: one byte of a [`Lock`], written as `Combination as u8`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[repr(u8)]
 pub enum Combination {
     /// a1 + a3.
     Sum,
@@ -81,8 +92,15 @@ pub enum Combination {
 }
 
 /// Gimbal-lock state of a decomposition.
+///
+/// `repr(u8)` (the reference's primitive representation: a `repr(C)` union
+/// of one `repr(C)` struct per variant, each led by the `u8` tag): a tag
+/// byte, then `at` and `combination` one byte each, then `value` at its
+/// alignment; 16 bytes for `f64`, 8 for `f32`. Nothing else is promised
+/// beyond those offsets, which the crate checks at compile time.
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[repr(u8)]
 pub enum Lock<T> {
     /// Not locked: all three angles are determined by the matrix.
     Free,
@@ -127,8 +145,16 @@ impl<T> Lock<T> {
 }
 
 /// The result of a decomposition.
+///
+/// `repr(C)`: the angles, the [`Lock`], the distance and the Euler flag in
+/// that order; 56 bytes for `f64` (7 words: a1, a2, a3, the lock's tag
+/// word, its value, the distance, the flag's word), 28 for `f32`. The
+/// AVX-512 batch relies on that to write each record with two vector
+/// stores, padding bytes included (see `batch/x86.rs`); the layout is
+/// checked at compile time.
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[repr(C)]
 pub struct Decomposition<T> {
     /// The angles: a2 in [-pi/2, pi/2] (Cardan) or [0, pi] (Euler), a1 and
     /// a3 in (-pi, pi].
@@ -155,3 +181,106 @@ impl<T> Decomposition<T> {
         self.euler
     }
 }
+
+/// [`Lock::Locked`] as `repr(u8)` lays it out (the reference's primitive
+/// representation), spelled out so that `offset_of!` can name its fields
+/// (stable Rust has no `offset_of!` for enum variants); that it matches
+/// [`Lock`] is asserted below.
+#[repr(C)]
+#[allow(dead_code)]
+struct LockedRepr<T> {
+    tag: u8,
+    at: LockAt,
+    combination: Combination,
+    value: T,
+}
+
+/// Byte offsets within a [`Lock`] of the locked case's `at`,
+/// `combination` and `value`.
+pub(crate) const LOCK_AT: usize = core::mem::offset_of!(LockedRepr<f64>, at);
+pub(crate) const LOCK_COMBINATION: usize = core::mem::offset_of!(LockedRepr<f64>, combination);
+
+/// The byte at `offset` of `v`.
+///
+/// # Safety
+/// That byte of `v` is initialized (not padding).
+const unsafe fn byte_at<V>(v: &V, offset: usize) -> u8 {
+    // SAFETY: in bounds and initialized, as the caller promised.
+    unsafe { *(v as *const V).cast::<u8>().add(offset) }
+}
+
+/// The first word (`u64` for `f64`; the low 4 bytes for `f32`) of `lock`
+/// as the AVX-512 batch writes it: the tag, `at` and `combination` bytes
+/// read from `lock` itself, every other byte 0 (padding, or for
+/// [`Lock::Free`] bytes no field covers).
+pub(crate) const fn lock_word<T>(lock: &Lock<T>) -> u64 {
+    // SAFETY: byte 0 is the tag in every variant; `at` and `combination`
+    // are initialized in the locked case (offsets asserted below). In
+    // const evaluation a read of padding would fail to compile.
+    unsafe {
+        let tag = byte_at(lock, 0) as u64;
+        match lock {
+            Lock::Free => tag,
+            Lock::Locked { .. } => {
+                tag | (byte_at(lock, LOCK_AT) as u64) << (8 * LOCK_AT)
+                    | (byte_at(lock, LOCK_COMBINATION) as u64) << (8 * LOCK_COMBINATION)
+            }
+        }
+    }
+}
+
+// The layout the batch writes (`batch/x86.rs`): every word of a record.
+macro_rules! assert_layout {
+    ($t:ty, $size:literal) => {
+        const _: () = {
+            use core::mem::{align_of, offset_of, size_of};
+            let w = size_of::<$t>();
+            assert!(size_of::<Decomposition<$t>>() == $size);
+            assert!(size_of::<Decomposition<$t>>() == 7 * w);
+            assert!(align_of::<Decomposition<$t>>() == w);
+            assert!(size_of::<Angles<$t>>() == 3 * w);
+            assert!(offset_of!(Decomposition<$t>, angles) == 0);
+            assert!(offset_of!(Angles<$t>, a1) == 0);
+            assert!(offset_of!(Angles<$t>, a2) == w);
+            assert!(offset_of!(Angles<$t>, a3) == 2 * w);
+            assert!(offset_of!(Decomposition<$t>, lock) == 3 * w);
+            assert!(size_of::<Lock<$t>>() == size_of::<LockedRepr<$t>>());
+            assert!(align_of::<Lock<$t>>() == align_of::<LockedRepr<$t>>());
+            assert!(size_of::<Lock<$t>>() == 2 * w);
+            assert!(offset_of!(LockedRepr<$t>, tag) == 0);
+            assert!(offset_of!(LockedRepr<$t>, at) == LOCK_AT);
+            assert!(offset_of!(LockedRepr<$t>, combination) == LOCK_COMBINATION);
+            assert!(LOCK_AT < w);
+            assert!(LOCK_COMBINATION < w);
+            assert!(offset_of!(LockedRepr<$t>, value) == w);
+            assert!(offset_of!(Decomposition<$t>, singularity_distance) == 5 * w);
+            assert!(offset_of!(Decomposition<$t>, euler) == 6 * w);
+            // The words read back from real values: each case's `at` and
+            // `combination` where the word puts them.
+            let ats = [
+                LockAt::HalfPi,
+                LockAt::MinusHalfPi,
+                LockAt::Zero,
+                LockAt::Pi,
+            ];
+            let combinations = [Combination::Sum, Combination::Difference];
+            let free = lock_word(&Lock::<$t>::Free);
+            let mut i = 0;
+            while i < 8 {
+                let (at, combination) = (ats[i / 2], combinations[i % 2]);
+                let locked = lock_word(&Lock::<$t>::Locked {
+                    at,
+                    combination,
+                    value: 0.0,
+                });
+                assert!(locked != free);
+                assert!((locked >> (8 * LOCK_AT)) & 0xff == at as u64);
+                assert!((locked >> (8 * LOCK_COMBINATION)) & 0xff == combination as u64);
+                assert!((locked as u128) >> (8 * w) == 0);
+                i += 1;
+            }
+        };
+    };
+}
+assert_layout!(f64, 56);
+assert_layout!(f32, 28);

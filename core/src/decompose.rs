@@ -162,18 +162,7 @@ fn apply_lock_policy<T: Real>(
     combos: [Combination; 2],
 ) -> Decomposition<T> {
     let lock = if locked {
-        let first = mid > T::ZERO;
-        let at = match (sine_like, first) {
-            (true, true) => LockAt::HalfPi,
-            (true, false) => LockAt::MinusHalfPi,
-            (false, true) => LockAt::Zero,
-            (false, false) => LockAt::Pi,
-        };
-        Lock::Locked {
-            at,
-            combination: combos[usize::from(!first)],
-            value: a1,
-        }
+        locked_at(sine_like, mid > T::ZERO, combos, a1)
     } else {
         Lock::Free
     };
@@ -182,5 +171,29 @@ fn apply_lock_policy<T: Real>(
         lock,
         singularity_distance: h,
         euler: !sine_like,
+    }
+}
+
+/// The lock case of [`apply_lock_policy`]: `first` is whether `mid` > 0
+/// (the singular value pi/2 or 0, else -pi/2 or pi, NaN included), which
+/// also picks the combination of `combos`; `value` is a1. The AVX-512
+/// batch builds its per-lane lock words from these same values.
+#[inline(always)]
+pub(crate) fn locked_at<T>(
+    sine_like: bool,
+    first: bool,
+    combos: [Combination; 2],
+    value: T,
+) -> Lock<T> {
+    let at = match (sine_like, first) {
+        (true, true) => LockAt::HalfPi,
+        (true, false) => LockAt::MinusHalfPi,
+        (false, true) => LockAt::Zero,
+        (false, false) => LockAt::Pi,
+    };
+    Lock::Locked {
+        at,
+        combination: combos[usize::from(!first)],
+        value,
     }
 }

@@ -800,3 +800,153 @@ fn streamed_angles_match_the_lanes_bit_for_bit_f64_and_f32() {
     streamed_angles::<Zxy, VectorIntrinsic, f32>(|x| x as f32);
     streamed_angles::<Zyz, FrameIntrinsic, f32>(|x| x as f32);
 }
+
+/// Every field of a decomposition as bits (angles, the lock case with its
+/// value, distance, Euler flag), so that records compare bit for bit
+/// (`==` on floats would let 0.0 and -0.0 pass, and fail on NaN).
+fn record_bits<T: Real>(
+    d: &rotseq::Decomposition<T>,
+) -> (
+    [u64; 5],
+    Option<(rotseq::LockAt, rotseq::Combination, u64)>,
+    bool,
+) {
+    let b = |x: T| x.to_f64().to_bits();
+    let lock = match d.lock {
+        Lock::Free => None,
+        Lock::Locked {
+            at,
+            combination,
+            value,
+        } => Some((at, combination, b(value))),
+    };
+    (
+        [
+            b(d.angles.a1),
+            b(d.angles.a2),
+            b(d.angles.a3),
+            b(d.singularity_distance),
+            u64::from(d.lock.is_locked()),
+        ],
+        lock,
+        d.is_euler(),
+    )
+}
+
+/// The `Decomposition` records the lanes write whole from vectors (the
+/// lock word chosen per lane), AVX-512 and AVX2, for every length 0..40
+/// and the output starting 0..7 records into its buffer (every alignment
+/// mod 64 bytes): bit for bit, field by field, the records of the
+/// per-record path (each matrix alone, a tail block, which builds its
+/// record through the scalar lock policy), of the other lane width and of
+/// the public entry point; the lock case, distance and Euler flag exactly
+/// those of the scalar `decompose_rows_unchecked`, its angles within a
+/// few eps; the records around the output untouched. Returns how many
+/// locked records had each of the two singular values.
+fn records_agree<S: BatchSequence, F: rotseq::batch::LaneForm, T: batch::BatchReal>(
+    ms: &[[[T; 3]; 3]],
+) -> [usize; 2] {
+    let avx512 = batch::simd_level() == SimdLevel::Avx512;
+    // A sentinel no decomposition of these inputs writes: NaN angles.
+    let nan = T::from_f64(f64::NAN);
+    let sentinel = S::decompose_rows_unchecked(F::default(), &[[nan; 3]; 3]);
+    let mut at_counts = [0; 2];
+    for n in 0..=40.min(ms.len()) {
+        for off in 0..8 {
+            let ms = &ms[ms.len() - n - off % 3..][..n];
+            let what = format!("{} n {n} off {off}", S::NAME);
+            let mut want = batch::buffer::<T>(n);
+            T::decompose_slice_at::<S, F>(SimdLevel::Avx2Fma, ms, &mut want);
+            let mut buf = vec![sentinel; n + off + 9];
+            T::decompose_slice_at::<S, F>(SimdLevel::Avx512, ms, &mut buf[off..off + n]);
+            let mut public = vec![sentinel; n + off + 9];
+            S::decompose_batch(F::default(), ms, &mut public[off..off + n]).unwrap();
+            let mut avx2 = vec![sentinel; n + off + 9];
+            T::decompose_slice_at::<S, F>(SimdLevel::Avx2Fma, ms, &mut avx2[off..off + n]);
+            for (i, m) in ms.iter().enumerate() {
+                // One matrix: the per-record path, at the level `want` ran.
+                T::decompose_slice_at::<S, F>(SimdLevel::Avx2Fma, &[*m], &mut want[i..=i]);
+            }
+            for b in [&buf, &public, &avx2] {
+                for (i, d) in b.iter().enumerate() {
+                    if !(off..off + n).contains(&i) {
+                        assert_eq!(record_bits(d), record_bits(&sentinel), "{what} #{i}");
+                    }
+                }
+            }
+            for (i, d) in avx2[off..off + n].iter().enumerate() {
+                assert_eq!(record_bits(d), record_bits(&want[i]), "{what} #{i} AVX2");
+            }
+            for (i, d) in buf[off..off + n].iter().enumerate() {
+                let got = record_bits(d);
+                if avx512 {
+                    assert_eq!(got, record_bits(&want[i]), "{what} #{i} AVX-512");
+                }
+                assert_eq!(got, record_bits(&public[off + i]), "{what} #{i} public");
+            }
+            for (i, (d, m)) in buf[off..off + n].iter().zip(ms).enumerate() {
+                let s = S::decompose_rows_unchecked(F::default(), m);
+                let (g, w) = (record_bits(d), record_bits(&s));
+                assert_eq!(
+                    (g.1.map(|l| (l.0, l.1)), g.2),
+                    (w.1.map(|l| (l.0, l.1)), w.2),
+                    "{what} #{i}"
+                );
+                assert_eq!(g.0[3], w.0[3], "{what} #{i}: distance");
+                if let Lock::Locked { at, value, .. } = d.lock {
+                    assert_eq!(value.to_f64().to_bits(), g.0[0], "{what} #{i}: value is a1");
+                    assert_eq!(g.0[2], 0, "{what} #{i}: a3 = +0 at lock");
+                    let first = matches!(at, rotseq::LockAt::HalfPi | rotseq::LockAt::Zero);
+                    at_counts[usize::from(!first)] += 1;
+                }
+                for (x, y) in d.angles.to_array().into_iter().zip(s.angles.to_array()) {
+                    let e = (x.to_f64() - y.to_f64()).abs();
+                    let e = e.min((e - 2.0 * PI).abs());
+                    assert!(e <= 64.0 * T::EPSILON.to_f64(), "{what} #{i}: {x} vs {y}");
+                }
+            }
+        }
+    }
+    at_counts
+}
+
+fn records_for_all_forms<T: batch::BatchReal>(cast: fn(f64) -> T) {
+    use rotseq::{FrameExtrinsic, VectorExtrinsic, VectorIntrinsic};
+    let mut rng = Rng(31);
+    macro_rules! each {
+        ($($s:ident),*) => {$(
+            let k = <rotseq::$s as rotseq::Sequence>::KIND;
+            for (f, form) in Form::ALL.iter().enumerate() {
+                // Free, near-lock and exactly locked (both singular
+                // values alternating) matrices mixed within every block.
+                let all = inputs(k, *form, &mut rng);
+                let ms: Vec<[[T; 3]; 3]> = (0..48)
+                    .map(|i| match i % 4 {
+                        0 | 1 => all[i * 4],
+                        2 => all[203 + i * 4],
+                        _ => all[404 + i / 4],
+                    })
+                    .map(|m| m.map(|r| r.map(cast)))
+                    .collect();
+                let ats = match f {
+                    0 => records_agree::<rotseq::$s, FrameIntrinsic, T>(&ms),
+                    1 => records_agree::<rotseq::$s, FrameExtrinsic, T>(&ms),
+                    2 => records_agree::<rotseq::$s, VectorIntrinsic, T>(&ms),
+                    _ => records_agree::<rotseq::$s, VectorExtrinsic, T>(&ms),
+                };
+                assert!(ats[0] > 0 && ats[1] > 0, "{k} {form}: locked at {ats:?}");
+            }
+        )*};
+    }
+    each!(Xyz, Xzy, Yxz, Yzx, Zxy, Zyx, Xyx, Xzx, Yxy, Yzy, Zxz, Zyz);
+}
+
+#[test]
+fn lane_records_match_the_per_record_path_bit_for_bit_f64() {
+    records_for_all_forms::<f64>(|x| x);
+}
+
+#[test]
+fn lane_records_match_the_per_record_path_bit_for_bit_f32() {
+    records_for_all_forms::<f32>(|x| x as f32);
+}

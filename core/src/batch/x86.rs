@@ -13,8 +13,9 @@ use super::atan::{self, AtanConsts};
 use super::decompose::LaneDecomposition;
 use super::lanes::{Lanes, sealed::Sealed};
 use super::{LaneForm, identity};
-use crate::decompose::{finish_lane, is_locked};
-use crate::{BatchSequence, Decomposition};
+use crate::angles::lock_word;
+use crate::decompose::{finish_lane, is_locked, locked_at};
+use crate::{BatchSequence, Decomposition, Lock};
 use core::arch::x86_64::*;
 use core::ops::{Add, Div, Mul, Neg, Sub};
 
@@ -541,6 +542,294 @@ impl F32x16 {
     }
 }
 
+/// One `Decomposition` per lane of a [`LaneDecomposition`] into `out`
+/// (its first `out.len()` lanes), each built by the scalar lock policy
+/// ([`finish_lane`]) after the lanes are stored back to scalars: the
+/// writer of a tail block (and how every block was written before the
+/// record layout was defined).
+macro_rules! write_lanes {
+    ($d:expr, $out:expr) => {{
+        let d = $d;
+        let (a1, a2, a3) = (d.a1.store(), d.a2.store(), d.a3.store());
+        let (h, mid) = (d.h.store(), d.mid.store());
+        for (k, o) in $out.iter_mut().enumerate() {
+            *o = finish_lane(a1[k], a2[k], a3[k], h[k], mid[k], d.sine_like, d.combos);
+        }
+    }};
+}
+
+/// The three lock words (the first word of a record's [`Lock`]) of a
+/// block, from the values the scalar policy builds: free, locked at the
+/// first singular value (`mid` > 0) and locked at the second, for this
+/// sequence's `sine_like` and `combos` (constants after inlining).
+#[inline(always)]
+fn lock_words<T: crate::Real>(d_sine_like: bool, combos: [crate::Combination; 2]) -> [u64; 3] {
+    [
+        lock_word(&Lock::<T>::Free),
+        lock_word(&locked_at(d_sine_like, true, combos, T::ZERO)),
+        lock_word(&locked_at(d_sine_like, false, combos, T::ZERO)),
+    ]
+}
+
+// Writing whole `Decomposition` records from lanes. With the layout
+// `Decomposition` defines (`repr(C)`, asserted in `angles.rs`) a record
+// is 7 words (f64: 8 bytes, f32: 4): a1, a2, a3, the lock word (tag, at,
+// combination, padding as 0), the lock value (a1; for `Free` those bytes
+// belong to no field but are written all the same), h, and the Euler
+// word (the flag, padding as 0). The lanes are transposed in registers
+// into two 4-word pieces per record, [a1, a2, a3, lock word] at word 0
+// and [lock word, a1, h, Euler word] at word 3 (the two overlap in the
+// lock word, written twice with the same bits), and each piece is one
+// store at any alignment: 2 stores per record instead of about 4 scalar
+// ones after the lanes were stored back and reloaded. (Putting a block's
+// 8 records together as 7 whole 64-byte lines, aligned, streamed when far
+// out of cache, was measured slower: it needs 7 more permutes per block.)
+// A lane's lock word is selected from the block's three words with the
+// scalar policy's comparisons: h > threshold (false for NaN) and mid > 0.
+
+impl F64x4 {
+    /// The 4 lanes' decompositions into `out`: whole records from vectors
+    /// when `out` is a full block, else one by one (a tail); as
+    /// [`F64x8::write`], with a 4 x 4 transpose per piece.
+    #[inline(always)]
+    fn write(d: &LaneDecomposition<Self>, out: &mut [Decomposition<f64>]) {
+        if out.len() != 4 {
+            write_lanes!(d, out);
+            return;
+        }
+        let [free_w, first_w, second_w] = lock_words::<f64>(d.sine_like, d.combos);
+        let euler_w = u64::from(!d.sine_like);
+        let free = d.h.gt(Self::splat(<f64 as crate::Real>::LOCK_THRESHOLD));
+        let first = d.mid.gt(Self::ZERO);
+        let dst = out.as_mut_ptr().cast::<f64>();
+        // Piece r of the result is record r's (a macro, not a closure, as
+        // in `F64x8::write`).
+        macro_rules! transpose {
+            ($v0:expr, $v1:expr, $v2:expr, $v3:expr) => {{
+                let (u0, u1) = (_mm256_unpacklo_pd($v0, $v1), _mm256_unpackhi_pd($v0, $v1));
+                let (w0, w1) = (_mm256_unpacklo_pd($v2, $v3), _mm256_unpackhi_pd($v2, $v3));
+                [
+                    _mm256_permute2f128_pd::<0x20>(u0, w0),
+                    _mm256_permute2f128_pd::<0x20>(u1, w1),
+                    _mm256_permute2f128_pd::<0x31>(u0, w0),
+                    _mm256_permute2f128_pd::<0x31>(u1, w1),
+                ]
+            }};
+        }
+        // SAFETY: AVX2 was detected (this type exists); `dst` is 4
+        // records, 28 words, and every store below is within record r's
+        // words 7r..7r + 7. The words written form valid values, as in
+        // `F64x8::write`.
+        unsafe {
+            let (second_v, first_v) = (
+                _mm256_castsi256_pd(_mm256_set1_epi64x(second_w as i64)),
+                _mm256_castsi256_pd(_mm256_set1_epi64x(first_w as i64)),
+            );
+            let free_v = _mm256_castsi256_pd(_mm256_set1_epi64x(free_w as i64));
+            // blendv takes its second vector where the mask is set.
+            let locked = _mm256_blendv_pd(second_v, first_v, first);
+            let t = _mm256_blendv_pd(locked, free_v, free);
+            let e = _mm256_castsi256_pd(_mm256_set1_epi64x(euler_w as i64));
+            let (a1, a2, a3, h) = (d.a1.0, d.a2.0, d.a3.0, d.h.0);
+            let x = transpose!(a1, a2, a3, t);
+            let y = transpose!(t, a1, h, e);
+            for r in 0..4 {
+                _mm256_storeu_pd(dst.add(7 * r), x[r]);
+                _mm256_storeu_pd(dst.add(7 * r + 3), y[r]);
+            }
+        }
+    }
+}
+
+impl F32x8 {
+    /// The 8 lanes' decompositions into `out`: whole records from vectors
+    /// when `out` is a full block, else one by one (a tail); as
+    /// [`F32x16::write`] on two 128-bit lanes.
+    #[inline(always)]
+    fn write(d: &LaneDecomposition<Self>, out: &mut [Decomposition<f32>]) {
+        if out.len() != 8 {
+            write_lanes!(d, out);
+            return;
+        }
+        let [free_w, first_w, second_w] = lock_words::<f32>(d.sine_like, d.combos);
+        let [free_w, first_w, second_w] = [free_w as i32, first_w as i32, second_w as i32];
+        let euler_w = i32::from(!d.sine_like);
+        let free = d.h.gt(Self::splat(<f32 as crate::Real>::LOCK_THRESHOLD));
+        let first = d.mid.gt(Self::ZERO);
+        let dst = out.as_mut_ptr().cast::<f32>();
+        // A 4 x 4 transpose in each 128-bit lane: piece j of lane c is
+        // record 4c + j.
+        macro_rules! transpose {
+            ($v0:expr, $v1:expr, $v2:expr, $v3:expr) => {{
+                let (t0, t1) = (_mm256_unpacklo_ps($v0, $v1), _mm256_unpackhi_ps($v0, $v1));
+                let (t2, t3) = (_mm256_unpacklo_ps($v2, $v3), _mm256_unpackhi_ps($v2, $v3));
+                let (t0, t1) = (_mm256_castps_pd(t0), _mm256_castps_pd(t1));
+                let (t2, t3) = (_mm256_castps_pd(t2), _mm256_castps_pd(t3));
+                [
+                    _mm256_castpd_ps(_mm256_unpacklo_pd(t0, t2)),
+                    _mm256_castpd_ps(_mm256_unpackhi_pd(t0, t2)),
+                    _mm256_castpd_ps(_mm256_unpacklo_pd(t1, t3)),
+                    _mm256_castpd_ps(_mm256_unpackhi_pd(t1, t3)),
+                ]
+            }};
+        }
+        // SAFETY: as for `F64x4::write`, with 8 records of 7 f32 words.
+        unsafe {
+            let (second_v, first_v) = (
+                _mm256_castsi256_ps(_mm256_set1_epi32(second_w)),
+                _mm256_castsi256_ps(_mm256_set1_epi32(first_w)),
+            );
+            let free_v = _mm256_castsi256_ps(_mm256_set1_epi32(free_w));
+            let locked = _mm256_blendv_ps(second_v, first_v, first);
+            let t = _mm256_blendv_ps(locked, free_v, free);
+            let e = _mm256_castsi256_ps(_mm256_set1_epi32(euler_w));
+            let (a1, a2, a3, h) = (d.a1.0, d.a2.0, d.a3.0, d.h.0);
+            let x = transpose!(a1, a2, a3, t);
+            let y = transpose!(t, a1, h, e);
+            for j in 0..4 {
+                let (r0, r1) = (j, 4 + j);
+                _mm_storeu_ps(dst.add(7 * r0), _mm256_castps256_ps128(x[j]));
+                _mm_storeu_ps(dst.add(7 * r0 + 3), _mm256_castps256_ps128(y[j]));
+                _mm_storeu_ps(dst.add(7 * r1), _mm256_extractf128_ps::<1>(x[j]));
+                _mm_storeu_ps(dst.add(7 * r1 + 3), _mm256_extractf128_ps::<1>(y[j]));
+            }
+        }
+    }
+}
+
+impl F64x8 {
+    /// The 8 lanes' decompositions into `out`: whole records from vectors
+    /// when `out` is a full block, else one by one (a tail).
+    #[inline(always)]
+    fn write(d: &LaneDecomposition<Self>, out: &mut [Decomposition<f64>]) {
+        if out.len() != 8 {
+            write_lanes!(d, out);
+            return;
+        }
+        let [free_w, first_w, second_w] = lock_words::<f64>(d.sine_like, d.combos);
+        let euler_w = u64::from(!d.sine_like);
+        let free = d.h.gt(Self::splat(<f64 as crate::Real>::LOCK_THRESHOLD));
+        let first = d.mid.gt(Self::ZERO);
+        let dst = out.as_mut_ptr().cast::<f64>();
+        // No closures here: a closure does not inherit the caller's target
+        // features, so intrinsics in it would be calls, not instructions.
+        macro_rules! idx {
+            ($($i:literal),*) => {
+                _mm512_loadu_si512([$($i as i64),*].as_ptr().cast())
+            };
+        }
+        // SAFETY: AVX-512 F was detected (this type exists); `dst` is 8
+        // records, 56 words, and every store below is within record r's
+        // words 7r..7r + 7. The words written form valid values: the lock
+        // word of a real `Lock`, a `bool` of 0 or 1, floats.
+        unsafe {
+            let locked = _mm512_mask_blend_epi64(
+                first,
+                _mm512_set1_epi64(second_w as i64),
+                _mm512_set1_epi64(first_w as i64),
+            );
+            let t = _mm512_mask_blend_epi64(free, locked, _mm512_set1_epi64(free_w as i64));
+            let t = _mm512_castsi512_pd(t);
+            let e = _mm512_castsi512_pd(_mm512_set1_epi64(euler_w as i64));
+            let (a1, a2, a3, h) = (d.a1.0, d.a2.0, d.a3.0, d.h.0);
+            // [a1, a2, a3, t]: pairs of even and odd lanes, then 128-bit
+            // halves put together. In a two-source permute index i < 8 is
+            // lane i of the first source, 8 + i lane i of the second.
+            let (u0, u1) = (_mm512_unpacklo_pd(a1, a2), _mm512_unpackhi_pd(a1, a2));
+            let (v0, v1) = (_mm512_unpacklo_pd(a3, t), _mm512_unpackhi_pd(a3, t));
+            let lo = idx!(0, 1, 8, 9, 2, 3, 10, 11);
+            let hi = idx!(4, 5, 12, 13, 6, 7, 14, 15);
+            // [t, a1, h, e]: (t, a1) pairs, h from its lane, e blended in.
+            let (p0, p1) = (_mm512_unpacklo_pd(t, a1), _mm512_unpackhi_pd(t, a1));
+            // Records (r, r + 2) in the low and high halves, for r = 0, 4,
+            // 1, 5.
+            let x = [
+                _mm512_permutex2var_pd(u0, lo, v0),
+                _mm512_permutex2var_pd(u0, hi, v0),
+                _mm512_permutex2var_pd(u1, lo, v1),
+                _mm512_permutex2var_pd(u1, hi, v1),
+            ];
+            let y = [
+                _mm512_permutex2var_pd(p0, idx!(0, 1, 8, 0, 2, 3, 10, 0), h),
+                _mm512_permutex2var_pd(p0, idx!(4, 5, 12, 0, 6, 7, 14, 0), h),
+                _mm512_permutex2var_pd(p1, idx!(0, 1, 9, 0, 2, 3, 11, 0), h),
+                _mm512_permutex2var_pd(p1, idx!(4, 5, 13, 0, 6, 7, 15, 0), h),
+            ];
+            // Two 32-byte stores a record, the second at word 3: the two
+            // overlap in t, written twice with the same bits.
+            for (i, r) in [0, 4, 1, 5].into_iter().enumerate() {
+                let (x, y) = (x[i], _mm512_mask_blend_pd(0x88, y[i], e));
+                let (p, q) = (dst.add(7 * r), dst.add(7 * (r + 2)));
+                _mm256_storeu_pd(p, _mm512_castpd512_pd256(x));
+                _mm256_storeu_pd(p.add(3), _mm512_castpd512_pd256(y));
+                _mm256_storeu_pd(q, _mm512_extractf64x4_pd::<1>(x));
+                _mm256_storeu_pd(q.add(3), _mm512_extractf64x4_pd::<1>(y));
+            }
+        }
+    }
+}
+
+impl F32x16 {
+    /// The 16 lanes' decompositions into `out`: whole records from vectors
+    /// when `out` is a full block, else one by one (a tail).
+    #[inline(always)]
+    fn write(d: &LaneDecomposition<Self>, out: &mut [Decomposition<f32>]) {
+        if out.len() != 16 {
+            write_lanes!(d, out);
+            return;
+        }
+        // The f32 lock word is 4 bytes (asserted: nothing above them).
+        let [free_w, first_w, second_w] = lock_words::<f32>(d.sine_like, d.combos);
+        let [free_w, first_w, second_w] = [free_w as i32, first_w as i32, second_w as i32];
+        let euler_w = i32::from(!d.sine_like);
+        let free = d.h.gt(Self::splat(<f32 as crate::Real>::LOCK_THRESHOLD));
+        let first = d.mid.gt(Self::ZERO);
+        let dst = out.as_mut_ptr().cast::<f32>();
+        // A 4 x 4 transpose in each 128-bit lane: piece j of 128-bit lane
+        // c is then record 4c + j (a macro, as in `F64x8::write`).
+        macro_rules! transpose {
+            ($v0:expr, $v1:expr, $v2:expr, $v3:expr) => {{
+                let (t0, t1) = (_mm512_unpacklo_ps($v0, $v1), _mm512_unpackhi_ps($v0, $v1));
+                let (t2, t3) = (_mm512_unpacklo_ps($v2, $v3), _mm512_unpackhi_ps($v2, $v3));
+                let (t0, t1) = (_mm512_castps_pd(t0), _mm512_castps_pd(t1));
+                let (t2, t3) = (_mm512_castps_pd(t2), _mm512_castps_pd(t3));
+                [
+                    _mm512_castpd_ps(_mm512_unpacklo_pd(t0, t2)),
+                    _mm512_castpd_ps(_mm512_unpackhi_pd(t0, t2)),
+                    _mm512_castpd_ps(_mm512_unpacklo_pd(t1, t3)),
+                    _mm512_castpd_ps(_mm512_unpackhi_pd(t1, t3)),
+                ]
+            }};
+        }
+        // SAFETY: as for `F64x8::write`, with 16 records of 7 f32 words.
+        unsafe {
+            let locked = _mm512_mask_blend_epi32(
+                first,
+                _mm512_set1_epi32(second_w),
+                _mm512_set1_epi32(first_w),
+            );
+            let t = _mm512_mask_blend_epi32(free, locked, _mm512_set1_epi32(free_w));
+            let t = _mm512_castsi512_ps(t);
+            let e = _mm512_castsi512_ps(_mm512_set1_epi32(euler_w));
+            let (a1, a2, a3, h) = (d.a1.0, d.a2.0, d.a3.0, d.h.0);
+            let x = transpose!(a1, a2, a3, t);
+            let y = transpose!(t, a1, h, e);
+            for j in 0..4 {
+                let (x, y) = (x[j], y[j]);
+                let (r0, r1, r2, r3) = (j, 4 + j, 8 + j, 12 + j);
+                _mm_storeu_ps(dst.add(7 * r0), _mm512_castps512_ps128(x));
+                _mm_storeu_ps(dst.add(7 * r0 + 3), _mm512_castps512_ps128(y));
+                _mm_storeu_ps(dst.add(7 * r1), _mm512_extractf32x4_ps::<1>(x));
+                _mm_storeu_ps(dst.add(7 * r1 + 3), _mm512_extractf32x4_ps::<1>(y));
+                _mm_storeu_ps(dst.add(7 * r2), _mm512_extractf32x4_ps::<2>(x));
+                _mm_storeu_ps(dst.add(7 * r2 + 3), _mm512_extractf32x4_ps::<2>(y));
+                _mm_storeu_ps(dst.add(7 * r3), _mm512_extractf32x4_ps::<3>(x));
+                _mm_storeu_ps(dst.add(7 * r3 + 3), _mm512_extractf32x4_ps::<3>(y));
+            }
+        }
+    }
+}
+
 /// How many blocks ahead the loops for batches far larger than the caches
 /// prefetch their input: 4 (2.3 KB) measured best on the streaming angles
 /// loop (`profile big_batch`: angles over its floor 1.02-1.06; 2 blocks
@@ -566,8 +855,9 @@ macro_rules! runs {
         /// The slice loop on these lanes: transposes each block of matrices
         /// into one vector per entry (entries the formulas never read are
         /// dead code after inlining), runs the generated lane function and
-        /// writes one scalar `Decomposition` per matrix. The tail is padded
-        /// with identity matrices.
+        /// writes one `Decomposition` per matrix (`write`: whole records
+        /// from vectors; the tail, padded with identity matrices, one by
+        /// one through the scalar lock policy).
         ///
         /// With `far` (a batch far larger than the caches) each block also
         /// prefetches the input [`PREFETCH`] blocks ahead.
@@ -588,11 +878,7 @@ macro_rules! runs {
             ) {
                 let m = $name::block(ms);
                 let d: LaneDecomposition<$name> = F::lanes::<S, $name>(&m);
-                let (a1, a2, a3) = (d.a1.store(), d.a2.store(), d.a3.store());
-                let (h, mid) = (d.h.store(), d.mid.store());
-                for (k, o) in out.iter_mut().enumerate() {
-                    *o = finish_lane(a1[k], a2[k], a3[k], h[k], mid[k], d.sine_like, d.combos);
-                }
+                $name::write(&d, out);
             }
             let mut blocks = input.chunks_exact($n);
             let mut outs = out.chunks_exact_mut($n);
