@@ -5,7 +5,7 @@
 /// sequence's first axis, `a2` about the second, `a3` about the third.
 ///
 /// `repr(C)` (a1, a2, a3 in that order, no padding), as for the other
-/// types of a [`Decomposition`]: the AVX-512 batch writes whole records
+/// types of a [`Decomposition`]: the batch lanes write whole records
 /// with vector stores (see [`Decomposition`]).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
@@ -149,9 +149,9 @@ impl<T> Lock<T> {
 /// `repr(C)`: the angles, the [`Lock`], the distance and the Euler flag in
 /// that order; 56 bytes for `f64` (7 words: a1, a2, a3, the lock's tag
 /// word, its value, the distance, the flag's word), 28 for `f32`. The
-/// AVX-512 batch relies on that to write each record with two vector
-/// stores, padding bytes included (see `batch/x86.rs`); the layout is
-/// checked at compile time.
+/// batch lanes (AVX-512 and AVX2) rely on that to write each record with
+/// two vector stores, padding bytes included (see `batch/x86.rs`); the
+/// layout is checked at compile time.
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[repr(C)]
@@ -210,7 +210,7 @@ const unsafe fn byte_at<V>(v: &V, offset: usize) -> u8 {
 }
 
 /// The first word (`u64` for `f64`; the low 4 bytes for `f32`) of `lock`
-/// as the AVX-512 batch writes it: the tag, `at` and `combination` bytes
+/// as the batch lanes write it: the tag, `at` and `combination` bytes
 /// read from `lock` itself, every other byte 0 (padding, or for
 /// [`Lock::Free`] bytes no field covers).
 pub(crate) const fn lock_word<T>(lock: &Lock<T>) -> u64 {

@@ -5,8 +5,10 @@
 //!
 //! The generated code passes constant entries and signs, so after inlining
 //! each function is straight-line code. The batch path's lane twin is
-//! `batch/decompose.rs`; it ends here too ([`finish_lane`]), so that both
-//! paths report lock through the same function.
+//! `batch/decompose.rs`; it ends here too, so that both paths report lock
+//! the same way: a tail block through [`finish_lane`], a full block by
+//! selecting per lane among the lock words [`locked_at`] builds (with the
+//! comparisons of [`is_locked`] and of `mid > 0`), written whole.
 
 use crate::{Angles, Combination, Decomposition, Lock, LockAt, Real};
 
@@ -176,8 +178,8 @@ fn apply_lock_policy<T: Real>(
 
 /// The lock case of [`apply_lock_policy`]: `first` is whether `mid` > 0
 /// (the singular value pi/2 or 0, else -pi/2 or pi, NaN included), which
-/// also picks the combination of `combos`; `value` is a1. The AVX-512
-/// batch builds its per-lane lock words from these same values.
+/// also picks the combination of `combos`; `value` is a1. The batch lanes
+/// build their per-lane lock words from these same values.
 #[inline(always)]
 pub(crate) fn locked_at<T>(
     sine_like: bool,

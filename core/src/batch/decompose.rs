@@ -1,9 +1,11 @@
 //! The lane (SIMD) twin of `crate::decompose`: the same middle-angle and
 //! a3 steps on a few matrices at once, with selects where the scalar path
-//! branches on lock. The lock policy itself is not repeated here: the
-//! lanes are stored back to scalars and each goes through the scalar
-//! policy ([`crate::decompose::finish_lane`]), so lock is reported the
-//! same way on both paths.
+//! branches on lock. The lock policy itself is not repeated here: a full
+//! block's records are written from the lanes with lock words built by the
+//! scalar policy's own `locked_at`, selected per lane with its comparisons
+//! (`batch/x86.rs`), and a tail's lanes are stored back to scalars and go
+//! through the scalar policy ([`crate::decompose::finish_lane`]), so lock
+//! is reported the same way on every path.
 
 use super::lanes::Lanes;
 use crate::{Combination, Real};
