@@ -847,10 +847,30 @@ fn prefetch_ahead<B>(ms: &B) {
     }
 }
 
+/// Prefetches the output lines [`PREFETCH_OUT`] blocks after `o` (a
+/// hint: past the end it is dropped, never a fault), so that the lines a
+/// block's record stores write are in L1 by then. On the AVX-512 f64
+/// loop only, where it was measured (`profile interleave_batch`, two
+/// runs each): ZXY 7.05-7.07 -> 6.85-6.87 ns, the other sequences within
+/// +-0.07; 2 or 8 blocks ahead the same, the current block's lines (0
+/// ahead) no gain; f32 no change.
+#[inline(always)]
+fn prefetch_out_ahead<D>(o: &[D]) {
+    let bytes = core::mem::size_of_val(o);
+    let ahead = o.as_ptr().cast::<i8>().wrapping_add(PREFETCH_OUT * bytes);
+    for line in 0..bytes.div_ceil(64) {
+        // SAFETY: SSE is part of x86_64; a prefetch reads nothing.
+        unsafe { _mm_prefetch::<_MM_HINT_T0>(ahead.wrapping_add(64 * line)) };
+    }
+}
+
+/// How many blocks ahead [`prefetch_out_ahead`] reaches.
+const PREFETCH_OUT: usize = 4;
+
 macro_rules! runs {
     (
         $feat:literal, $decompose:ident, $angles:ident, $atan2_slice:ident,
-        $name:ident, $t:ty, $n:literal
+        $name:ident, $t:ty, $n:literal, prefetch_out $prefetch_out:literal
     ) => {
         /// The slice loop on these lanes: transposes each block of matrices
         /// into one vector per entry (entries the formulas never read are
@@ -860,7 +880,9 @@ macro_rules! runs {
         /// one through the scalar lock policy).
         ///
         /// With `far` (a batch far larger than the caches) each block also
-        /// prefetches the input [`PREFETCH`] blocks ahead.
+        /// prefetches the input [`PREFETCH`] blocks ahead; with
+        /// `prefetch_out` (AVX-512 f64), always the output
+        /// [`PREFETCH_OUT`] blocks ahead.
         ///
         /// # Safety
         /// The lanes' features must be available; `input` and `out` have
@@ -886,6 +908,9 @@ macro_rules! runs {
                 let ms: &[[[$t; 3]; 3]; $n] = ms.try_into().expect("chunks_exact");
                 if far {
                     prefetch_ahead(ms);
+                }
+                if $prefetch_out {
+                    prefetch_out_ahead(o);
                 }
                 block::<S, F>(ms, o);
             }
@@ -978,7 +1003,8 @@ runs!(
     atan2_slice_f64,
     F64x4,
     f64,
-    4
+    4,
+    prefetch_out false
 );
 runs!(
     "avx2,fma",
@@ -987,7 +1013,8 @@ runs!(
     atan2_slice_f32,
     F32x8,
     f32,
-    8
+    8,
+    prefetch_out false
 );
 runs!(
     "avx512f,avx512dq",
@@ -996,7 +1023,8 @@ runs!(
     atan2_slice_f64_512,
     F64x8,
     f64,
-    8
+    8,
+    prefetch_out true
 );
 runs!(
     "avx512f,avx512dq",
@@ -1005,7 +1033,8 @@ runs!(
     atan2_slice_f32_512,
     F32x16,
     f32,
-    16
+    16,
+    prefetch_out false
 );
 
 // Streaming (non-temporal) stores for the angles layout on AVX-512, for
