@@ -5,8 +5,10 @@
 //!
 //! The generated code passes constant entries and signs, so after inlining
 //! each function is straight-line code. The batch path's lane twin is
-//! `batch/decompose.rs`; it ends here too ([`finish_lane`]), so that both
-//! paths report lock through the same function.
+//! `batch/decompose.rs`; it ends here too, so that both paths report lock
+//! the same way: a tail block through [`finish_lane`], a full block by
+//! selecting per lane among the lock words [`locked_at`] builds (with the
+//! comparisons of [`is_locked`] and of `mid > 0`), written whole.
 
 use crate::{Angles, Combination, Decomposition, Lock, LockAt, Real};
 
@@ -162,18 +164,7 @@ fn apply_lock_policy<T: Real>(
     combos: [Combination; 2],
 ) -> Decomposition<T> {
     let lock = if locked {
-        let first = mid > T::ZERO;
-        let at = match (sine_like, first) {
-            (true, true) => LockAt::HalfPi,
-            (true, false) => LockAt::MinusHalfPi,
-            (false, true) => LockAt::Zero,
-            (false, false) => LockAt::Pi,
-        };
-        Lock::Locked {
-            at,
-            combination: combos[usize::from(!first)],
-            value: a1,
-        }
+        locked_at(sine_like, mid > T::ZERO, combos, a1)
     } else {
         Lock::Free
     };
@@ -182,5 +173,29 @@ fn apply_lock_policy<T: Real>(
         lock,
         singularity_distance: h,
         euler: !sine_like,
+    }
+}
+
+/// The lock case of [`apply_lock_policy`]: `first` is whether `mid` > 0
+/// (the singular value pi/2 or 0, else -pi/2 or pi, NaN included), which
+/// also picks the combination of `combos`; `value` is a1. The batch lanes
+/// build their per-lane lock words from these same values.
+#[inline(always)]
+pub(crate) fn locked_at<T>(
+    sine_like: bool,
+    first: bool,
+    combos: [Combination; 2],
+    value: T,
+) -> Lock<T> {
+    let at = match (sine_like, first) {
+        (true, true) => LockAt::HalfPi,
+        (true, false) => LockAt::MinusHalfPi,
+        (false, true) => LockAt::Zero,
+        (false, false) => LockAt::Pi,
+    };
+    Lock::Locked {
+        at,
+        combination: combos[usize::from(!first)],
+        value,
     }
 }
