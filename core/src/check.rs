@@ -224,12 +224,12 @@ pub(crate) fn accepted_f64(m: &[[f64; 3]; 3], tolerance: f64) -> bool {
 }
 
 #[cfg(target_arch = "x86_64")]
-mod sse2 {
+pub(crate) mod sse2 {
     use core::arch::x86_64::*;
 
     /// The tolerances the SSE2 test is proven for (see
     /// [`super::accepted_f64`]): 2^-44 (about 5.7e-14) to 1/16.
-    pub(super) const RANGE: (f64, f64) = (1.0 / 17_592_186_044_416.0, 0.0625);
+    pub(crate) const RANGE: (f64, f64) = (1.0 / 17_592_186_044_416.0, 0.0625);
 
     /// [`super::accepted_f64`] in SSE2.
     #[inline(always)]

@@ -60,6 +60,10 @@ pub trait Lanes:
     fn sign_mask(self) -> Self::Mask;
     /// Either mask but not both.
     fn mask_xor(a: Self::Mask, b: Self::Mask) -> Self::Mask;
+    /// Both masks.
+    fn mask_and(a: Self::Mask, b: Self::Mask) -> Self::Mask;
+    /// `a` and not `b`.
+    fn mask_andnot(a: Self::Mask, b: Self::Mask) -> Self::Mask;
     /// Whether `m` holds in every lane.
     fn all(m: Self::Mask) -> bool;
     /// `a` where `m`, else `b`.

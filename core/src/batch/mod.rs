@@ -23,8 +23,12 @@
 //!   bit with [`Sequence::decompose_unchecked`]; the angles agree to the
 //!   atan2 kernel's few ulp.
 //! - Input is not checked (as [`Sequence::decompose_unchecked`]): finite
-//!   input gives finite angles; check untrusted matrices with
-//!   [`check_rotation`](crate::check_rotation) first.
+//!   input gives finite angles. For untrusted matrices,
+//!   [`BatchSequence::decompose_batch_checked`] (and
+//!   [`SequenceKind::decompose_batch_checked`]) checks every matrix as
+//!   [`check_rotation`](crate::check_rotation) does and names the first
+//!   refused one; [`check_rotations`] is the check alone. Its accepting
+//!   test runs on the same lanes, branch-free over blocks of 4096.
 //! - Mismatched slice lengths are an error ([`LengthMismatch`]), never a
 //!   panic, and nothing is written then.
 //! - Compose too: [`BatchSequence::compose_batch`] (and
@@ -53,6 +57,7 @@
 //! ```
 
 pub(crate) mod atan;
+mod checked;
 mod compose;
 pub(crate) mod decompose;
 mod inputs;
@@ -69,6 +74,9 @@ use core::sync::atomic::{AtomicUsize, Ordering};
 use decompose::LaneDecomposition;
 use lanes::Lanes;
 
+pub use checked::{CheckedBatchError, Refused, check_rotations};
+#[doc(hidden)]
+pub use checked::{check_rotations_at, decompose_batch_checked_at};
 pub use inputs::BatchInput;
 #[doc(hidden)]
 pub use inputs::{BlockFn, Layout};
@@ -252,6 +260,13 @@ pub trait BatchReal: Real + Send + Sync + sealed::Sealed {
         angles: &[[Self; 3]],
         out: &mut [[[Self; 3]; 3]],
     );
+    /// The accepting test of [`check_rotations`] over `ms` on the lanes of
+    /// `level` (a level the CPU lacks runs the scalar accepting test):
+    /// true only if [`check_rotation`](crate::check_rotation) accepts every
+    /// matrix; false may still be all accepted (then the caller checks one
+    /// by one).
+    #[doc(hidden)]
+    fn accepted_slice_at(level: SimdLevel, ms: &[[[Self; 3]; 3]], tolerance: Self) -> bool;
 }
 
 fn scalar_angles<S: Sequence, F: LaneForm, T: Real>(
@@ -279,9 +294,25 @@ macro_rules! batch_real {
     (
         $t:ty, $decompose:ident, $angles:ident, $atan2_slice:ident,
         $decompose512:ident, $angles512:ident, $angles512_stream:ident, $atan2_slice512:ident,
-        $compose:ident, $compose512:ident
+        $compose:ident, $compose512:ident, $accepted:ident, $accepted512:ident
     ) => {
         impl BatchReal for $t {
+            #[inline]
+            fn accepted_slice_at(level: SimdLevel, ms: &[[[$t; 3]; 3]], tolerance: $t) -> bool {
+                #[cfg(target_arch = "x86_64")]
+                if available(level) {
+                    match level {
+                        // SAFETY (both): the lanes' features were detected
+                        // (`available`).
+                        SimdLevel::Avx512 => return unsafe { x86::$accepted512(ms, tolerance) },
+                        SimdLevel::Avx2Fma => return unsafe { x86::$accepted(ms, tolerance) },
+                        SimdLevel::Scalar => {}
+                    }
+                }
+                let _ = level;
+                checked::accepted_scalar(ms, tolerance)
+            }
+
             #[inline]
             fn compose_slice_at<S: BatchSequence, F: LaneForm>(
                 level: SimdLevel,
@@ -408,7 +439,9 @@ batch_real!(
     angles_f64_512_stream,
     atan2_slice_f64_512,
     compose_f64,
-    compose_f64_512
+    compose_f64_512,
+    accepted_f64,
+    accepted_f64_512
 );
 batch_real!(
     f32,
@@ -420,7 +453,9 @@ batch_real!(
     angles_f32_512_stream,
     atan2_slice_f32_512,
     compose_f32,
-    compose_f32_512
+    compose_f32_512,
+    accepted_f32,
+    accepted_f32_512
 );
 
 /// Angle output size in bytes from which the AVX-512 angles layout writes
@@ -463,14 +498,25 @@ fn run<S: BatchSequence, F: FormSpec, T: BatchReal>(
     out: &mut [Decomposition<T>],
 ) -> Result<(), LengthMismatch> {
     check_len(input.len(), out.len())?;
+    run_at::<S, F, T>(simd_level(), form, input, out);
+    Ok(())
+}
+
+/// [`run`] on the lanes of `level`, lengths already checked equal.
+#[inline]
+fn run_at<S: BatchSequence, F: FormSpec, T: BatchReal>(
+    level: SimdLevel,
+    form: F,
+    input: &[[[T; 3]; 3]],
+    out: &mut [Decomposition<T>],
+) {
     // A marker type folds this `match` away; a run-time `Form` pays it once.
     match form.form() {
-        Form::FrameIntrinsic => T::decompose_slice::<S, FrameIntrinsic>(input, out),
-        Form::FrameExtrinsic => T::decompose_slice::<S, FrameExtrinsic>(input, out),
-        Form::VectorIntrinsic => T::decompose_slice::<S, VectorIntrinsic>(input, out),
-        Form::VectorExtrinsic => T::decompose_slice::<S, VectorExtrinsic>(input, out),
+        Form::FrameIntrinsic => T::decompose_slice_at::<S, FrameIntrinsic>(level, input, out),
+        Form::FrameExtrinsic => T::decompose_slice_at::<S, FrameExtrinsic>(level, input, out),
+        Form::VectorIntrinsic => T::decompose_slice_at::<S, VectorIntrinsic>(level, input, out),
+        Form::VectorExtrinsic => T::decompose_slice_at::<S, VectorExtrinsic>(level, input, out),
     }
-    Ok(())
 }
 
 /// A sequence with a generated lane (SIMD) decomposition: every built-in
@@ -550,6 +596,55 @@ pub trait BatchSequence: Sequence {
         out: &mut [Decomposition<T>],
     ) -> Result<(), LengthMismatch> {
         run::<Self, F, T>(form, input, out)
+    }
+
+    /// [`BatchSequence::decompose_batch`] with every matrix checked as
+    /// [`Sequence::decompose_with_tolerance`] checks it
+    /// ([`check_rotation`](crate::check_rotation) with `tolerance`: finite
+    /// entries, no reflection, M M^T = I to within `tolerance`), the
+    /// first refused matrix (lowest index) the error. Per block of 4096
+    /// matrices: the unchecked batch decomposition, then [`check_rotations`]
+    /// on the same block while it is still in cache. When every matrix
+    /// passes, `out` is exactly what [`BatchSequence::decompose_batch`]
+    /// writes. No allocation.
+    ///
+    /// ```
+    /// use rotseq::batch::{self, BatchSequence, CheckedBatchError};
+    /// use rotseq::{Angles, FrameIntrinsic, RotationError, Sequence, Zxy};
+    ///
+    /// let mut ms: Vec<[[f64; 3]; 3]> = (0..10)
+    ///     .map(|i| Zxy::compose_rows(FrameIntrinsic, Angles::new(0.1 * i as f64, 0.2, -0.3)))
+    ///     .collect();
+    /// let mut out = batch::buffer(ms.len());
+    /// Zxy::decompose_batch_checked(FrameIntrinsic, &ms, &mut out, 1e-6)?;
+    /// assert!((out[7].angles.a1 - 0.7).abs() < 1e-14);
+    ///
+    /// ms[3] = ms[3].map(|r| r.map(|x| 2.0 * x));
+    /// match Zxy::decompose_batch_checked(FrameIntrinsic, &ms, &mut out, 1e-6) {
+    ///     Err(CheckedBatchError::Refused(r)) => {
+    ///         assert_eq!(r.index, 3);
+    ///         assert!(matches!(r.error, RotationError::NotOrthonormal { .. }));
+    ///     }
+    ///     other => panic!("{other:?}"),
+    /// }
+    /// # Ok::<(), CheckedBatchError>(())
+    /// ```
+    ///
+    /// # Errors
+    /// [`CheckedBatchError::LengthMismatch`] when `out.len() !=
+    /// input.len()` (checked first: nothing written);
+    /// [`CheckedBatchError::Refused`] with the first refused matrix, its
+    /// index and [`check_rotation`](crate::check_rotation)'s error for it.
+    /// `out[..index]` then holds the decompositions of those (accepted)
+    /// matrices; the rest of `out` is unspecified (partly the
+    /// decompositions of the refused matrix's block, partly untouched).
+    fn decompose_batch_checked<F: FormSpec, T: BatchReal>(
+        form: F,
+        input: &[[[T; 3]; 3]],
+        out: &mut [Decomposition<T>],
+        tolerance: T,
+    ) -> Result<(), CheckedBatchError> {
+        decompose_batch_checked_at::<Self, F, T>(simd_level(), form, input, out, tolerance)
     }
 
     /// [`BatchSequence::decompose_batch`] over a slice of any
@@ -737,6 +832,21 @@ impl<F: FormSpec + Send + Sync, T: BatchReal> KindVisitor for Batch<'_, F, T> {
     }
 }
 
+struct BatchChecked<'a, F, T: Real> {
+    form: F,
+    input: &'a [[[T; 3]; 3]],
+    out: &'a mut [Decomposition<T>],
+    tolerance: T,
+}
+
+impl<F: FormSpec, T: BatchReal> KindVisitor for BatchChecked<'_, F, T> {
+    type Output = Result<(), CheckedBatchError>;
+    #[inline]
+    fn visit<S: BatchSequence>(self) -> Self::Output {
+        S::decompose_batch_checked(self.form, self.input, self.out, self.tolerance)
+    }
+}
+
 struct BatchAngles<'a, F, T: Real> {
     form: F,
     input: &'a [[[T; 3]; 3]],
@@ -817,6 +927,29 @@ impl SequenceKind {
             input,
             out,
             parallel: false,
+        })
+    }
+
+    /// [`BatchSequence::decompose_batch_checked`] for the sequence chosen at
+    /// run time: one dispatch per slice, then the same blocks as the type
+    /// path.
+    ///
+    /// # Errors
+    /// [`CheckedBatchError`] as for the type path: a length mismatch
+    /// (nothing written) or the first refused matrix (`out[..index]`
+    /// written, the rest unspecified).
+    pub fn decompose_batch_checked<F: FormSpec, T: BatchReal>(
+        self,
+        form: F,
+        input: &[[[T; 3]; 3]],
+        out: &mut [Decomposition<T>],
+        tolerance: T,
+    ) -> Result<(), CheckedBatchError> {
+        self.__visit_batch(BatchChecked {
+            form,
+            input,
+            out,
+            tolerance,
         })
     }
 

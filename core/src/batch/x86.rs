@@ -10,6 +10,7 @@
 //! these paths and the portable one without `-C target-cpu`.
 
 use super::atan::{self, AtanConsts};
+use super::checked;
 use super::decompose::LaneDecomposition;
 use super::lanes::{Lanes, sealed::Sealed};
 use super::{LaneForm, identity};
@@ -141,6 +142,17 @@ macro_rules! lanes {
                 unsafe { $xor(a, b) }
             }
             #[inline(always)]
+            fn mask_and(a: $vec, b: $vec) -> $vec {
+                // SAFETY: as for `add`.
+                unsafe { $and(a, b) }
+            }
+            #[inline(always)]
+            fn mask_andnot(a: $vec, b: $vec) -> $vec {
+                // andnot(x, y) is !x & y.
+                // SAFETY: as for `add`.
+                unsafe { $andnot(b, a) }
+            }
+            #[inline(always)]
             fn all(m: $vec) -> bool {
                 // SAFETY: as for `add`.
                 unsafe { $movemask(m) == (1 << $n) - 1 }
@@ -262,6 +274,14 @@ macro_rules! lanes512 {
             #[inline(always)]
             fn mask_xor(a: $mask, b: $mask) -> $mask {
                 a ^ b
+            }
+            #[inline(always)]
+            fn mask_and(a: $mask, b: $mask) -> $mask {
+                a & b
+            }
+            #[inline(always)]
+            fn mask_andnot(a: $mask, b: $mask) -> $mask {
+                a & !b
             }
             #[inline(always)]
             fn all(m: $mask) -> bool {
@@ -881,3 +901,73 @@ macro_rules! streams {
 
 streams!(angles_f64_512_stream, angles_f64_512, F64x8, f64, 8);
 streams!(angles_f32_512_stream, angles_f32_512, F32x16, f32, 16);
+
+/// Whether `$test` accepts every matrix of `$input` (blocks of `$n`
+/// matrices on lanes `$name`, the tail padded with identity matrices),
+/// without a branch: one mask AND per block, one test of the mask at the
+/// end. A macro, not a function taking a closure: a closure would not
+/// inline into the lanes' target features.
+macro_rules! every_block {
+    ($input:expr, $name:ident, $t:ty, $n:literal, |$m:ident| $test:expr) => {{
+        let input: &[[[$t; 3]; 3]] = $input;
+        let mut ok = $name::ZERO.le($name::ZERO);
+        let mut blocks = input.chunks_exact($n);
+        for ms in &mut blocks {
+            let ms: &[[[$t; 3]; 3]; $n] = ms.try_into().expect("chunks_exact");
+            let $m = $name::block(ms);
+            ok = $name::mask_and(ok, $test);
+        }
+        let rest = blocks.remainder();
+        if !rest.is_empty() {
+            let mut pad = [identity::<$t>(); $n];
+            pad[..rest.len()].copy_from_slice(rest);
+            let $m = $name::block(&pad);
+            ok = $name::mask_and(ok, $test);
+        }
+        $name::all(ok)
+    }};
+}
+
+macro_rules! accepts_f64 {
+    ($feat:literal, $accepted:ident, $name:ident, $n:literal) => {
+        /// The accepting test of `batch::check_rotations` for f64 on these
+        /// lanes: the cross-product certificate where the tolerance is in
+        /// its proven range, then (for a slice it did not accept whole) the
+        /// generic test; true only if `check_rotation` accepts every matrix.
+        ///
+        /// # Safety
+        /// The lanes' features must be available.
+        #[target_feature(enable = $feat)]
+        pub(super) unsafe fn $accepted(input: &[[[f64; 3]; 3]], tolerance: f64) -> bool {
+            if let Some(limit2) = checked::certificate_limit2(tolerance) {
+                let b = $name::splat(limit2);
+                if every_block!(input, $name, f64, $n, |m| checked::certificate(&m, b)) {
+                    return true;
+                }
+            }
+            let t = $name::splat(tolerance);
+            every_block!(input, $name, f64, $n, |m| checked::generic(&m, t))
+        }
+    };
+}
+
+macro_rules! accepts_f32 {
+    ($feat:literal, $accepted:ident, $name:ident, $n:literal) => {
+        /// The accepting test of `batch::check_rotations` for f32 on these
+        /// lanes: the generic test (`accepted_generic`'s operations); true
+        /// only if `check_rotation` accepts every matrix.
+        ///
+        /// # Safety
+        /// The lanes' features must be available.
+        #[target_feature(enable = $feat)]
+        pub(super) unsafe fn $accepted(input: &[[[f32; 3]; 3]], tolerance: f32) -> bool {
+            let t = $name::splat(tolerance);
+            every_block!(input, $name, f32, $n, |m| checked::generic(&m, t))
+        }
+    };
+}
+
+accepts_f64!("avx2,fma", accepted_f64, F64x4, 4);
+accepts_f64!("avx512f,avx512dq", accepted_f64_512, F64x8, 8);
+accepts_f32!("avx2,fma", accepted_f32, F32x8, 8);
+accepts_f32!("avx512f,avx512dq", accepted_f32_512, F32x16, 16);

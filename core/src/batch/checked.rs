@@ -1,0 +1,305 @@
+//! The checked batch: [`check_rotations`] (the rotation check of
+//! [`check_rotation`] over a slice, its accepting test on the batch lanes)
+//! and the errors of [`BatchSequence::decompose_batch_checked`].
+//!
+//! Per block of [`BLOCK`] matrices the lanes run an accepting test over
+//! the whole block without a branch (one mask AND per step of lanes); only
+//! a block where some matrix was not accepted is then checked matrix by
+//! matrix with [`check_rotation`], whose answer is returned as it is. What
+//! the lanes accept, [`check_rotation`] accepts (each lane does the same
+//! IEEE operations as one of its proven accepting tests, below), so every
+//! answer, the first refused index and its error, is [`check_rotation`]'s.
+
+use super::lanes::Lanes;
+use super::{BatchReal, BatchSequence, LengthMismatch, SimdLevel, check_len, run_at, simd_level};
+use crate::check::accepted_generic;
+use crate::{FormSpec, RotationError, check_rotation};
+use core::fmt;
+
+/// Matrices per block of the checked batch: the accepting test runs over a
+/// block before any matrix of it is checked one by one, and the checked
+/// decomposition checks a block right after decomposing it, while its
+/// 288 KiB (f64) are still in L2.
+pub(crate) const BLOCK: usize = 4096;
+
+/// A matrix of a batch that the rotation check refused: its index in the
+/// slice and why ([`check_rotation`]'s error for it).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Refused {
+    /// Zero-based index of the first refused matrix.
+    pub index: usize,
+    /// Why it was refused.
+    pub error: RotationError,
+}
+
+impl fmt::Display for Refused {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "matrix {}: {}", self.index, self.error)
+    }
+}
+
+impl std::error::Error for Refused {
+    fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
+        Some(&self.error)
+    }
+}
+
+/// Why a checked batch decomposition
+/// ([`BatchSequence::decompose_batch_checked`]) failed: the slices differ in
+/// length (checked first; nothing is written then), or a matrix was refused
+/// (the first one, by index).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum CheckedBatchError {
+    /// Input and output slices of different lengths: nothing written.
+    LengthMismatch(LengthMismatch),
+    /// The first matrix that is not a rotation to within the tolerance.
+    Refused(Refused),
+}
+
+impl fmt::Display for CheckedBatchError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            CheckedBatchError::LengthMismatch(e) => e.fmt(f),
+            CheckedBatchError::Refused(e) => e.fmt(f),
+        }
+    }
+}
+
+impl std::error::Error for CheckedBatchError {
+    fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
+        match self {
+            CheckedBatchError::LengthMismatch(e) => Some(e),
+            CheckedBatchError::Refused(e) => Some(e),
+        }
+    }
+}
+
+impl From<LengthMismatch> for CheckedBatchError {
+    fn from(e: LengthMismatch) -> Self {
+        CheckedBatchError::LengthMismatch(e)
+    }
+}
+
+impl From<Refused> for CheckedBatchError {
+    fn from(e: Refused) -> Self {
+        CheckedBatchError::Refused(e)
+    }
+}
+
+/// Checks every matrix of `ms` (row-major) as [`check_rotation`] checks it
+/// with `tolerance`: `Ok(())` if all pass, else the first refused matrix,
+/// by index, with [`check_rotation`]'s error for it. The same answer as
+/// `check_rotation` on each matrix in turn, for every input.
+///
+/// The accepting test runs on the batch lanes (picked at run time as for
+/// [`BatchSequence::decompose_batch`]: AVX-512 8 f64 or 16 f32 matrices per
+/// step, AVX2 4 or 8), branch-free over each block of 4096 matrices; a
+/// block where some matrix was not accepted is checked matrix by matrix
+/// with [`check_rotation`]. The lane tests, each lane doing the same IEEE
+/// operations in the same order as the scalar test it copies (so the proof
+/// of that test applies lane by lane):
+/// - f64, `tolerance` in [2^-44, 1/16]: first the cross-product
+///   certificate of `check_rotation`'s SSE2 test (`accepted_f64` in
+///   `core/src/check.rs`: rows 0 and 1 orthonormal and row 2 their cross
+///   product to within an eighth of the tolerance), then, for a block it
+///   did not accept whole, the entries of M M^T and the determinant
+///   (`accepted_generic`), which measured rotations with noise between an
+///   eighth of the tolerance and the tolerance pass;
+/// - f64 outside that range, and f32: the entries of M M^T and the
+///   determinant (`accepted_generic`'s operations), proven there for every
+///   tolerance.
+///
+/// Without the lanes (another CPU) the test is the scalar accepting test
+/// of `check_rotation` itself, then the generic one, each folded over the
+/// block without a branch.
+///
+/// ```
+/// use rotseq::batch;
+/// use rotseq::{Angles, FrameIntrinsic, RotationError, Sequence, Zxy};
+///
+/// let mut ms: Vec<[[f64; 3]; 3]> = (0..10)
+///     .map(|i| Zxy::compose_rows(FrameIntrinsic, Angles::new(0.1 * i as f64, 0.2, -0.3)))
+///     .collect();
+/// assert_eq!(batch::check_rotations(&ms, 1e-6), Ok(()));
+/// ms[7][1][2] = f64::NAN;
+/// let r = batch::check_rotations(&ms, 1e-6).unwrap_err();
+/// assert_eq!(r.index, 7);
+/// assert_eq!(r.error, RotationError::NonFinite { row: 1, col: 2 });
+/// ```
+///
+/// # Errors
+/// [`Refused`]: the first matrix (lowest index) that is not a rotation to
+/// within `tolerance`, and [`check_rotation`]'s error for it.
+pub fn check_rotations<T: BatchReal>(ms: &[[[T; 3]; 3]], tolerance: T) -> Result<(), Refused> {
+    check_rotations_at(simd_level(), ms, tolerance)
+}
+
+/// [`check_rotations`] on the lanes of `level` (hidden: what the tests use
+/// to run every level this CPU has; a level the CPU lacks runs the scalar
+/// test).
+///
+/// # Errors
+/// [`Refused`] as for [`check_rotations`].
+#[doc(hidden)]
+pub fn check_rotations_at<T: BatchReal>(
+    level: SimdLevel,
+    ms: &[[[T; 3]; 3]],
+    tolerance: T,
+) -> Result<(), Refused> {
+    for (b, block) in ms.chunks(BLOCK).enumerate() {
+        check_block(level, block, tolerance).map_err(|r| Refused {
+            index: b * BLOCK + r.index,
+            error: r.error,
+        })?;
+    }
+    Ok(())
+}
+
+/// One block (at most [`BLOCK`] matrices) of [`check_rotations_at`].
+#[inline]
+fn check_block<T: BatchReal>(
+    level: SimdLevel,
+    ms: &[[[T; 3]; 3]],
+    tolerance: T,
+) -> Result<(), Refused> {
+    if T::accepted_slice_at(level, ms, tolerance) {
+        Ok(())
+    } else {
+        first_refused(ms, tolerance)
+    }
+}
+
+/// `check_rotation` on each matrix in turn: the answer for a block the
+/// lanes did not accept whole.
+#[cold]
+#[inline(never)]
+fn first_refused<T: BatchReal>(ms: &[[[T; 3]; 3]], tolerance: T) -> Result<(), Refused> {
+    for (index, m) in ms.iter().enumerate() {
+        check_rotation(m, tolerance).map_err(|error| Refused { index, error })?;
+    }
+    Ok(())
+}
+
+/// The scalar accepting test of [`check_rotation`] over a slice, without a
+/// branch, then (for a slice it did not accept whole, as on the lanes) the
+/// generic one: what [`check_rotations`] runs without lanes.
+#[inline]
+pub(crate) fn accepted_scalar<T: BatchReal>(ms: &[[[T; 3]; 3]], tolerance: T) -> bool {
+    ms.iter()
+        .fold(true, |ok, m| ok & T::rotation_accepted(m, tolerance))
+        || ms
+            .iter()
+            .fold(true, |ok, m| ok & accepted_generic(m, tolerance))
+}
+
+/// [`BatchSequence::decompose_batch_checked`] on the lanes of `level`
+/// (hidden: what the tests use to run every level this CPU has; a level the
+/// CPU lacks runs the scalar loops).
+///
+/// # Errors
+/// [`CheckedBatchError`] as for [`BatchSequence::decompose_batch_checked`].
+#[doc(hidden)]
+pub fn decompose_batch_checked_at<S: BatchSequence, F: FormSpec, T: BatchReal>(
+    level: SimdLevel,
+    form: F,
+    input: &[[[T; 3]; 3]],
+    out: &mut [crate::Decomposition<T>],
+    tolerance: T,
+) -> Result<(), CheckedBatchError> {
+    check_len(input.len(), out.len())?;
+    for (b, (ms, o)) in input.chunks(BLOCK).zip(out.chunks_mut(BLOCK)).enumerate() {
+        // Decompose first, then check the block while it is in L2: the
+        // decomposition streams it in from memory (its prefetch overlapped
+        // with its arithmetic), where a check first would be the pass that
+        // waits for memory (the Python bindings measured 24 ns a matrix
+        // more at 10^6 matrices that way, against 5). Decomposing a matrix
+        // that is then refused is harmless: the unchecked path is defined
+        // for any input.
+        run_at::<S, F, T>(level, form, ms, o);
+        check_block(level, ms, tolerance).map_err(|r| Refused {
+            index: b * BLOCK + r.index,
+            error: r.error,
+        })?;
+    }
+    Ok(())
+}
+
+/// The squared limit of the cross-product certificate for `tolerance`, as
+/// `check_rotation`'s SSE2 test computes it ((tolerance / 8)^2), or `None`
+/// outside the tolerances that test is proven for.
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+pub(crate) fn certificate_limit2(tolerance: f64) -> Option<f64> {
+    let (lo, hi) = crate::check::sse2::RANGE;
+    let limit = tolerance * 0.125;
+    ((tolerance >= lo) & (tolerance <= hi)).then_some(limit * limit)
+}
+
+/// The cross-product certificate of `check_rotation`'s SSE2 test
+/// (`accepted_f64` in `core/src/check.rs`, where the proof is) on lanes of
+/// matrices, one matrix per lane: the same products, sums and differences,
+/// in the same order, as the SSE2 code computes in each of its two lanes,
+/// so each lane's answer is that test's bit for bit. With
+/// c = r0 x r1: lane A of the SSE2 code is
+/// |d0 - 1|^2 + |e6 - c0|^2 + |e8 - c2|^2, lane B
+/// |d1 - 1|^2 + |e7 - c1|^2 + |o01|^2, each against `limit2`
+/// ((tolerance / 8)^2, from [`certificate_limit2`]).
+///
+/// Where the SSE2 code multiplies e8 by 1 (to share a product with o01) or
+/// adds a negated product, this subtracts or takes e8 itself: both are
+/// exact, the same value (a NaN stays a NaN).
+#[cfg_attr(not(target_arch = "x86_64"), allow(dead_code))]
+#[inline(always)]
+pub(crate) fn certificate<L: Lanes>(m: &[[L; 3]; 3], limit2: L) -> L::Mask {
+    let [[e0, e1, e2], [e3, e4, e5], [e6, e7, e8]] = *m;
+    // (d0, d1): ((x x + y y) + z z) with x = (e0, e3), y = (e1, e4),
+    // z = (e2, e5).
+    let d0 = e0 * e0 + e1 * e1 + e2 * e2;
+    let d1 = e3 * e3 + e4 * e4 + e5 * e5;
+    // (c0, c1) = (e1 e5 - e2 e4, e2 e3 - e0 e5).
+    let c0 = e1 * e5 - e2 * e4;
+    let c1 = e2 * e3 - e0 * e5;
+    let (r0, r1) = (e6 - c0, e7 - c1);
+    // (e3 e1 - e0 e4) + e8 = e8 - c2, and (e1 e4 + e0 e3) + e2 e5 = o01.
+    let w0 = (e3 * e1 - e0 * e4) + e8;
+    let w1 = (e1 * e4 + e0 * e3) + e2 * e5;
+    let (u0, u1) = (d0 - L::ONE, d1 - L::ONE);
+    let s0 = (u0 * u0 + r0 * r0) + w0 * w0;
+    let s1 = (u1 * u1 + r1 * r1) + w1 * w1;
+    // `<=` is false for NaN, as the SSE2 code's `!(sum > limit2)`
+    // (cmpnle) refuses it.
+    L::mask_and(s0.le(limit2), s1.le(limit2))
+}
+
+/// The generic accepting test of `check_rotation` (`accepted_generic` in
+/// `core/src/check.rs`, where the proof is) on lanes, one matrix per lane:
+/// the same dots, maxima, trace and determinant in the same order, so each
+/// lane's answer is that test's. The lanes' `max(a, b)` is `a` where
+/// `a > b`, else `b` (NaN and equal operands included), as the scalar
+/// comparison there.
+#[cfg_attr(not(target_arch = "x86_64"), allow(dead_code))]
+#[inline(always)]
+pub(crate) fn generic<L: Lanes>(m: &[[L; 3]; 3], tolerance: L) -> L::Mask {
+    let [r0, r1, r2] = m;
+    let (d0, d1, d2) = (dot(r0, r0), dot(r1, r1), dot(r2, r2));
+    let (o01, o02, o12) = (dot(r0, r1), dot(r0, r2), dot(r1, r2));
+    let diagonal = ((d0 - L::ONE).abs().max((d1 - L::ONE).abs())).max((d2 - L::ONE).abs());
+    let off = (o01.abs().max(o02.abs())).max(o12.abs());
+    let trace = d0 + d1 + d2;
+    // + 0 where the trace is finite, NaN where it is not (as there).
+    #[allow(clippy::eq_op)]
+    let deviation = diagonal.max(off) + (trace - trace);
+    let det = m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1])
+        - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0])
+        + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
+    // deviation <= tolerance and !(det < 0), i.e. not (0 > det).
+    L::mask_andnot(deviation.le(tolerance), L::ZERO.gt(det))
+}
+
+/// `a . b` summed left to right, as `accepted_generic` sums its dots (a
+/// function, not a closure: a closure would not inline into the lanes'
+/// target features).
+#[inline(always)]
+fn dot<L: Lanes>(a: &[L; 3], b: &[L; 3]) -> L {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+}
