@@ -4,8 +4,12 @@
 //! for large batches. Nothing here touches Python.
 
 use rayon::prelude::*;
-use rotseq::batch::{self, BatchReal};
-use rotseq::{Decomposition, Form, RotationError, SequenceKind, check_rotation};
+use rotseq::batch::{self, BatchReal, CheckedBatchError, check_rotations};
+use rotseq::{Decomposition, Form, SequenceKind, check_rotation};
+
+/// A matrix the check refused: its position in the batch and why (rotseq's
+/// own type, from its checked batch).
+pub use rotseq::batch::Refused;
 
 /// A row-major 3x3 matrix, as rotseq takes it.
 pub type Matrix<T> = [[T; 3]; 3];
@@ -70,13 +74,6 @@ impl Strategy {
     }
 }
 
-/// A matrix the check refused: its position in the batch and why.
-#[derive(Clone, Copy, Debug)]
-pub struct Refused {
-    pub index: usize,
-    pub error: RotationError,
-}
-
 /// The output buffers of a decomposition of n matrices: 3n angles, n lock
 /// flags, n distances, C order.
 pub struct Outputs<'a, T> {
@@ -94,47 +91,6 @@ type Block<'a, T> = (
         &'a mut [T],
     ),
 );
-
-/// The first matrix of `ms` that is not a rotation to within `tolerance`,
-/// as `rotseq::check_rotation` decides and words it.
-fn first_refused<T: Float>(ms: &[Matrix<T>], tolerance: T) -> Result<(), Refused> {
-    if ms.iter().fold(true, |ok, m| ok & passes(m, tolerance)) {
-        return Ok(());
-    }
-    for (index, m) in ms.iter().enumerate() {
-        check_rotation(m, tolerance).map_err(|error| Refused { index, error })?;
-    }
-    Ok(())
-}
-
-/// Whether `check_rotation(m, tolerance)` accepts `m`, without branches:
-/// the same products, sums and comparisons in the same order, so the
-/// answer is the same bit for bit, and `check_rotation` itself only runs
-/// (for its error) on a block that holds a refused matrix. Measured: the
-/// early-return loops of `check_rotation` cost more than the batch
-/// decomposition itself (BENCHMARKS.md, "Python").
-///
-/// Non-finite entries need no test of their own: a NaN or infinite entry
-/// makes its row's squared norm NaN or infinite, which fails the
-/// orthonormality comparison just as `check_rotation` refuses it.
-// `!(det < 0)` keeps check_rotation's NaN behaviour, as it is written there.
-#[allow(clippy::neg_cmp_op_on_partial_ord)]
-#[inline(always)]
-fn passes<T: Float>(m: &Matrix<T>, tolerance: T) -> bool {
-    let dot = |i: usize, j: usize| m[i][0] * m[j][0] + m[i][1] * m[j][1] + m[i][2] * m[j][2];
-    let det = m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1])
-        - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0])
-        + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
-    // `<=` is false for NaN: a NaN deviation fails, as in check_rotation.
-    let within = |d: T| d.abs() <= tolerance;
-    within(dot(0, 0) - T::ONE)
-        & within(dot(1, 1) - T::ONE)
-        & within(dot(2, 2) - T::ONE)
-        & within(dot(0, 1))
-        & within(dot(0, 2))
-        & within(dot(1, 2))
-        & !(det < T::ZERO)
-}
 
 /// Copies decompositions into the output buffers, angles times `scale`.
 fn scatter<T: Float>(
@@ -164,9 +120,9 @@ fn scatter<T: Float>(
 /// to within the tolerance); the first refused one (lowest index) is the
 /// error, and the outputs are then unspecified.
 ///
-/// The batch path of rotseq is unchecked, so the check runs here, block by
-/// block, right after the block's batch decomposition (the block is still
-/// in cache for the second pass).
+/// Checked by rotseq's checked batch (`decompose_batch_checked`: per block
+/// the batch decomposition, then `batch::check_rotations` on the block while
+/// it is still in cache).
 pub fn decompose<T: Float>(
     input: &[Matrix<T>],
     kind: SequenceKind,
@@ -206,20 +162,25 @@ pub fn decompose<T: Float>(
                  (i, (((ms, a), l), s)): Block<'_, T>|
      -> Result<(), Refused> {
         let decs = &mut buf[..ms.len()];
-        // The lengths are equal by construction: the error cannot occur.
-        let _ = kind.decompose_batch(form, ms, decs);
-        // Check after decomposing: the batch pass streams the block in
-        // from memory (prefetch overlapped with its arithmetic) and the
-        // check then reads it from L2. Checking first made the check the
-        // pass that waits for memory: 24 ns per matrix more at 10^6
-        // matrices instead of 5 (BENCHMARKS.md, "Python"). The unchecked
-        // batch path is defined for any input, so decomposing a matrix
-        // that is then refused is harmless; the outputs are discarded.
-        if let Some(tol) = tolerance {
-            first_refused(ms, tol).map_err(|r| Refused {
-                index: i * BLOCK + r.index,
-                error: r.error,
-            })?;
+        match tolerance {
+            // rotseq checks each block right after decomposing it (the
+            // order measured faster: BENCHMARKS.md, "Python"); a refused
+            // block's outputs are discarded. The lengths are equal by
+            // construction: a length mismatch cannot occur.
+            Some(tol) => {
+                if let Err(CheckedBatchError::Refused(r)) =
+                    kind.decompose_batch_checked(form, ms, decs, tol)
+                {
+                    return Err(Refused {
+                        index: i * BLOCK + r.index,
+                        error: r.error,
+                    });
+                }
+            }
+            // The lengths are equal by construction: the error cannot occur.
+            None => {
+                let _ = kind.decompose_batch(form, ms, decs);
+            }
         }
         scatter(decs, scale, a, l, s);
         Ok(())
@@ -245,7 +206,7 @@ pub fn decompose<T: Float>(
     };
     match (result, tolerance) {
         // Threads may stop at any refused block: report the first one.
-        (Err(_), Some(tol)) => first_refused(input, tol),
+        (Err(_), Some(tol)) => check_rotations(input, tol),
         (r, _) => r,
     }
 }
@@ -280,7 +241,7 @@ pub fn decompose_trial<T: Float>(
     let present = |i: usize| options.missing.is_none_or(|m| !m[i]);
     if let Some(tol) = tolerance {
         match options.missing {
-            None => first_refused(input, tol)?,
+            None => check_rotations(input, tol)?,
             Some(_) => {
                 for (index, m) in input.iter().enumerate().filter(|(i, _)| present(*i)) {
                     check_rotation(m, tol).map_err(|error| Refused { index, error })?;
@@ -409,7 +370,7 @@ pub fn joint_rotations<T: Float>(
         return Ok((joint, Some(missing)));
     }
     let check = |ms: &[Matrix<T>], which| -> Result<(), (Segment, Refused)> {
-        let run = |ms: &[Matrix<T>]| first_refused(ms, tolerance);
+        let run = |ms: &[Matrix<T>]| check_rotations(ms, tolerance);
         let r = if ms.len() >= PARALLEL_MIN {
             ms.par_chunks(BLOCK).try_for_each(run)
         } else {
