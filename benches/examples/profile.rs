@@ -1,10 +1,11 @@
 //! One pass of one benchmark body over the benchmark's matrices, for
 //! instruction counts where `perf stat` has no counters (virtual machines):
 //! `valgrind --tool=callgrind target/release/examples/profile scalar`
-//! (also `floor`, `glam`, `batch`, `angles`, `checked`, `scalar32`,
-//! `glam32`; `scalar`, `checked`, `scalar32`, `glam` and `glam32` take a
-//! sequence as a second argument, ZXY by default), then divide by the 4096
-//! matrices (after subtracting `none`, the set-up alone).
+//! (also `floor`, `glam`, `batch`, `batch_checked`, `check_rotations`,
+//! `angles`, `checked`, `scalar32`, `glam32`; `scalar`, `checked`,
+//! `scalar32`, `glam` and `glam32` take a sequence as a second argument,
+//! ZXY by default), then divide by the 4096 matrices (after subtracting
+//! `none`, the set-up alone).
 //!
 //! `ratios` times, interleaved in one process and as the minimum of many
 //! rounds (robust to load from other processes on a shared machine),
@@ -14,6 +15,12 @@
 //! on all 12 sequences: a quick check of the ratios, not the benchmark.
 //! For compose: `compose`, `compose_glam`, `compose_batch` and
 //! `compose_none` (the cost of building the angles, to subtract).
+//!
+//! `checked_batch [4096|1000000]` times, interleaved, the unchecked batch,
+//! the checked batch (`decompose_batch_checked`), the scalar checked loop
+//! (`Sequence::decompose` per matrix, into the same buffer) and the check
+//! alone (`batch::check_rotations`), per sequence, in cache (4096
+//! matrices) and out of cache (1,000,000), both sizes by default.
 
 use rotseq::batch::BatchSequence;
 use rotseq::{Sequence, VectorIntrinsic, Zxy};
@@ -200,6 +207,15 @@ fn main() {
             Zxy::decompose_batch(VectorIntrinsic, black_box(ms), &mut out).expect("equal lengths");
             acc = out[17].angles.a1;
         }
+        "batch_checked" => {
+            let mut out = rotseq::batch::buffer(ms.len());
+            Zxy::decompose_batch_checked(VectorIntrinsic, black_box(ms), &mut out, 1e-6)
+                .expect("rotations pass");
+            acc = out[17].angles.a1;
+        }
+        "check_rotations" => {
+            rotseq::batch::check_rotations(black_box(ms), 1e-6).expect("rotations pass");
+        }
         "batch32" => {
             let ms = to_f32(ms);
             let mut out = rotseq::batch::buffer(ms.len());
@@ -241,11 +257,20 @@ fn main() {
             acc = f64::from(a[17][0]);
         }
         "interleave_batch" => interleave_batch(ms),
+        "checked_batch" => {
+            let sizes = match seq.as_deref() {
+                Some(n) => vec![n.parse().expect("a number of matrices")],
+                None => vec![4096, 1_000_000],
+            };
+            for n in sizes {
+                checked_batch(n);
+            }
+        }
         "big_batch" => big_batch(),
         "stream_sizes" => stream_sizes(),
         "none" => {}
         _ => eprintln!(
-            "usage: profile floor|scalar|checked|scalar32|glam|glam32 [SEQ]|batch|angles|batch32|angles32|ratios [SEQ|all]|interleave_batch|big_batch|stream_sizes|compose|compose_glam|compose_batch|compose_none|none"
+            "usage: profile floor|scalar|checked|scalar32|glam|glam32 [SEQ]|batch|batch_checked|check_rotations|angles|batch32|angles32|ratios [SEQ|all]|interleave_batch|checked_batch [N]|big_batch|stream_sizes|compose|compose_glam|compose_batch|compose_none|none"
         ),
     }
     println!("{acc}");
@@ -475,4 +500,68 @@ fn stream_sizes() {
             t[1] / t[2]
         );
     }
+}
+
+/// The checked batch against the unchecked batch and the scalar checked
+/// loop, per sequence (vector intrinsic, f64, the default tolerance 1e-6),
+/// on `n` rotations: ns per matrix, minima over interleaved rounds (at
+/// least 200).
+fn checked_batch(n: usize) {
+    let ms = rotseq_benches::rotations(n, 43);
+    let rounds = (400_000_000 / (n * 20)).clamp(200, 2000);
+    println!(
+        "checked batch, {n} matrices, {rounds} rounds, path {:?}",
+        rotseq::batch::simd_level()
+    );
+    println!(
+        "seq | unchecked  checked  scalar checked  check alone | checked/unchecked  scalar/checked"
+    );
+    macro_rules! one {
+        ($s:ident) => {
+            checked_batch_one::<rotseq::$s>(&ms, rounds);
+        };
+    }
+    each_sequence!(one);
+}
+
+fn checked_batch_one<S: BatchSequence>(ms: &[M3], rounds: usize) {
+    let tol = 1e-6;
+    let n = ms.len();
+    let mut out = rotseq::batch::buffer::<f64>(n);
+    let mut out2 = rotseq::batch::buffer::<f64>(n);
+    let mut out3 = rotseq::batch::buffer::<f64>(n);
+    let mut refused = 0usize;
+    let t = interleaved(
+        rounds,
+        [
+            &mut || S::decompose_batch(VectorIntrinsic, black_box(ms), &mut out).expect("lengths"),
+            &mut || {
+                S::decompose_batch_checked(VectorIntrinsic, black_box(ms), &mut out2, tol)
+                    .expect("rotations pass")
+            },
+            &mut || {
+                for (m, o) in black_box(ms).iter().zip(out3.iter_mut()) {
+                    match S::decompose_with_tolerance(VectorIntrinsic, m, tol) {
+                        Ok(d) => *o = d,
+                        Err(_) => refused += 1,
+                    }
+                }
+            },
+            &mut || rotseq::batch::check_rotations(black_box(ms), tol).expect("rotations pass"),
+        ],
+    );
+    assert_eq!(refused, 0);
+    assert_eq!(out, out2, "checked and unchecked batch differ");
+    black_box(&out3);
+    let ns = t.map(|s| s / n as f64 * 1e9);
+    println!(
+        "{} | {:9.2} {:8.2} {:15.2} {:12.2} | {:17.3} {:15.2}",
+        S::NAME,
+        ns[0],
+        ns[1],
+        ns[2],
+        ns[3],
+        t[1] / t[0],
+        t[2] / t[1]
+    );
 }

@@ -11,7 +11,9 @@
 //! answer, the first refused index and its error, is [`check_rotation`]'s.
 
 use super::lanes::Lanes;
-use super::{BatchReal, BatchSequence, LengthMismatch, SimdLevel, check_len, run_at, simd_level};
+use super::{
+    BatchReal, BatchSequence, LengthMismatch, SimdLevel, check_len, far, run_at, simd_level,
+};
 use crate::check::accepted_generic;
 use crate::{FormSpec, RotationError, check_rotation};
 use core::fmt;
@@ -207,6 +209,8 @@ pub fn decompose_batch_checked_at<S: BatchSequence, F: FormSpec, T: BatchReal>(
     tolerance: T,
 ) -> Result<(), CheckedBatchError> {
     check_len(input.len(), out.len())?;
+    // The prefetch as for the whole slice: each block alone is in cache.
+    let far = far(input);
     for (b, (ms, o)) in input.chunks(BLOCK).zip(out.chunks_mut(BLOCK)).enumerate() {
         // Decompose first, then check the block while it is in L2: the
         // decomposition streams it in from memory (its prefetch overlapped
@@ -215,7 +219,7 @@ pub fn decompose_batch_checked_at<S: BatchSequence, F: FormSpec, T: BatchReal>(
         // more at 10^6 matrices that way, against 5). Decomposing a matrix
         // that is then refused is harmless: the unchecked path is defined
         // for any input.
-        run_at::<S, F, T>(level, form, ms, o);
+        run_at::<S, F, T>(level, form, ms, o, far);
         check_block(level, ms, tolerance).map_err(|r| Refused {
             index: b * BLOCK + r.index,
             error: r.error,

@@ -236,6 +236,16 @@ pub trait BatchReal: Real + Send + Sync + sealed::Sealed {
         input: &[[[Self; 3]; 3]],
         out: &mut [Decomposition<Self>],
     );
+    /// [`BatchReal::decompose_slice_at`] for one block of a larger slice:
+    /// `far` (the whole slice is far larger than the caches) turns on the
+    /// lanes' prefetch ahead, which the block alone would not.
+    #[doc(hidden)]
+    fn decompose_block_at<S: BatchSequence, F: LaneForm>(
+        level: SimdLevel,
+        input: &[[[Self; 3]; 3]],
+        out: &mut [Decomposition<Self>],
+        far: bool,
+    );
     /// [`BatchReal::angles_slice`] on the lanes of `level`, as
     /// [`BatchReal::decompose_slice_at`].
     #[doc(hidden)]
@@ -360,13 +370,19 @@ macro_rules! batch_real {
                 input: &[[[$t; 3]; 3]],
                 out: &mut [Decomposition<$t>],
             ) {
+                Self::decompose_block_at::<S, F>(level, input, out, far(input));
+            }
+
+            #[inline]
+            fn decompose_block_at<S: BatchSequence, F: LaneForm>(
+                level: SimdLevel,
+                input: &[[[$t; 3]; 3]],
+                out: &mut [Decomposition<$t>],
+                far: bool,
+            ) {
                 assert_eq!(input.len(), out.len());
                 #[cfg(target_arch = "x86_64")]
                 if available(level) {
-                    // Far out of cache: as many matrices as the angles
-                    // layout streams from (its output is a third of the
-                    // input).
-                    let far = streams(core::mem::size_of_val(input) / 3);
                     match level {
                         // SAFETY (both): the lanes' features were detected
                         // (`available`); the lengths are equal.
@@ -379,7 +395,7 @@ macro_rules! batch_real {
                         SimdLevel::Scalar => {}
                     }
                 }
-                let _ = level;
+                let _ = (level, far);
                 scalar_slice::<S, F, $t>(input, out);
             }
 
@@ -482,6 +498,13 @@ fn streams(out_bytes: usize) -> bool {
     out_bytes >= STREAM_MIN.load(Ordering::Relaxed)
 }
 
+/// Whether `input` is far out of cache, for the decomposition loops'
+/// prefetch: as many matrices as the angles layout streams from (its
+/// output is a third of the input).
+fn far<T>(input: &[T]) -> bool {
+    streams(core::mem::size_of_val(input) / 3)
+}
+
 fn check_len(input: usize, output: usize) -> Result<(), LengthMismatch> {
     if input == output {
         Ok(())
@@ -498,24 +521,30 @@ fn run<S: BatchSequence, F: FormSpec, T: BatchReal>(
     out: &mut [Decomposition<T>],
 ) -> Result<(), LengthMismatch> {
     check_len(input.len(), out.len())?;
-    run_at::<S, F, T>(simd_level(), form, input, out);
+    run_at::<S, F, T>(simd_level(), form, input, out, far(input));
     Ok(())
 }
 
-/// [`run`] on the lanes of `level`, lengths already checked equal.
+/// [`run`] on the lanes of `level`, lengths already checked equal; `far`
+/// as for [`BatchReal::decompose_block_at`].
 #[inline]
 fn run_at<S: BatchSequence, F: FormSpec, T: BatchReal>(
     level: SimdLevel,
     form: F,
     input: &[[[T; 3]; 3]],
     out: &mut [Decomposition<T>],
+    far: bool,
 ) {
     // A marker type folds this `match` away; a run-time `Form` pays it once.
     match form.form() {
-        Form::FrameIntrinsic => T::decompose_slice_at::<S, FrameIntrinsic>(level, input, out),
-        Form::FrameExtrinsic => T::decompose_slice_at::<S, FrameExtrinsic>(level, input, out),
-        Form::VectorIntrinsic => T::decompose_slice_at::<S, VectorIntrinsic>(level, input, out),
-        Form::VectorExtrinsic => T::decompose_slice_at::<S, VectorExtrinsic>(level, input, out),
+        Form::FrameIntrinsic => T::decompose_block_at::<S, FrameIntrinsic>(level, input, out, far),
+        Form::FrameExtrinsic => T::decompose_block_at::<S, FrameExtrinsic>(level, input, out, far),
+        Form::VectorIntrinsic => {
+            T::decompose_block_at::<S, VectorIntrinsic>(level, input, out, far);
+        }
+        Form::VectorExtrinsic => {
+            T::decompose_block_at::<S, VectorExtrinsic>(level, input, out, far);
+        }
     }
 }
 
