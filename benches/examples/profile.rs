@@ -18,7 +18,7 @@
 //!
 //! `checked_batch [4096|1000000]` times, interleaved, the unchecked batch,
 //! the checked batch (`decompose_batch_checked`), the scalar checked loop
-//! (`Sequence::decompose` per matrix, into the same buffer) and the check
+//! (the `checked` body: `Sequence::decompose` per matrix) and the check
 //! alone (`batch::check_rotations`), per sequence, in cache (4096
 //! matrices) and out of cache (1,000,000), both sizes by default.
 
@@ -529,8 +529,7 @@ fn checked_batch_one<S: BatchSequence>(ms: &[M3], rounds: usize) {
     let n = ms.len();
     let mut out = rotseq::batch::buffer::<f64>(n);
     let mut out2 = rotseq::batch::buffer::<f64>(n);
-    let mut out3 = rotseq::batch::buffer::<f64>(n);
-    let mut refused = 0usize;
+    let mut sink = 0.0;
     let t = interleaved(
         rounds,
         [
@@ -539,20 +538,16 @@ fn checked_batch_one<S: BatchSequence>(ms: &[M3], rounds: usize) {
                 S::decompose_batch_checked(VectorIntrinsic, black_box(ms), &mut out2, tol)
                     .expect("rotations pass")
             },
-            &mut || {
-                for (m, o) in black_box(ms).iter().zip(out3.iter_mut()) {
-                    match S::decompose_with_tolerance(VectorIntrinsic, m, tol) {
-                        Ok(d) => *o = d,
-                        Err(_) => refused += 1,
-                    }
-                }
-            },
+            // The `checked` body of `ratios` itself (angles summed, not
+            // stored): a second caller of `decompose` here made LLVM keep
+            // it out of line in `checked` (callgrind, ZXY: 341
+            // instructions a matrix instead of 310).
+            &mut || sink += checked::<S>(ms),
             &mut || rotseq::batch::check_rotations(black_box(ms), tol).expect("rotations pass"),
         ],
     );
-    assert_eq!(refused, 0);
     assert_eq!(out, out2, "checked and unchecked batch differ");
-    black_box(&out3);
+    black_box(sink);
     let ns = t.map(|s| s / n as f64 * 1e9);
     println!(
         "{} | {:9.2} {:8.2} {:15.2} {:12.2} | {:17.3} {:15.2}",
