@@ -286,6 +286,32 @@ fn output_failed<D: Write>(diagnostics: &mut D, e: &io::Error) -> Outcome {
     }
 }
 
+/// Writes out what has gathered, then flushes.
+fn drain<W: Write>(output: &mut W, record: &mut Vec<u8>) -> io::Result<()> {
+    output.write_all(record)?;
+    record.clear();
+    output.flush()
+}
+
+/// Ends a run early: the output gathered so far is written out first, then
+/// `message` is reported and `outcome` returned (or the output's failure,
+/// if writing it fails). Out of line: error paths only.
+#[cold]
+#[inline(never)]
+fn stop<W: Write, D: Write>(
+    output: &mut W,
+    record: &mut Vec<u8>,
+    diagnostics: &mut D,
+    message: fmt::Arguments<'_>,
+    outcome: Outcome,
+) -> Outcome {
+    if let Err(e) = drain(output, record) {
+        return output_failed(diagnostics, &e);
+    }
+    diagnose(diagnostics, message);
+    outcome
+}
+
 /// Runs one conversion over every line of `input`: each data line must
 /// hold `N` finite numbers, which `convert` turns into one output line
 /// (appended, with its `\n`, to the buffer it is given; a refusal's partial
@@ -315,18 +341,13 @@ where
     // at a time: a write that large bypasses a `BufWriter`'s buffer, where
     // one write a line cost a copy and a call per line.
     let mut record = Vec::with_capacity(OUTPUT_BATCH + 1024);
-    // Writes out what has gathered, then flushes.
-    fn drain<W: Write>(output: &mut W, record: &mut Vec<u8>) -> io::Result<()> {
-        output.write_all(record)?;
-        record.clear();
-        output.flush()
-    }
     let mut line_no: u64 = 0;
     let mut skipped: u64 = 0;
     loop {
         // The usual line, read in place; on any doubt the same line is
-        // read below as a line.
-        if let Some(values) = lines.fast::<N>() {
+        // read below as a line. A refused line goes on to the one handling
+        // of invalid lines at the end of the loop.
+        let result = if let Some(values) = lines.fast::<N>() {
             line_no += 1;
             let start = record.len();
             match convert(values, &mut record) {
@@ -341,63 +362,47 @@ where
                 }
                 Err(e) => {
                     record.truncate(start);
-                    let e = RecordError::<E>::Convert(e);
-                    if options.skip_invalid {
-                        skipped += 1;
-                        diagnose(
-                            &mut diagnostics,
-                            format_args!("skipped: {}: {e}\n", At(options.source, line_no)),
-                        );
-                        continue;
-                    }
-                    if let Err(e) = drain(&mut output, &mut record) {
-                        return output_failed(&mut diagnostics, &e);
-                    }
-                    diagnose(
+                    Err(RecordError::<E>::Convert(e))
+                }
+            }
+        } else {
+            let read = match lines.next() {
+                Ok(r) => r,
+                Err(e) => {
+                    return stop(
+                        &mut output,
+                        &mut record,
                         &mut diagnostics,
-                        format_args!("error: {}: {e}\n", At(options.source, line_no)),
+                        format_args!(
+                            "error: reading input after {}: {e}\n",
+                            At(options.source, line_no)
+                        ),
+                        Outcome::Failed,
                     );
-                    return Outcome::Invalid;
                 }
-            }
-        }
-        let read = match lines.next() {
-            Ok(r) => r,
-            Err(e) => {
-                if let Err(e) = drain(&mut output, &mut record) {
-                    return output_failed(&mut diagnostics, &e);
+            };
+            match read {
+                Fetched::Eof => break,
+                Fetched::TooLong => {
+                    line_no += 1;
+                    Err(RecordError::Line(LineError::TooLong {
+                        limit: options.max_line_bytes,
+                    }))
                 }
-                diagnose(
-                    &mut diagnostics,
-                    format_args!(
-                        "error: reading input after {}: {e}\n",
-                        At(options.source, line_no)
-                    ),
-                );
-                return Outcome::Failed;
-            }
-        };
-        let result = match read {
-            Fetched::Eof => break,
-            Fetched::TooLong => {
-                line_no += 1;
-                Err(RecordError::Line(LineError::TooLong {
-                    limit: options.max_line_bytes,
-                }))
-            }
-            Fetched::Line(line) => {
-                line_no += 1;
-                if parse::is_skippable(line) {
-                    Ok(false)
-                } else {
-                    match parse::parse_numbers::<N>(line) {
-                        Err(e) => Err(RecordError::Line(e)),
-                        Ok(values) => {
-                            let start = record.len();
-                            convert(values, &mut record).map(|()| true).map_err(|e| {
-                                record.truncate(start);
-                                RecordError::Convert(e)
-                            })
+                Fetched::Line(line) => {
+                    line_no += 1;
+                    if parse::is_skippable(line) {
+                        Ok(false)
+                    } else {
+                        match parse::parse_numbers::<N>(line) {
+                            Err(e) => Err(RecordError::Line(e)),
+                            Ok(values) => {
+                                let start = record.len();
+                                convert(values, &mut record).map(|()| true).map_err(|e| {
+                                    record.truncate(start);
+                                    RecordError::Convert(e)
+                                })
+                            }
                         }
                     }
                 }
@@ -421,14 +426,13 @@ where
                 );
             }
             Err(e) => {
-                if let Err(e) = drain(&mut output, &mut record) {
-                    return output_failed(&mut diagnostics, &e);
-                }
-                diagnose(
+                return stop(
+                    &mut output,
+                    &mut record,
                     &mut diagnostics,
                     format_args!("error: {}: {e}\n", At(options.source, line_no)),
+                    Outcome::Invalid,
                 );
-                return Outcome::Invalid;
             }
         }
     }
