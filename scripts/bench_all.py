@@ -99,6 +99,7 @@ def run(args):
         ("ratios", [profile, "ratios", "all"]),
         ("interleave_batch", [profile, "interleave_batch"]),
         ("big_batch", [profile, "big_batch"]),
+        ("checked_batch", [profile, "checked_batch"]),
         ("compose_ratio", [os.path.join(ex, "compose_ratio")]),
         ("quaternion_route", [os.path.join(ex, "quaternion_route")]),
         ("cli", [sys.executable, os.path.join(ROOT, "scripts", "bench_cli.py"), "--lines", "3000000",
@@ -199,6 +200,22 @@ def parse_big(lines):
     return out
 
 
+def parse_checked_batch(lines):
+    """{matrices: {seq: (unchecked, checked, scalar checked, check alone, checked/unchecked)}}."""
+    out, n = {}, None
+    for line in lines:
+        m = re.match(r"checked batch, (\d+) matrices", line)
+        if m:
+            n = int(m.group(1))
+            out[n] = {}
+            continue
+        m = re.match(r"(\w{3}) \|(.*)\|(.*)$", line)
+        if m and n and m.group(1) in SEQS:
+            a, b = floats(m.group(2)), floats(m.group(3))
+            out[n][m.group(1)] = (a[0], a[1], a[2], a[3], b[0])
+    return out
+
+
 def parse_compose(lines):
     rows, head = {}, None
     for line in lines:
@@ -236,7 +253,7 @@ def verdict(ok):
 def render_text(text):
     s = sections(text)
     first = text.splitlines()[0] if text else ""
-    need = ["ratios", "interleave_batch", "big_batch", "compose_ratio", "quaternion_route", "cli", "callgrind",
+    need = ["ratios", "interleave_batch", "big_batch", "checked_batch", "compose_ratio", "quaternion_route", "cli", "callgrind",
             "ratios_2", "criterion"]
     missing = [n for n in need if n not in s]
     if missing:
@@ -244,6 +261,7 @@ def render_text(text):
     r1, r2 = parse_ratios(s["ratios"][1]), parse_ratios(s["ratios_2"][1])
     batch, level = parse_batch(s["interleave_batch"][1])
     big = parse_big(s["big_batch"][1])
+    cb = parse_checked_batch(s["checked_batch"][1])
     comp, comp_head = parse_compose(s["compose_ratio"][1])
     cli = parse_cli(s["cli"][1])
     counts = dict(line.split() for line in s["callgrind"][1] if line.strip())
@@ -293,6 +311,9 @@ def render_text(text):
     w(f"| checked <= 1.10x unchecked, every sequence | {span([x for v in chk.values() for x in v], 3)}; "
       f"{within[0]} and {within[1]} of 12 within 1.10 in the two passes; worst {', '.join(worst)} "
       f"| {verdict(all(max(v) <= 1.10 for v in chk.values()))} |")
+    cb_r = {n: [cb[n][q][4] for q in SEQS] for n in sorted(cb)}
+    w("| (no target) checked batch / unchecked batch | " + "; ".join(
+        f"{n:,} matrices {span(v, 3)}" for n, v in cb_r.items()) + " | - |")
     w(f"| batch f64 <= 7 ns in cache | angles layout {span(a_ns)} ns ({sum(x <= 7 for x in a_ns)} of 12); "
       f"`Decomposition` {span(b_ns)} ns ({sum(x <= 7 for x in b_ns)} of 12) "
       f"| {'met with the angles layout' if max(a_ns) <= 7 else '**not met**'}"
@@ -302,7 +323,7 @@ def render_text(text):
     w(f"| batch f32 <= 3 ns | angles {span(a32)} ns; `Decomposition` {span(b32)} ns "
       f"| {'met with the angles layout' if max(a32) <= 3 else '**not met**'} |")
     ang, de = big["angles"], big["decomposition"]
-    w(f"| out of cache within 1.3x read+write | angles / rw 24 {ang[2]:.3}; `Decomposition` / rw 56 {de[2]:.3} "
+    w(f"| out of cache within 1.3x read+write | angles / rw 24 {ang[2]:.3f}; `Decomposition` / rw 56 {de[2]:.3f} "
       f"(`profile big_batch`, 4,000,000 ZXY) | {verdict(max(ang[2], de[2]) <= 1.3)} |")
     w(f"| compose >= 1.3x faster than glam and nalgebra, scalar | glam / rotseq {span(c_g, 2, 'x')}, "
       f"nalgebra / rotseq {span(c_n, 2, 'x')} | {verdict(min(c_g + c_n) >= 1.3)} |")
@@ -345,6 +366,20 @@ def render_text(text):
     nrm = big["normal"]
     w(f"| angles, normal stores (streaming off) | {nrm[0]:.2f} | {ang[1]:.2f} | {nrm[1]:.3f} |")
     w(f"| `Decomposition` | {de[0]:.2f} | {de[1]:.2f} (read 72 + write 56) | {de[2]:.3f} |")
+    w("")
+    w("### Checked batch (`profile checked_batch`: `decompose_batch_checked` against `decompose_batch`, "
+      "tolerance 1e-6, interleaved)")
+    w("")
+    w("ns per matrix; the scalar checked loop is `Sequence::decompose` per matrix, the check alone "
+      "`batch::check_rotations`.")
+    w("")
+    sizes = sorted(cb)
+    w("| seq | " + " | ".join(f"{n:,}: unchecked | checked | checked / unchecked | scalar checked | check alone"
+                               for n in sizes) + " |")
+    w("|---|" + "---|" * (5 * len(sizes)))
+    for q in SEQS:
+        w(f"| {q} | " + " | ".join(f"{cb[n][q][0]:.2f} | {cb[n][q][1]:.2f} | {cb[n][q][4]:.3f} | "
+                                   f"{cb[n][q][2]:.2f} | {cb[n][q][3]:.2f}" for n in sizes) + " |")
     w("")
     w(f"### Compose (`compose_ratio`: {comp_head.removeprefix('ns per triple, ')})")
     w("")

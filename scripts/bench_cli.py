@@ -139,8 +139,11 @@ def main():
                     ("decompose", ["decompose", "ZXY"], matrices)]
         for name, cmd, path in commands:
             best = {}
-            for _ in range(args.rounds):
-                for label, b in binaries:
+            for r in range(args.rounds):
+                # The binary run first in a round measured about 4% slower
+                # (the same binary against a copy of itself: 0.96x), so
+                # the order alternates from round to round.
+                for label, b in (binaries if r % 2 == 0 else binaries[::-1]):
                     wall, cpu, rss = run([b, *cmd, path])
                     w, c, r = best.get(label, (wall, cpu, rss))
                     best[label] = (min(w, wall), min(c, cpu), max(r, rss))
