@@ -250,6 +250,14 @@ def verdict(ok):
     return "met" if ok else "**not met**"
 
 
+def table(w, columns, rows):
+    """A Markdown table: the header of `columns`, then one line per row of cells."""
+    w("| " + " | ".join(columns) + " |")
+    w("|" + "---|" * len(columns))
+    for cells in rows:
+        w("| " + " | ".join(cells) + " |")
+
+
 def render_text(text):
     s = sections(text)
     first = text.splitlines()[0] if text else ""
@@ -337,25 +345,19 @@ def render_text(text):
     w("")
     w("ns per matrix; the last column is the second pass, run after everything else.")
     w("")
-    w("| seq | rotseq f64 | glam DMat3 | glam / rotseq | libm floor / rotseq | rotseq f32 | glam Mat3 | "
-      "glam / rotseq f32 | checked | checked / unchecked | second pass: checked / unchecked |")
-    w("|---|---|---|---|---|---|---|---|---|---|---|")
-    for q in SEQS:
-        a, b = r1[q], r2[q]
-        w(f"| {q} | {a['f64']:.1f} | {a['glam']:.1f} | {a['glam_ratio']:.2f} | {a['floor_ratio']:.2f} | "
-          f"{a['f32']:.1f} | {a['glam32']:.1f} | {a['glam32_ratio']:.2f} | {a['checked']:.1f} | "
-          f"{a['checked_ratio']:.3f} | {b['checked_ratio']:.3f} |")
+    table(w, ["seq", "rotseq f64", "glam DMat3", "glam / rotseq", "libm floor / rotseq", "rotseq f32", "glam Mat3",
+              "glam / rotseq f32", "checked", "checked / unchecked", "second pass: checked / unchecked"],
+          ([q, f"{a['f64']:.1f}", f"{a['glam']:.1f}", f"{a['glam_ratio']:.2f}", f"{a['floor_ratio']:.2f}",
+            f"{a['f32']:.1f}", f"{a['glam32']:.1f}", f"{a['glam32_ratio']:.2f}", f"{a['checked']:.1f}",
+            f"{a['checked_ratio']:.3f}", f"{b['checked_ratio']:.3f}"] for q in SEQS for a, b in [(r1[q], r2[q])]))
     w("")
     w("### Batch decompose (`profile interleave_batch`, 4096 matrices, interleaved, min of 300 rounds)")
     w("")
-    w("| seq | f64 batch | f64 angles | glam DMat3 | glam / batch | glam / angles | f32 batch | f32 angles | "
-      "glam Mat3 | glam / f32 angles |")
-    w("|---|---|---|---|---|---|---|---|---|---|")
-    for q in SEQS:
-        b = batch[q]
-        w(f"| {q} | {b['batch']:.2f} | {b['angles']:.2f} | {b['glam']:.1f} | {b['glam'] / b['batch']:.1f}x | "
-          f"{b['glam'] / b['angles']:.1f}x | {b['batch32']:.2f} | {b['angles32']:.2f} | {b['glam32']:.1f} | "
-          f"{b['glam32'] / b['angles32']:.1f}x |")
+    table(w, ["seq", "f64 batch", "f64 angles", "glam DMat3", "glam / batch", "glam / angles", "f32 batch",
+              "f32 angles", "glam Mat3", "glam / f32 angles"],
+          ([q, f"{b['batch']:.2f}", f"{b['angles']:.2f}", f"{b['glam']:.1f}", f"{b['glam'] / b['batch']:.1f}x",
+            f"{b['glam'] / b['angles']:.1f}x", f"{b['batch32']:.2f}", f"{b['angles32']:.2f}", f"{b['glam32']:.1f}",
+            f"{b['glam32'] / b['angles32']:.1f}x"] for q in SEQS for b in [batch[q]]))
     w("")
     w("Out of cache (`profile big_batch`, 4,000,000 ZXY matrices, interleaved with the floors, which use "
       "normal stores):")
@@ -374,22 +376,18 @@ def render_text(text):
       "`batch::check_rotations`.")
     w("")
     sizes = sorted(cb)
-    w("| seq | " + " | ".join(f"{n:,}: unchecked | checked | checked / unchecked | scalar checked | check alone"
-                               for n in sizes) + " |")
-    w("|---|" + "---|" * (5 * len(sizes)))
-    for q in SEQS:
-        w(f"| {q} | " + " | ".join(f"{cb[n][q][0]:.2f} | {cb[n][q][1]:.2f} | {cb[n][q][4]:.3f} | "
-                                   f"{cb[n][q][2]:.2f} | {cb[n][q][3]:.2f}" for n in sizes) + " |")
+    table(w, ["seq"] + [c for n in sizes for c in (f"{n:,}: unchecked", "checked", "checked / unchecked",
+                                                    "scalar checked", "check alone")],
+          ([q] + [c for n in sizes for v in [cb[n][q]] for c in (f"{v[0]:.2f}", f"{v[1]:.2f}", f"{v[4]:.3f}",
+                                                                 f"{v[2]:.2f}", f"{v[3]:.2f}")] for q in SEQS))
     w("")
     w(f"### Compose (`compose_ratio`: {comp_head.removeprefix('ns per triple, ')})")
     w("")
-    w("| sequence | rotseq scalar | glam | nalgebra | rotseq batch | glam / scalar | nalgebra / scalar | "
-      "glam / batch |")
-    w("|---|---|---|---|---|---|---|---|")
-    for q in SEQS:
-        c = comp[q]
-        w(f"| {q} | {c['scalar']:.2f} | {c['glam']:.2f} | {c['nalgebra']:.2f} | {c['batch']:.2f} | "
-          f"{c['glam'] / c['scalar']:.2f}x | {c['nalgebra'] / c['scalar']:.2f}x | {c['glam'] / c['batch']:.2f}x |")
+    table(w, ["sequence", "rotseq scalar", "glam", "nalgebra", "rotseq batch", "glam / scalar", "nalgebra / scalar",
+              "glam / batch"],
+          ([q, f"{c['scalar']:.2f}", f"{c['glam']:.2f}", f"{c['nalgebra']:.2f}", f"{c['batch']:.2f}",
+            f"{c['glam'] / c['scalar']:.2f}x", f"{c['nalgebra'] / c['scalar']:.2f}x", f"{c['glam'] / c['batch']:.2f}x"]
+           for q in SEQS for c in [comp[q]]))
     w("")
     w("### Quaternions (`quaternion_route`), as printed")
     w("")
