@@ -187,6 +187,11 @@ fn vec_lets(
 fn rate_fns(d: &Derivation) -> Result<Vec<TokenStream>, DeriveError> {
     let r = &d.rates;
     let (form, label) = (d.form.snake(), d.form.label());
+    // libm's sin_cos (`Real::sin_cos`), not compose's polynomial kernel:
+    // the emitted C, NumPy and Octave rate functions call libm, and near
+    // lock the rates' numerators cancel, so a kernel 1 ulp from libm moved
+    // the Rust rates 22 eps away from the emitted C's (cli/tests/emit_c.rs
+    // allows 4), for no speed that matters here.
     let trig = quote! {
         let (s1, c1) = angles.a1.sin_cos();
         let (s2, c2) = angles.a2.sin_cos();
