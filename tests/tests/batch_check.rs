@@ -489,3 +489,169 @@ fn checked_decomposition_refuses_as_the_check() {
     );
     assert_eq!(out, before, "nothing written");
 }
+
+/// The checked decomposition at `level` (ZXY, vector intrinsic) against
+/// `check_rotation` on each matrix in turn and the unchecked decomposition
+/// at that level: the same answer, and `out` before the refused index (all
+/// of it on success) the unchecked loop's bits (compared as `{:?}` text,
+/// which tells -0.0 from 0.0).
+fn checked_agrees<T: BatchReal>(level: SimdLevel, ms: &[[[T; 3]; 3]], tol: T) {
+    let want = per_matrix(ms, tol);
+    let mut unchecked = batch::buffer::<T>(ms.len());
+    <T as BatchReal>::decompose_slice_at::<Zxy, VectorIntrinsic>(level, ms, &mut unchecked);
+    let mut out = batch::buffer::<T>(ms.len());
+    let got =
+        batch::decompose_batch_checked_at::<Zxy, _, T>(level, VectorIntrinsic, ms, &mut out, tol);
+    let (got, written) = match got {
+        Ok(()) => (format!("{:?}", Ok::<(), Refused>(())), ms.len()),
+        Err(CheckedBatchError::Refused(r)) => (format!("{:?}", Err::<(), _>(r)), r.index),
+        Err(e) => panic!("{e}"),
+    };
+    let what = format!(
+        "{level:?}, {} matrices, tolerance {:e}",
+        ms.len(),
+        tol.to_f64()
+    );
+    assert_eq!(got, want, "{what}");
+    assert_eq!(
+        format!("{:?}", &out[..written]),
+        format!("{:?}", &unchecked[..written]),
+        "{what}"
+    );
+}
+
+/// Row `row` of `m` scaled so that its squared norm is 1 + f tol: with f
+/// between 1/8 and 1 and row 0 or 1 (the certificate's |d0 - 1|, |d1 - 1|)
+/// the certificate refuses it, the generic test accepts.
+fn stretched(m: &M3, row: usize, f: f64, tol: f64) -> M3 {
+    let mut m = *m;
+    let s = (1.0 + f * tol).sqrt();
+    m[row] = m[row].map(|x| x * s);
+    m
+}
+
+/// A refused matrix in every position of the last, partial lane step of a
+/// block (and of the last block), for every lane width (4, 8, 16): the
+/// fused test's tail step counts, at every level, f64 and f32.
+#[test]
+fn checked_decomposition_refuses_in_the_last_partial_lane_step() {
+    let mut rng = Rng(38);
+    let base: Vec<M3> = (0..4096 + 40).map(|_| rotation(&mut rng)).collect();
+    for len in (1..=23).chain([4096 + 1, 4096 + 5, 4096 + 9, 4096 + 15, 4096 + 33]) {
+        let base = &base[..len];
+        // From the start of the last 16-lane step: the last partial 4- and
+        // 8-lane steps are in it.
+        for p in len - len.min(16)..len {
+            // Fewer cases past a whole block (each run is 4096 more).
+            let (tols, ks): (&[f64], usize) = if len > 4096 {
+                (&[1e-6], 2)
+            } else {
+                (&[1e-6, 0.5], 3)
+            };
+            for &tol in tols {
+                let kinds = bad_kinds(&base[p], tol);
+                for k in [(p + len) % kinds.len(), 36, kinds.len() - 7]
+                    .into_iter()
+                    .take(ks)
+                {
+                    let mut ms = base.to_vec();
+                    ms[p] = kinds[k];
+                    let ms32: Vec<M3f> = ms.iter().map(to32).collect();
+                    for level in LEVELS {
+                        checked_agrees(level, &ms, tol);
+                        checked_agrees(level, &ms32, tol as f32);
+                    }
+                }
+            }
+        }
+    }
+    // The last lane step of a full block (4095) with the block after it.
+    let mut ms = base.clone();
+    ms[4095][2][2] = f64::NAN;
+    for level in LEVELS {
+        checked_agrees(level, &ms, 1e-6);
+        checked_agrees(level, &ms.iter().map(to32).collect::<Vec<_>>(), 1e-4);
+    }
+}
+
+/// Blocks where the fused certificate refuses some matrix but the generic
+/// test accepts every one (a row off by between an eighth of the tolerance
+/// and the tolerance, as measured rotations are): accepted at every level,
+/// `out` the unchecked loop's; with a refused matrix later in the block or
+/// in a later block, that one's index and error.
+#[test]
+fn checked_decomposition_where_the_certificate_fails_and_the_generic_test_accepts() {
+    let mut rng = Rng(39);
+    for tol in [1e-6, 1e-12, 4.0 * LO, 0.01, HI] {
+        for len in [1usize, 3, 8, 9, 17, 33, 4096, 4096 + 9, 8200] {
+            let base: Vec<M3> = (0..len).map(|_| rotation(&mut rng)).collect();
+            // Noisy matrices: only the last one (the last, partial lane
+            // step where there is one), or one in 7 and the last.
+            for every in [usize::MAX, 7] {
+                let mut ms = base.clone();
+                for p in (0..len).filter(|p| p % every == 3 || *p == len - 1) {
+                    let f = rng.range(0.2, 0.8);
+                    ms[p] = stretched(&base[p], p % 2, f, tol);
+                    // The certificate (check_rotation's own first test,
+                    // the lanes' bit for bit) refuses it, check_rotation
+                    // accepts it.
+                    assert!(!<f64 as rotseq::Real>::rotation_accepted(&ms[p], tol));
+                    assert_eq!(check_rotation(&ms[p], tol), Ok(()), "{tol:e} {f}");
+                }
+                for level in LEVELS {
+                    checked_agrees(level, &ms, tol);
+                }
+                // A refused matrix after the noisy ones: in the same block,
+                // and in the next block.
+                for q in [len - 1, len.min(4096 + 5)] {
+                    if q >= len {
+                        continue;
+                    }
+                    let mut bad = ms.clone();
+                    bad[q] = stretched(&bad[q], 1, 1.5, tol);
+                    for level in LEVELS {
+                        checked_agrees(level, &bad, tol);
+                    }
+                }
+            }
+        }
+    }
+}
+
+/// The noisy (certificate-refused, generic-accepted) input through all 48
+/// (sequence, form) pairs, f64 and f32: `out` is `decompose_batch`'s.
+#[test]
+fn checked_decomposition_of_noisy_rotations_writes_what_the_batch_writes() {
+    let mut rng = Rng(40);
+    let tol = 1e-6;
+    let ms: Vec<M3> = (0..4096 + 21)
+        .map(|i| {
+            let r = rotation(&mut rng);
+            if i % 5 == 0 {
+                stretched(&r, i % 2, rng.range(0.2, 0.8), tol)
+            } else {
+                r
+            }
+        })
+        .collect();
+    let ms32: Vec<M3f> = ms.iter().map(to32).collect();
+    for (kind, form) in all_forms() {
+        let mut want = batch::buffer::<f64>(ms.len());
+        kind.decompose_batch(form, &ms, &mut want).expect("lengths");
+        let mut got = batch::buffer::<f64>(ms.len());
+        kind.decompose_batch_checked(form, &ms, &mut got, tol)
+            .expect("noise within the tolerance");
+        assert_eq!(format!("{got:?}"), format!("{want:?}"), "{kind} {form:?}");
+        let mut want = batch::buffer::<f32>(ms.len());
+        kind.decompose_batch(form, &ms32, &mut want)
+            .expect("lengths");
+        let mut got = batch::buffer::<f32>(ms.len());
+        kind.decompose_batch_checked(form, &ms32, &mut got, 1e-4)
+            .expect("rotations pass");
+        assert_eq!(
+            format!("{got:?}"),
+            format!("{want:?}"),
+            "{kind} {form:?} f32"
+        );
+    }
+}

@@ -9,10 +9,17 @@
 //! the lanes accept, [`check_rotation`] accepts (each lane does the same
 //! IEEE operations as one of its proven accepting tests, below), so every
 //! answer, the first refused index and its error, is [`check_rotation`]'s.
+//!
+//! The checked decomposition runs the first of those tests inside the
+//! decomposition's lane loop ([`StepTest`], folded per step over the entry
+//! vectors the decomposition reads, so a block is loaded and transposed
+//! once), and only for a block that test did not accept whole the second
+//! (generic) test over the block, then [`check_rotation`] matrix by
+//! matrix.
 
 use super::lanes::Lanes;
 use super::{
-    BatchReal, BatchSequence, LengthMismatch, SimdLevel, check_len, far, run_at, simd_level,
+    BatchReal, BatchSequence, LengthMismatch, SimdLevel, check_len, far, run_checked_at, simd_level,
 };
 use crate::check::accepted_generic;
 use crate::{FormSpec, RotationError, check_rotation};
@@ -20,8 +27,8 @@ use core::fmt;
 
 /// Matrices per block of the checked batch: the accepting test runs over a
 /// block before any matrix of it is checked one by one, and the checked
-/// decomposition checks a block right after decomposing it, while its
-/// 288 KiB (f64) are still in L2.
+/// decomposition checks a block its fused test did not accept whole right
+/// after decomposing it, while its 288 KiB (f64) are still in L2.
 pub(crate) const BLOCK: usize = 4096;
 
 /// A matrix of a batch that the rotation check refused: its index in the
@@ -189,9 +196,7 @@ fn first_refused<T: BatchReal>(ms: &[[[T; 3]; 3]], tolerance: T) -> Result<(), R
 pub(crate) fn accepted_scalar<T: BatchReal>(ms: &[[[T; 3]; 3]], tolerance: T) -> bool {
     ms.iter()
         .fold(true, |ok, m| ok & T::rotation_accepted(m, tolerance))
-        || ms
-            .iter()
-            .fold(true, |ok, m| ok & accepted_generic(m, tolerance))
+        || generic_scalar(ms, tolerance)
 }
 
 /// [`BatchSequence::decompose_batch_checked`] on the lanes of `level`
@@ -212,20 +217,66 @@ pub fn decompose_batch_checked_at<S: BatchSequence, F: FormSpec, T: BatchReal>(
     // The prefetch as for the whole slice: each block alone is in cache.
     let far = far(input);
     for (b, (ms, o)) in input.chunks(BLOCK).zip(out.chunks_mut(BLOCK)).enumerate() {
-        // Decompose first, then check the block while it is in L2: the
-        // decomposition streams it in from memory (its prefetch overlapped
-        // with its arithmetic), where a check first would be the pass that
-        // waits for memory (the Python bindings measured 24 ns a matrix
-        // more at 10^6 matrices that way, against 5). Decomposing a matrix
-        // that is then refused is harmless: the unchecked path is defined
-        // for any input.
-        run_at::<S, F, T>(level, form, ms, o, far);
-        check_block(level, ms, tolerance).map_err(|r| Refused {
-            index: b * BLOCK + r.index,
-            error: r.error,
-        })?;
+        // One pass: each lane step loads and transposes its matrices once
+        // for the decomposition and the accepting test (a second pass over
+        // the block cost 1.5 ns a matrix, most of it that loading again).
+        // Only a block the test did not accept whole is then checked
+        // again, while it is in L2. Decomposing a matrix that is then
+        // refused is harmless: the unchecked path is defined for any input.
+        if !run_checked_at::<S, F, T>(level, form, ms, o, far, tolerance) {
+            not_accepted(level, ms, tolerance).map_err(|r| Refused {
+                index: b * BLOCK + r.index,
+                error: r.error,
+            })?;
+        }
     }
     Ok(())
+}
+
+/// A block the checked decomposition's fused test did not accept whole:
+/// the generic lane test over it (which accepts measured rotations with
+/// noise between an eighth of the tolerance and the tolerance, where the
+/// certificate does not), then, if that does not accept it whole either,
+/// [`check_rotation`] matrix by matrix (the answer). Where the fused test
+/// was the generic one (f32, f64 outside the certificate's range), its
+/// second run here repeats it: only on blocks it refused, where the
+/// per-matrix check follows anyway.
+#[cold]
+#[inline(never)]
+fn not_accepted<T: BatchReal>(
+    level: SimdLevel,
+    ms: &[[[T; 3]; 3]],
+    tolerance: T,
+) -> Result<(), Refused> {
+    if T::generic_slice_at(level, ms, tolerance) {
+        Ok(())
+    } else {
+        first_refused(ms, tolerance)
+    }
+}
+
+/// The checked decomposition of a block without lanes: the scalar loop
+/// with `check_rotation`'s own accepting test folded over it, without a
+/// branch; true only if every matrix is accepted.
+pub(crate) fn scalar_checked<S: crate::Sequence, F: super::LaneForm, T: BatchReal>(
+    input: &[[[T; 3]; 3]],
+    out: &mut [crate::Decomposition<T>],
+    tolerance: T,
+) -> bool {
+    let mut ok = true;
+    for (m, o) in input.iter().zip(out) {
+        *o = F::default().decompose::<S, T>(m);
+        ok &= T::rotation_accepted(m, tolerance);
+    }
+    ok
+}
+
+/// The generic accepting test of `check_rotation` over a slice, without
+/// a branch: the second test without lanes.
+#[inline]
+pub(crate) fn generic_scalar<T: BatchReal>(ms: &[[[T; 3]; 3]], tolerance: T) -> bool {
+    ms.iter()
+        .fold(true, |ok, m| ok & accepted_generic(m, tolerance))
 }
 
 /// The squared limit of the cross-product certificate for `tolerance`, as
@@ -298,6 +349,66 @@ pub(crate) fn generic<L: Lanes>(m: &[[L; 3]; 3], tolerance: L) -> L::Mask {
         + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
     // deviation <= tolerance and !(det < 0), i.e. not (0 > det).
     L::mask_andnot(deviation.le(tolerance), L::ZERO.gt(det))
+}
+
+/// An accepting test folded over the lane steps of the decomposition loop
+/// (`batch/x86.rs`): each step gives it the entry vectors the
+/// decomposition reads (transposed once), it ANDs its mask into what it
+/// carries, without a branch. [`Unchecked`] carries nothing and compiles
+/// out: the unchecked loop is the same code with it.
+#[cfg_attr(not(target_arch = "x86_64"), allow(dead_code))]
+pub(crate) trait StepTest<L: Lanes>: Copy {
+    /// The test of one step of lanes folded in.
+    fn step(self, m: &[[L; 3]; 3]) -> Self;
+}
+
+/// No test: what [`BatchSequence::decompose_batch`]'s loop folds.
+#[derive(Clone, Copy)]
+pub(crate) struct Unchecked;
+
+impl<L: Lanes> StepTest<L> for Unchecked {
+    #[inline(always)]
+    fn step(self, _: &[[L; 3]; 3]) -> Self {
+        self
+    }
+}
+
+/// [`certificate`] against `limit2`, the mask of every step so far in
+/// `ok`.
+#[cfg_attr(not(target_arch = "x86_64"), allow(dead_code))]
+#[derive(Clone, Copy)]
+pub(crate) struct Certified<L: Lanes> {
+    pub(crate) limit2: L,
+    pub(crate) ok: L::Mask,
+}
+
+impl<L: Lanes> StepTest<L> for Certified<L> {
+    #[inline(always)]
+    fn step(self, m: &[[L; 3]; 3]) -> Self {
+        Certified {
+            limit2: self.limit2,
+            ok: L::mask_and(self.ok, certificate(m, self.limit2)),
+        }
+    }
+}
+
+/// [`generic`] against `tolerance`, the mask of every step so far in
+/// `ok`.
+#[cfg_attr(not(target_arch = "x86_64"), allow(dead_code))]
+#[derive(Clone, Copy)]
+pub(crate) struct Generic<L: Lanes> {
+    pub(crate) tolerance: L,
+    pub(crate) ok: L::Mask,
+}
+
+impl<L: Lanes> StepTest<L> for Generic<L> {
+    #[inline(always)]
+    fn step(self, m: &[[L; 3]; 3]) -> Self {
+        Generic {
+            tolerance: self.tolerance,
+            ok: L::mask_and(self.ok, generic(m, self.tolerance)),
+        }
+    }
 }
 
 /// `a . b` summed left to right, as `accepted_generic` sums its dots (a

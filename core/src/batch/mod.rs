@@ -28,7 +28,9 @@
 //!   [`SequenceKind::decompose_batch_checked`]) checks every matrix as
 //!   [`check_rotation`](crate::check_rotation) does and names the first
 //!   refused one; [`check_rotations`] is the check alone. Its accepting
-//!   test runs on the same lanes, branch-free over blocks of 4096.
+//!   test runs on the same lanes, branch-free over blocks of 4096, and in
+//!   the checked decomposition inside the decomposition's own lane loop,
+//!   on the same transposed entries.
 //! - Mismatched slice lengths are an error ([`LengthMismatch`]), never a
 //!   panic, and nothing is written then.
 //! - Compose too: [`BatchSequence::compose_batch`] (and
@@ -277,6 +279,27 @@ pub trait BatchReal: Real + Send + Sync + sealed::Sealed {
     /// by one).
     #[doc(hidden)]
     fn accepted_slice_at(level: SimdLevel, ms: &[[[Self; 3]; 3]], tolerance: Self) -> bool;
+    /// The generic accepting test alone (`accepted_generic`'s operations)
+    /// over `ms` on the lanes of `level`, as
+    /// [`BatchReal::accepted_slice_at`]: the second test of a block the
+    /// checked decomposition's fused test did not accept whole. For f32
+    /// that is [`BatchReal::accepted_slice_at`] itself.
+    #[doc(hidden)]
+    fn generic_slice_at(level: SimdLevel, ms: &[[[Self; 3]; 3]], tolerance: Self) -> bool;
+    /// [`BatchReal::decompose_block_at`] with the first accepting test of
+    /// [`BatchReal::accepted_slice_at`] fused into its lane loop (the same
+    /// entry vectors for both; without lanes, the scalar test in the
+    /// scalar loop): writes what the unchecked loop writes, and returns
+    /// true only if [`check_rotation`](crate::check_rotation) accepts every
+    /// matrix. Panics if the lengths differ.
+    #[doc(hidden)]
+    fn decompose_block_checked_at<S: BatchSequence, F: LaneForm>(
+        level: SimdLevel,
+        input: &[[[Self; 3]; 3]],
+        out: &mut [Decomposition<Self>],
+        far: bool,
+        tolerance: Self,
+    ) -> bool;
 }
 
 fn scalar_angles<S: Sequence, F: LaneForm, T: Real>(
@@ -304,7 +327,8 @@ macro_rules! batch_real {
     (
         $t:ty, $decompose:ident, $angles:ident, $atan2_slice:ident,
         $decompose512:ident, $angles512:ident, $angles512_stream:ident, $atan2_slice512:ident,
-        $compose:ident, $compose512:ident, $accepted:ident, $accepted512:ident
+        $compose:ident, $compose512:ident, $accepted:ident, $accepted512:ident,
+        $generic:ident, $generic512:ident, $checked:ident, $checked512:ident
     ) => {
         impl BatchReal for $t {
             #[inline]
@@ -387,16 +411,61 @@ macro_rules! batch_real {
                         // SAFETY (both): the lanes' features were detected
                         // (`available`); the lengths are equal.
                         SimdLevel::Avx512 => {
-                            return unsafe { x86::$decompose512::<S, F>(input, out, far) };
+                            let test = checked::Unchecked;
+                            unsafe { x86::$decompose512::<S, F, _>(input, out, far, test) };
+                            return;
                         }
                         SimdLevel::Avx2Fma => {
-                            return unsafe { x86::$decompose::<S, F>(input, out, far) };
+                            let test = checked::Unchecked;
+                            unsafe { x86::$decompose::<S, F, _>(input, out, far, test) };
+                            return;
                         }
                         SimdLevel::Scalar => {}
                     }
                 }
                 let _ = (level, far);
                 scalar_slice::<S, F, $t>(input, out);
+            }
+
+            #[inline]
+            fn decompose_block_checked_at<S: BatchSequence, F: LaneForm>(
+                level: SimdLevel,
+                input: &[[[$t; 3]; 3]],
+                out: &mut [Decomposition<$t>],
+                far: bool,
+                tolerance: $t,
+            ) -> bool {
+                assert_eq!(input.len(), out.len());
+                #[cfg(target_arch = "x86_64")]
+                if available(level) {
+                    match level {
+                        // SAFETY (both): as in `decompose_block_at`.
+                        SimdLevel::Avx512 => {
+                            return unsafe { x86::$checked512::<S, F>(input, out, far, tolerance) };
+                        }
+                        SimdLevel::Avx2Fma => {
+                            return unsafe { x86::$checked::<S, F>(input, out, far, tolerance) };
+                        }
+                        SimdLevel::Scalar => {}
+                    }
+                }
+                let _ = (level, far);
+                checked::scalar_checked::<S, F, $t>(input, out, tolerance)
+            }
+
+            #[inline]
+            fn generic_slice_at(level: SimdLevel, ms: &[[[$t; 3]; 3]], tolerance: $t) -> bool {
+                #[cfg(target_arch = "x86_64")]
+                if available(level) {
+                    match level {
+                        // SAFETY (both): as in `accepted_slice_at`.
+                        SimdLevel::Avx512 => return unsafe { x86::$generic512(ms, tolerance) },
+                        SimdLevel::Avx2Fma => return unsafe { x86::$generic(ms, tolerance) },
+                        SimdLevel::Scalar => {}
+                    }
+                }
+                let _ = level;
+                checked::generic_scalar(ms, tolerance)
             }
 
             #[inline]
@@ -457,7 +526,11 @@ batch_real!(
     compose_f64,
     compose_f64_512,
     accepted_f64,
-    accepted_f64_512
+    accepted_f64_512,
+    generic_f64,
+    generic_f64_512,
+    checked_f64,
+    checked_f64_512
 );
 batch_real!(
     f32,
@@ -471,7 +544,11 @@ batch_real!(
     compose_f32,
     compose_f32_512,
     accepted_f32,
-    accepted_f32_512
+    accepted_f32_512,
+    accepted_f32,
+    accepted_f32_512,
+    checked_f32,
+    checked_f32_512
 );
 
 /// Angle output size in bytes from which the AVX-512 angles layout writes
@@ -544,6 +621,34 @@ fn run_at<S: BatchSequence, F: FormSpec, T: BatchReal>(
         }
         Form::VectorExtrinsic => {
             T::decompose_block_at::<S, VectorExtrinsic>(level, input, out, far);
+        }
+    }
+}
+
+/// [`run_at`] with the accepting test fused in
+/// ([`BatchReal::decompose_block_checked_at`]): true only if every matrix
+/// is accepted.
+#[inline]
+fn run_checked_at<S: BatchSequence, F: FormSpec, T: BatchReal>(
+    level: SimdLevel,
+    form: F,
+    input: &[[[T; 3]; 3]],
+    out: &mut [Decomposition<T>],
+    far: bool,
+    tolerance: T,
+) -> bool {
+    match form.form() {
+        Form::FrameIntrinsic => {
+            T::decompose_block_checked_at::<S, FrameIntrinsic>(level, input, out, far, tolerance)
+        }
+        Form::FrameExtrinsic => {
+            T::decompose_block_checked_at::<S, FrameExtrinsic>(level, input, out, far, tolerance)
+        }
+        Form::VectorIntrinsic => {
+            T::decompose_block_checked_at::<S, VectorIntrinsic>(level, input, out, far, tolerance)
+        }
+        Form::VectorExtrinsic => {
+            T::decompose_block_checked_at::<S, VectorExtrinsic>(level, input, out, far, tolerance)
         }
     }
 }
@@ -632,10 +737,15 @@ pub trait BatchSequence: Sequence {
     /// ([`check_rotation`](crate::check_rotation) with `tolerance`: finite
     /// entries, no reflection, M M^T = I to within `tolerance`), the
     /// first refused matrix (lowest index) the error. Per block of 4096
-    /// matrices: the unchecked batch decomposition, then [`check_rotations`]
-    /// on the same block while it is still in cache. When every matrix
-    /// passes, `out` is exactly what [`BatchSequence::decompose_batch`]
-    /// writes. No allocation.
+    /// matrices, one pass: the unchecked batch decomposition's lane loop
+    /// with the accepting test of [`check_rotations`] fused into it (each
+    /// step of lanes loads and transposes its matrices once for both, and
+    /// ANDs the test's mask, without a branch); only a block the test did
+    /// not accept whole is then checked again, while it is still in cache
+    /// (the generic lane test, then matrix by matrix with
+    /// [`check_rotation`](crate::check_rotation), whose answer is
+    /// returned). When every matrix passes, `out` is exactly what
+    /// [`BatchSequence::decompose_batch`] writes. No allocation.
     ///
     /// ```
     /// use rotseq::batch::{self, BatchSequence, CheckedBatchError};

@@ -10,7 +10,7 @@
 //! these paths and the portable one without `-C target-cpu`.
 
 use super::atan::{self, AtanConsts};
-use super::checked;
+use super::checked::{self, Certified, Generic, StepTest};
 use super::decompose::LaneDecomposition;
 use super::lanes::{Lanes, sealed::Sealed};
 use super::{LaneForm, identity};
@@ -904,24 +904,36 @@ macro_rules! runs {
         /// `prefetch_out` (AVX-512 f64), always the output
         /// [`PREFETCH_OUT`] blocks ahead.
         ///
+        /// `test` is folded over the same entry vectors, one step per
+        /// block, and returned (the checked batch's accepting test, fused:
+        /// the entries are loaded and transposed once for both; the
+        /// padded tail's identity matrices pass every test with a
+        /// tolerance >= 0). With [`checked::Unchecked`] it compiles out, so
+        /// `decompose_batch` runs the loop it always ran.
+        ///
         /// # Safety
         /// The lanes' features must be available; `input` and `out` have
         /// equal lengths.
         #[target_feature(enable = $feat)]
-        pub(super) unsafe fn $decompose<S: BatchSequence, F: LaneForm>(
+        pub(super) unsafe fn $decompose<S: BatchSequence, F: LaneForm, C: StepTest<$name>>(
             input: &[[[$t; 3]; 3]],
             out: &mut [Decomposition<$t>],
             far: bool,
-        ) {
+            test: C,
+        ) -> C {
             #[inline(always)]
-            fn block<S: BatchSequence, F: LaneForm>(
+            fn block<S: BatchSequence, F: LaneForm, C: StepTest<$name>>(
                 ms: &[[[$t; 3]; 3]; $n],
                 out: &mut [Decomposition<$t>],
-            ) {
+                test: C,
+            ) -> C {
                 let m = $name::block(ms);
+                let test = test.step(&m);
                 let d: LaneDecomposition<$name> = F::lanes::<S, $name>(&m);
                 $name::write(&d, out);
+                test
             }
+            let mut test = test;
             let mut blocks = input.chunks_exact($n);
             let mut outs = out.chunks_exact_mut($n);
             for (ms, o) in (&mut blocks).zip(&mut outs) {
@@ -932,14 +944,15 @@ macro_rules! runs {
                 if $prefetch_out {
                     prefetch_out_ahead(o);
                 }
-                block::<S, F>(ms, o);
+                test = block::<S, F, C>(ms, o, test);
             }
             let rest = blocks.remainder();
             if !rest.is_empty() {
                 let mut pad = [identity::<$t>(); $n];
                 pad[..rest.len()].copy_from_slice(rest);
-                block::<S, F>(&pad, outs.into_remainder());
+                test = block::<S, F, C>(&pad, outs.into_remainder(), test);
             }
+            test
         }
 
         /// The angles-only slice loop: the same blocks, the three angle
@@ -1244,7 +1257,10 @@ macro_rules! every_block {
 }
 
 macro_rules! accepts_f64 {
-    ($feat:literal, $accepted:ident, $name:ident, $n:literal) => {
+    (
+        $feat:literal, $accepted:ident, $generic:ident, $checked:ident, $decompose:ident,
+        $name:ident, $n:literal
+    ) => {
         /// The accepting test of `batch::check_rotations` for f64 on these
         /// lanes: the cross-product certificate where the tolerance is in
         /// its proven range, then (for a slice it did not accept whole) the
@@ -1260,14 +1276,61 @@ macro_rules! accepts_f64 {
                     return true;
                 }
             }
+            // SAFETY: the same features.
+            unsafe { $generic(input, tolerance) }
+        }
+
+        /// The generic lane test alone over `input` (`accepted_generic`'s
+        /// operations): the second test of [`$accepted`], and what the
+        /// checked decomposition runs on a block its fused certificate did
+        /// not accept whole.
+        ///
+        /// # Safety
+        /// The lanes' features must be available.
+        #[target_feature(enable = $feat)]
+        pub(super) unsafe fn $generic(input: &[[[f64; 3]; 3]], tolerance: f64) -> bool {
             let t = $name::splat(tolerance);
             every_block!(input, $name, f64, $n, |m| checked::generic(&m, t))
+        }
+
+        /// The checked decomposition of one block on these lanes: the
+        /// decomposition loop with the first accepting test of [`$accepted`]
+        /// fused into it (the certificate where the tolerance is in its
+        /// proven range, else the generic test). `out` is what the
+        /// unchecked loop writes; true only if `check_rotation` accepts
+        /// every matrix, false when the test did not accept them all.
+        ///
+        /// # Safety
+        /// The lanes' features must be available; `input` and `out` have
+        /// equal lengths.
+        #[target_feature(enable = $feat)]
+        pub(super) unsafe fn $checked<S: BatchSequence, F: LaneForm>(
+            input: &[[[f64; 3]; 3]],
+            out: &mut [Decomposition<f64>],
+            far: bool,
+            tolerance: f64,
+        ) -> bool {
+            let all = $name::ZERO.le($name::ZERO);
+            // SAFETY (both): the same features; equal lengths.
+            if let Some(limit2) = checked::certificate_limit2(tolerance) {
+                let test = Certified {
+                    limit2: $name::splat(limit2),
+                    ok: all,
+                };
+                $name::all(unsafe { $decompose::<S, F, _>(input, out, far, test) }.ok)
+            } else {
+                let test = Generic {
+                    tolerance: $name::splat(tolerance),
+                    ok: all,
+                };
+                $name::all(unsafe { $decompose::<S, F, _>(input, out, far, test) }.ok)
+            }
         }
     };
 }
 
 macro_rules! accepts_f32 {
-    ($feat:literal, $accepted:ident, $name:ident, $n:literal) => {
+    ($feat:literal, $accepted:ident, $checked:ident, $decompose:ident, $name:ident, $n:literal) => {
         /// The accepting test of `batch::check_rotations` for f32 on these
         /// lanes: the generic test (`accepted_generic`'s operations); true
         /// only if `check_rotation` accepts every matrix.
@@ -1279,10 +1342,62 @@ macro_rules! accepts_f32 {
             let t = $name::splat(tolerance);
             every_block!(input, $name, f32, $n, |m| checked::generic(&m, t))
         }
+
+        /// The checked decomposition of one block on these lanes: the
+        /// decomposition loop with the generic test fused into it, as
+        /// for f64.
+        ///
+        /// # Safety
+        /// The lanes' features must be available; `input` and `out` have
+        /// equal lengths.
+        #[target_feature(enable = $feat)]
+        pub(super) unsafe fn $checked<S: BatchSequence, F: LaneForm>(
+            input: &[[[f32; 3]; 3]],
+            out: &mut [Decomposition<f32>],
+            far: bool,
+            tolerance: f32,
+        ) -> bool {
+            let test = Generic {
+                tolerance: $name::splat(tolerance),
+                ok: $name::ZERO.le($name::ZERO),
+            };
+            // SAFETY: the same features; equal lengths.
+            $name::all(unsafe { $decompose::<S, F, _>(input, out, far, test) }.ok)
+        }
     };
 }
 
-accepts_f64!("avx2,fma", accepted_f64, F64x4, 4);
-accepts_f64!("avx512f,avx512dq", accepted_f64_512, F64x8, 8);
-accepts_f32!("avx2,fma", accepted_f32, F32x8, 8);
-accepts_f32!("avx512f,avx512dq", accepted_f32_512, F32x16, 16);
+accepts_f64!(
+    "avx2,fma",
+    accepted_f64,
+    generic_f64,
+    checked_f64,
+    decompose_f64,
+    F64x4,
+    4
+);
+accepts_f64!(
+    "avx512f,avx512dq",
+    accepted_f64_512,
+    generic_f64_512,
+    checked_f64_512,
+    decompose_f64_512,
+    F64x8,
+    8
+);
+accepts_f32!(
+    "avx2,fma",
+    accepted_f32,
+    checked_f32,
+    decompose_f32,
+    F32x8,
+    8
+);
+accepts_f32!(
+    "avx512f,avx512dq",
+    accepted_f32_512,
+    checked_f32_512,
+    decompose_f32_512,
+    F32x16,
+    16
+);
