@@ -218,8 +218,8 @@ pub fn decompose_batch_checked_at<S: BatchSequence, F: FormSpec, T: BatchReal>(
     let far = far(input);
     for (b, (ms, o)) in input.chunks(BLOCK).zip(out.chunks_mut(BLOCK)).enumerate() {
         // One pass: each lane step loads and transposes its matrices once
-        // for the decomposition and the accepting test (a second pass over
-        // the block cost 1.5 ns a matrix, most of it that loading again).
+        // for the decomposition and the accepting test (the second pass
+        // over the block this replaces measured 1.5 ns a matrix).
         // Only a block the test did not accept whole is then checked
         // again, while it is in L2. Decomposing a matrix that is then
         // refused is harmless: the unchecked path is defined for any input.
@@ -363,6 +363,7 @@ pub(crate) trait StepTest<L: Lanes>: Copy {
 }
 
 /// No test: what [`BatchSequence::decompose_batch`]'s loop folds.
+#[cfg_attr(not(target_arch = "x86_64"), allow(dead_code))]
 #[derive(Clone, Copy)]
 pub(crate) struct Unchecked;
 
