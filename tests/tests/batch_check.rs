@@ -592,9 +592,10 @@ fn checked_decomposition_where_the_certificate_fails_and_the_generic_test_accept
                 for p in (0..len).filter(|p| p % every == 3 || *p == len - 1) {
                     let f = rng.range(0.2, 0.8);
                     ms[p] = stretched(&base[p], p % 2, f, tol);
-                    // The certificate (check_rotation's own first test,
-                    // the lanes' bit for bit) refuses it, check_rotation
-                    // accepts it.
+                    // The certificate (check_rotation's own first test;
+                    // the lanes compute its six values with FMA, a few
+                    // ulps apart, far from these deviations) refuses it,
+                    // check_rotation accepts it.
                     assert!(!<f64 as rotseq::Real>::rotation_accepted(&ms[p], tol));
                     assert_eq!(check_rotation(&ms[p], tol), Ok(()), "{tol:e} {f}");
                 }

@@ -6,9 +6,11 @@
 //! the whole block without a branch (one mask AND per step of lanes); only
 //! a block where some matrix was not accepted is then checked matrix by
 //! matrix with [`check_rotation`], whose answer is returned as it is. What
-//! the lanes accept, [`check_rotation`] accepts (each lane does the same
-//! IEEE operations as one of its proven accepting tests, below), so every
-//! answer, the first refused index and its error, is [`check_rotation`]'s.
+//! the lanes accept, [`check_rotation`] accepts (each lane runs one of its
+//! proven accepting tests: the generic one with the same IEEE operations,
+//! the cross-product certificate with fused multiply-adds and its own
+//! rounding bounds, below), so every answer, the first refused index and
+//! its error, is [`check_rotation`]'s.
 //!
 //! The checked decomposition runs the first of those tests inside the
 //! decomposition's lane loop ([`StepTest`], folded per step over the entry
@@ -104,19 +106,21 @@ impl From<Refused> for CheckedBatchError {
 /// [`BatchSequence::decompose_batch`]: AVX-512 8 f64 or 16 f32 matrices per
 /// step, AVX2 4 or 8), branch-free over each block of 4096 matrices; a
 /// block where some matrix was not accepted is checked matrix by matrix
-/// with [`check_rotation`]. The lane tests, each lane doing the same IEEE
-/// operations in the same order as the scalar test it copies (so the proof
-/// of that test applies lane by lane):
+/// with [`check_rotation`]. The lane tests, each proven never to accept
+/// what `check_rotation` refuses:
 /// - f64, `tolerance` in [2^-44, 1/16]: first the cross-product
 ///   certificate of `check_rotation`'s SSE2 test (`accepted_f64` in
 ///   `core/src/check.rs`: rows 0 and 1 orthonormal and row 2 their cross
-///   product to within an eighth of the tolerance), then, for a block it
+///   product to within an eighth of the tolerance), computed with fused
+///   multiply-adds (the rounding bounds that proof needs are shown at the
+///   lane version, `certificate` in `core/src/batch/checked.rs`), then, for a block it
 ///   did not accept whole, the entries of M M^T and the determinant
 ///   (`accepted_generic`), which measured rotations with noise between an
 ///   eighth of the tolerance and the tolerance pass;
 /// - f64 outside that range, and f32: the entries of M M^T and the
-///   determinant (`accepted_generic`'s operations), proven there for every
-///   tolerance.
+///   determinant (`accepted_generic`'s operations, the same IEEE
+///   operations in the same order, so its proof applies lane by lane),
+///   proven there for every tolerance.
 ///
 /// Without the lanes (another CPU) the test is the scalar accepting test
 /// of `check_rotation` itself, then the generic one, each folded over the
@@ -291,38 +295,52 @@ pub(crate) fn certificate_limit2(tolerance: f64) -> Option<f64> {
 }
 
 /// The cross-product certificate of `check_rotation`'s SSE2 test
-/// (`accepted_f64` in `core/src/check.rs`, where the proof is) on lanes of
-/// matrices, one matrix per lane: the same products, sums and differences,
-/// in the same order, as the SSE2 code computes in each of its two lanes,
-/// so each lane's answer is that test's bit for bit. With
-/// c = r0 x r1: lane A of the SSE2 code is
-/// |d0 - 1|^2 + |e6 - c0|^2 + |e8 - c2|^2, lane B
-/// |d1 - 1|^2 + |e7 - c1|^2 + |o01|^2, each against `limit2`
-/// ((tolerance / 8)^2, from [`certificate_limit2`]).
+/// (`accepted_f64` in `core/src/check.rs`) on lanes of matrices, one
+/// matrix per lane, with fused multiply-adds (every lane level has FMA):
+/// the same six values as there, with c = r0 x r1,
+/// d0 - 1, d1 - 1, o01 = r0 . r1, and e6 - c0, e7 - c1, e8 - c2, in two
+/// sums of three squares, lane A |d0 - 1|^2 + |e6 - c0|^2 + |e8 - c2|^2,
+/// lane B |d1 - 1|^2 + |e7 - c1|^2 + |o01|^2, each against `limit2`
+/// ((tolerance / 8)^2, from [`certificate_limit2`]): 30 operations a lane
+/// step against 42 with separate products and sums.
 ///
-/// Where the SSE2 code multiplies e8 by 1 (to share a product with o01) or
-/// adds a negated product, this subtracts or takes e8 itself: both are
-/// exact, the same value (a NaN stays a NaN).
+/// Why it never accepts what `check_rotation`'s ordered checks refuse: the
+/// proof at `accepted_f64` needs only that an accepted lane has every
+/// entry finite and, in exact arithmetic, |d0 - 1|, |d1 - 1|, |o01| <=
+/// t/8 + 4u and |e6 - c0|, |e7 - c1|, |e8 - c2| <= t/8 + 6u (u = 2^-53,
+/// t >= 2^-44 = 512u); the rest of it is about exact values. Here:
+/// * every entry enters a value squared (e0..e5 in d0 - 1 or d1 - 1) or as
+///   the addend of a residual (e6, e7, e8), so a NaN or infinity makes a
+///   lane's sum NaN or infinite, which `<=` refuses;
+/// * a sum accepted in floating point (three roundings of non-negative
+///   terms, and limit2 = (t/8)^2 rounded once) bounds each computed value
+///   by t/8 (1 + 3u);
+/// * d0 - 1 is fma(e2, e2, fma(e1, e1, fma(e0, e0, -1))): three roundings,
+///   of partial values in [-1, t/8 + 4u] (squares only add), so within 3u
+///   of the exact value; o01 = fma(e2, e5, fma(e1, e4, e0 e3)): partials
+///   at most 1 + t/8 + 4u in size (Cauchy-Schwarz with |r0|, |r1| <=
+///   1 + t/8 + 4u), within 2.1u; each residual, e.g.
+///   fma(e2, e4, e6) - e1 e5 for e6 - c0, has the product e1 e5 (at most
+///   1.01) and the partial e6 + e2 e4 (at most 1.1, since the residual is
+///   small) rounded, and the residual itself: within 2.2u. So the bounds
+///   hold, with room.
 #[cfg_attr(not(target_arch = "x86_64"), allow(dead_code))]
 #[inline(always)]
 pub(crate) fn certificate<L: Lanes>(m: &[[L; 3]; 3], limit2: L) -> L::Mask {
     let [[e0, e1, e2], [e3, e4, e5], [e6, e7, e8]] = *m;
-    // (d0, d1): ((x x + y y) + z z) with x = (e0, e3), y = (e1, e4),
-    // z = (e2, e5).
-    let d0 = e0 * e0 + e1 * e1 + e2 * e2;
-    let d1 = e3 * e3 + e4 * e4 + e5 * e5;
-    // (c0, c1) = (e1 e5 - e2 e4, e2 e3 - e0 e5).
-    let c0 = e1 * e5 - e2 * e4;
-    let c1 = e2 * e3 - e0 * e5;
-    let (r0, r1) = (e6 - c0, e7 - c1);
-    // (e3 e1 - e0 e4) + e8 = e8 - c2, and (e1 e4 + e0 e3) + e2 e5 = o01.
-    let w0 = (e3 * e1 - e0 * e4) + e8;
-    let w1 = (e1 * e4 + e0 * e3) + e2 * e5;
-    let (u0, u1) = (d0 - L::ONE, d1 - L::ONE);
-    let s0 = (u0 * u0 + r0 * r0) + w0 * w0;
-    let s1 = (u1 * u1 + r1 * r1) + w1 * w1;
-    // `<=` is false for NaN, as the SSE2 code's `!(sum > limit2)`
-    // (cmpnle) refuses it.
+    let minus_one = L::ZERO - L::ONE;
+    // d0 - 1 and d1 - 1, from -1 up, so no separate subtraction.
+    let u0 = e2.mul_add(e2, e1.mul_add(e1, e0.mul_add(e0, minus_one)));
+    let u1 = e5.mul_add(e5, e4.mul_add(e4, e3.mul_add(e3, minus_one)));
+    let o01 = e2.mul_add(e5, e1.mul_add(e4, e0 * e3));
+    // e6 - c0 = e6 + e2 e4 - e1 e5, e7 - c1 = e7 + e0 e5 - e2 e3,
+    // e8 - c2 = e8 + e1 e3 - e0 e4.
+    let r0 = e2.mul_add(e4, e6) - e1 * e5;
+    let r1 = e0.mul_add(e5, e7) - e2 * e3;
+    let w0 = e1.mul_add(e3, e8) - e0 * e4;
+    let s0 = w0.mul_add(w0, r0.mul_add(r0, u0 * u0));
+    let s1 = o01.mul_add(o01, r1.mul_add(r1, u1 * u1));
+    // `<=` is false for NaN.
     L::mask_and(s0.le(limit2), s1.le(limit2))
 }
 
