@@ -740,53 +740,104 @@ fn many<T: batch::BatchReal>(
     v
 }
 
-/// The AVX-512 angles layout's streaming stores (large batches; forced on
-/// small ones with the hidden threshold), with the destination starting
-/// at every offset within a 64-byte line and tails of every length: bit
-/// for bit the angles and lock flags of the AVX2 lanes (which never
-/// stream, and agree with AVX-512 bit for bit) and of the `Decomposition`
-/// layout (which prefetches at these sizes), the lock flags those of the
-/// scalar path.
+/// The streaming threshold is one setting for the whole test process: the
+/// tests that set it hold this lock, so that none switches streaming on or
+/// off under another (the other tests pass either way: streamed and normal
+/// stores give the same bits).
+static STREAM_THRESHOLD: std::sync::Mutex<()> = std::sync::Mutex::new(());
+
+fn hold_stream_threshold() -> std::sync::MutexGuard<'static, ()> {
+    STREAM_THRESHOLD
+        .lock()
+        .unwrap_or_else(std::sync::PoisonError::into_inner)
+}
+
+/// The bits of angle triples (f32 widened to f64, which is exact), so that
+/// comparisons are bit for bit: `==` would let 0.0 and -0.0 pass.
+fn angle_bits<T: Real>(a: &[[T; 3]]) -> Vec<[u64; 3]> {
+    a.iter().map(|a| a.map(|x| x.to_f64().to_bits())).collect()
+}
+
+/// Asserts that two angle slices are the same bits, naming the first
+/// triple that differs (not the whole slices).
+fn assert_same_bits<T: Real>(got: &[[T; 3]], want: &[[T; 3]], what: &str) {
+    assert_eq!(got.len(), want.len(), "{what}");
+    let (g, w) = (angle_bits(got), angle_bits(want));
+    if let Some(i) = (0..g.len()).find(|&i| g[i] != w[i]) {
+        panic!("{what} #{i}: {:?} vs {:?}", got[i], want[i]);
+    }
+}
+
+/// The angles and lock flags of the normal (non-streaming) angles loop of
+/// `level` on `ms`; leaves streaming off (hold the threshold lock).
+fn normal_angles<S: BatchSequence, F: rotseq::batch::LaneForm, T: batch::BatchReal>(
+    level: SimdLevel,
+    ms: &[[[T; 3]; 3]],
+) -> (Vec<[T; 3]>, Vec<bool>) {
+    batch::set_stream_min_bytes(usize::MAX);
+    let mut angles = vec![[T::ZERO; 3]; ms.len()];
+    let mut locked = vec![false; ms.len()];
+    T::angles_slice_at::<S, F>(level, ms, &mut angles, &mut locked);
+    (angles, locked)
+}
+
+/// The angles layout's streaming stores on AVX-512 and AVX2 lanes (large
+/// batches; forced on small ones with the hidden threshold), each level
+/// forced and through the public path, with the destination starting at
+/// every offset within a 64-byte line and tails of every length: bit for
+/// bit the angles and lock flags of the AVX2 normal loop (which agrees
+/// with AVX-512 bit for bit) and of the `Decomposition` layout (which
+/// prefetches at these sizes), the lock flags those of the scalar path.
 fn streamed_angles<S: BatchSequence, F: rotseq::batch::LaneForm, T: batch::BatchReal>(
     cast: fn(f64) -> T,
 ) {
+    let _hold = hold_stream_threshold();
     let large = (1 << 20) / core::mem::size_of::<[T; 3]>() + 37;
     let ms = many::<T>(S::KIND, F::default().form(), large + 64, cast);
-    let check = |ms: &[[[T; 3]; 3]], off: usize| {
+    // The streamed runs with threshold `stream_min`.
+    let check = |ms: &[[[T; 3]; 3]], off: usize, stream_min: usize| {
         let n = ms.len();
-        let mut want = vec![[T::ZERO; 3]; n];
-        let mut want_l = vec![false; n];
-        T::angles_slice_at::<S, F>(SimdLevel::Avx2Fma, ms, &mut want, &mut want_l);
-        // The destination `off` triples into its buffer: every alignment.
-        let mut buf = vec![[T::ONE; 3]; n + off];
-        let mut locked = vec![true; n];
-        S::decompose_batch_angles(F::default(), ms, &mut buf[off..], &mut locked).unwrap();
-        assert!(
-            buf[..off].iter().all(|a| *a == [T::ONE; 3]),
-            "{} off {off}",
-            S::NAME
-        );
+        let (want, want_l) = normal_angles::<S, F, T>(SimdLevel::Avx2Fma, ms);
+        batch::set_stream_min_bytes(stream_min);
         let what = format!("{} n {n} off {off}", S::NAME);
-        assert_eq!(buf[off..], want[..], "{what}");
-        assert_eq!(locked, want_l, "{what}");
+        // Each lane level forced (None: the public path, the widest).
+        for level in [Some(SimdLevel::Avx512), Some(SimdLevel::Avx2Fma), None] {
+            // The destination `off` triples into its buffer: every alignment.
+            let mut buf = vec![[T::ONE; 3]; n + off];
+            let mut locked = vec![true; n];
+            match level {
+                Some(level) => {
+                    T::angles_slice_at::<S, F>(level, ms, &mut buf[off..], &mut locked);
+                }
+                None => {
+                    S::decompose_batch_angles(F::default(), ms, &mut buf[off..], &mut locked)
+                        .unwrap();
+                }
+            }
+            assert!(
+                buf[..off].iter().all(|a| *a == [T::ONE; 3]),
+                "{what} {level:?}"
+            );
+            assert_same_bits(&buf[off..], &want, &format!("{what} {level:?}"));
+            assert_eq!(locked, want_l, "{what} {level:?}");
+        }
         let mut out = batch::buffer::<T>(n);
         S::decompose_batch(F::default(), ms, &mut out).unwrap();
         for (i, (d, m)) in out.iter().zip(ms).enumerate() {
             assert_eq!(d.angles.to_array(), want[i], "{what} #{i}");
             let s = S::decompose_rows_unchecked(F::default(), m);
-            assert_eq!(s.lock.is_locked(), locked[i], "{what} #{i}");
+            assert_eq!(s.lock.is_locked(), want_l[i], "{what} #{i}");
         }
     };
-    // Past the default threshold: the public path streams by itself.
+    // Past the default threshold: every level streams by itself.
     for off in [0, 1, 5] {
-        check(&ms[..large + off], off);
+        check(&ms[..large + off], off, 1 << 20);
     }
     // Streaming forced on small batches: every offset, short and long
     // tails, and batches shorter than the peel.
-    batch::set_stream_min_bytes(0);
     for off in 0..16 {
         for n in [0, 1, 3, 15, 16, 17, 40, 203, 1000 + off] {
-            check(&ms[..n], off);
+            check(&ms[..n], off, 0);
         }
     }
     batch::set_stream_min_bytes(1 << 20);
@@ -799,6 +850,83 @@ fn streamed_angles_match_the_lanes_bit_for_bit_f64_and_f32() {
     streamed_angles::<Zyz, FrameIntrinsic, f64>(|x| x);
     streamed_angles::<Zxy, VectorIntrinsic, f32>(|x| x as f32);
     streamed_angles::<Zyz, FrameIntrinsic, f32>(|x| x as f32);
+}
+
+/// Streaming forced (threshold 0) on AVX2 and on AVX-512 lanes for every
+/// length 0..=64 at every output offset within a 64-byte line (0..8
+/// triples for f64, 0..16 for f32), so that the peel, the streamed
+/// groups of three lines and the tail take every split: the angles bit
+/// for bit those of the same level's normal loop, the lock flags those of
+/// the scalar path and the angles within `levels_agree`'s bound of its,
+/// every flag written, and the triples and flags around the output
+/// untouched.
+fn streamed_every_offset<S: BatchSequence, F: rotseq::batch::LaneForm, T: batch::BatchReal>(
+    cast: fn(f64) -> T,
+) {
+    let _hold = hold_stream_threshold();
+    // Every 7th of `inputs`' 454: random, near lock and locked matrices.
+    let all: Vec<_> = many::<T>(S::KIND, F::default().form(), 454, cast)
+        .into_iter()
+        .step_by(7)
+        .take(64)
+        .collect();
+    let scalar: Vec<_> = all
+        .iter()
+        .map(|m| S::decompose_rows_unchecked(F::default(), m))
+        .collect();
+    assert!(scalar.iter().any(|d| d.lock.is_locked()), "{}", S::NAME);
+    // No angle is 7: a triple left as it was shows.
+    let unwritten = [cast(7.0); 3];
+    let line = 64 / core::mem::size_of::<T>();
+    for level in [SimdLevel::Avx2Fma, SimdLevel::Avx512] {
+        for n in 0..=64 {
+            let ms = &all[..n];
+            let (want, want_l) = normal_angles::<S, F, T>(level, ms);
+            for (i, (a, l)) in want.iter().zip(&want_l).enumerate() {
+                let what = format!("{} {level:?} n {n} #{i}", S::NAME);
+                assert_eq!(*l, scalar[i].lock.is_locked(), "{what}");
+                for (x, y) in a.iter().zip(scalar[i].angles.to_array()) {
+                    let d = (x.to_f64() - y.to_f64()).abs();
+                    let d = d.min((d - 2.0 * PI).abs());
+                    assert!(d <= 64.0 * T::EPSILON.to_f64(), "{what}: {x} vs {y}");
+                }
+            }
+            batch::set_stream_min_bytes(0);
+            for off in 0..line {
+                let what = format!("{} {level:?} n {n} off {off}", S::NAME);
+                let mut buf = vec![unwritten; off + n + 8];
+                // The flags start as the opposite of the answer, their
+                // neighbours as true.
+                let mut flags = vec![true; off + n + 8];
+                for (f, w) in flags[off..].iter_mut().zip(&want_l) {
+                    *f = !w;
+                }
+                T::angles_slice_at::<S, F>(
+                    level,
+                    ms,
+                    &mut buf[off..off + n],
+                    &mut flags[off..off + n],
+                );
+                assert_same_bits(&buf[off..off + n], &want, &what);
+                assert_eq!(flags[off..off + n], want_l[..], "{what}");
+                let mut around = buf[..off].iter().chain(&buf[off + n..]);
+                assert!(around.all(|a| *a == unwritten), "{what}");
+                let mut flags_around = flags[..off].iter().chain(&flags[off + n..]);
+                assert!(flags_around.all(|f| *f), "{what}");
+            }
+        }
+    }
+    batch::set_stream_min_bytes(1 << 20);
+}
+
+#[test]
+fn streamed_angles_at_every_length_and_offset_f64_and_f32() {
+    use rotseq::{FrameExtrinsic, VectorIntrinsic, Xyx, Zxy, Zyz};
+    streamed_every_offset::<Zxy, VectorIntrinsic, f64>(|x| x);
+    streamed_every_offset::<Zyz, FrameIntrinsic, f64>(|x| x);
+    streamed_every_offset::<Xyx, FrameExtrinsic, f64>(|x| x);
+    streamed_every_offset::<Zxy, VectorIntrinsic, f32>(|x| x as f32);
+    streamed_every_offset::<Zyz, FrameIntrinsic, f32>(|x| x as f32);
 }
 
 /// Every field of a decomposition as bits (angles, the lock case with its

@@ -302,7 +302,7 @@ fn scalar_slice<S: Sequence, F: LaneForm, T: Real>(
 
 macro_rules! batch_real {
     (
-        $t:ty, $decompose:ident, $angles:ident, $atan2_slice:ident,
+        $t:ty, $decompose:ident, $angles:ident, $angles_stream:ident, $atan2_slice:ident,
         $decompose512:ident, $angles512:ident, $angles512_stream:ident, $atan2_slice512:ident,
         $compose:ident, $compose512:ident, $accepted:ident, $accepted512:ident
     ) => {
@@ -420,6 +420,11 @@ macro_rules! batch_real {
                             return unsafe { x86::$angles512::<S, F>(input, angles, locked) };
                         }
                         SimdLevel::Avx2Fma => {
+                            if streams(core::mem::size_of_val(angles)) {
+                                return unsafe {
+                                    x86::$angles_stream::<S, F>(input, angles, locked)
+                                };
+                            }
                             return unsafe { x86::$angles::<S, F>(input, angles, locked) };
                         }
                         SimdLevel::Scalar => {}
@@ -449,6 +454,7 @@ batch_real!(
     f64,
     decompose_f64,
     angles_f64,
+    angles_f64_stream,
     atan2_slice_f64,
     decompose_f64_512,
     angles_f64_512,
@@ -463,6 +469,7 @@ batch_real!(
     f32,
     decompose_f32,
     angles_f32,
+    angles_f32_stream,
     atan2_slice_f32,
     decompose_f32_512,
     angles_f32_512,
@@ -474,19 +481,20 @@ batch_real!(
     accepted_f32_512
 );
 
-/// Angle output size in bytes from which the AVX-512 angles layout writes
-/// with streaming stores (which skip reading the output's cache lines
-/// before writing them, but leave the output out of cache): 1 MiB, where
-/// the 72-byte-per-matrix input (3 MiB) is already past a 2 MiB L2.
+/// Angle output size in bytes from which the angles layout (AVX-512 and
+/// AVX2 lanes) writes with streaming stores (which skip reading the
+/// output's cache lines before writing them, but leave the output out of
+/// cache): 1 MiB, where the 72-byte-per-matrix input (3 MiB) is already
+/// past a 2 MiB L2.
 const STREAM_MIN_BYTES: usize = 1 << 20;
 
 /// The threshold in use (hidden: tests and benches lower it to run the
 /// streaming path on small batches, or raise it to switch it off).
 static STREAM_MIN: AtomicUsize = AtomicUsize::new(STREAM_MIN_BYTES);
 
-/// Sets the angle output size in bytes from which the AVX-512 angles
-/// layout streams (hidden, for tests and benches: 1 MiB by default, 0
-/// always, `usize::MAX` never). Results are the same bits
+/// Sets the angle output size in bytes from which the angles layout
+/// streams on AVX-512 and AVX2 lanes (hidden, for tests and benches: 1 MiB
+/// by default, 0 always, `usize::MAX` never). Results are the same bits
 /// either way; only speed differs.
 #[doc(hidden)]
 pub fn set_stream_min_bytes(bytes: usize) {
@@ -737,10 +745,10 @@ pub trait BatchSequence: Sequence {
     /// matrix: 25 bytes written per f64 matrix instead of 56.
     ///
     /// From 1 MiB of angles (43,691 f64 or 87,382 f32 matrices) on AVX-512
-    /// the angles are written with streaming stores, which do not read the
-    /// output's cache lines first (for batches this large the input has
-    /// already pushed them out of L2) and leave the output in memory, not
-    /// in cache; the values are the same bits.
+    /// and on AVX2 + FMA the angles are written with streaming stores,
+    /// which do not read the output's cache lines first (for batches this
+    /// large the input has already pushed them out of L2) and leave the
+    /// output in memory, not in cache; the values are the same bits.
     ///
     /// ```
     /// use rotseq::batch::BatchSequence;

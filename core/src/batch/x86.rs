@@ -1057,15 +1057,17 @@ runs!(
     prefetch_out false
 );
 
-// Streaming (non-temporal) stores for the angles layout on AVX-512, for
-// batches far larger than the caches: a normal store first reads the
-// output's cache line for ownership (24 bytes more read per f64 matrix,
-// on top of the 72 read and 24 written); a streaming store writes whole
-// lines without reading them. Whole lines need the block's three angle
-// vectors interleaved into `[a1, a2, a3]` order in registers (two
-// two-source permutes per output vector) and a 64-byte aligned
-// destination: a block of 8 f64 or 16 f32 matrices is exactly three
-// lines, so once the first streamed block is aligned all are.
+// Streaming (non-temporal) stores for the angles layout, on AVX-512 and on
+// AVX2, for batches far larger than the caches: a normal store first
+// reads the output's cache line for ownership (24 bytes more read per f64
+// matrix, on top of the 72 read and 24 written); a streaming store writes
+// whole lines without reading them. Whole lines need the angle vectors
+// interleaved into `[a1, a2, a3]` order in registers and a 64-byte
+// aligned destination: 64 / size_of::<T>() matrices (8 f64 or 16 f32;
+// one AVX-512 block, two AVX2 blocks) are exactly three lines, so once
+// the first streamed group is aligned all are. The interleave and the
+// stores are each lane type's `stream3`; the loop around them is one
+// macro, `streams!`.
 
 /// The permute tables that interleave three vectors of `N` lanes (a1, a2,
 /// a3) into the three vectors of `[a1, a2, a3]` per lane: for output
@@ -1115,13 +1117,13 @@ const IDX_F64: [[u64; 8]; 6] = {
 const IDX_F32: [[u32; 16]; 6] = interleave3::<16>();
 
 impl F64x8 {
-    /// Streams `[a1, a2, a3]` of the 8 lanes to the three 64-byte lines at
-    /// `dst`.
+    /// Streams `[a1, a2, a3]` of the block's 8 lanes to the three 64-byte
+    /// lines at `dst`: two two-source permutes per line.
     ///
     /// # Safety
     /// `dst` is 64-byte aligned and 24 f64 are writable there; AVX-512 F.
     #[inline(always)]
-    unsafe fn stream3(a: [Self; 3], dst: *mut f64) {
+    unsafe fn stream3([a]: [[Self; 3]; 1], dst: *mut f64) {
         // SAFETY: as the caller promised; the tables are 64 bytes each.
         unsafe {
             for j in 0..3 {
@@ -1135,13 +1137,13 @@ impl F64x8 {
 }
 
 impl F32x16 {
-    /// Streams `[a1, a2, a3]` of the 16 lanes to the three 64-byte lines at
-    /// `dst`.
+    /// Streams `[a1, a2, a3]` of the block's 16 lanes to the three 64-byte
+    /// lines at `dst`: two two-source permutes per line.
     ///
     /// # Safety
     /// `dst` is 64-byte aligned and 48 f32 are writable there; AVX-512 F.
     #[inline(always)]
-    unsafe fn stream3(a: [Self; 3], dst: *mut f32) {
+    unsafe fn stream3([a]: [[Self; 3]; 1], dst: *mut f32) {
         // SAFETY: as the caller promised; the tables are 64 bytes each.
         unsafe {
             for j in 0..3 {
@@ -1154,28 +1156,101 @@ impl F32x16 {
     }
 }
 
+impl F64x4 {
+    /// Streams `[a1, a2, a3]` of two blocks' 4 lanes (8 matrices) to the
+    /// three 64-byte lines at `dst`, as six 32-byte stores. Per block
+    /// (x, y, z = a1, a2, a3) the 128-bit pairs [x0 y0 | x2 y2], [z0 x1 |
+    /// z2 x3] and [y1 z1 | y3 z3] (an unpack, a blend, an unpack), then
+    /// each output vector from two of them (two 128-bit permutes and a
+    /// blend): 6 instructions for 3 vectors, 4 of them shuffles.
+    ///
+    /// # Safety
+    /// `dst` is 64-byte aligned and 24 f64 are writable there; AVX2.
+    #[inline(always)]
+    unsafe fn stream3(a: [[Self; 3]; 2], dst: *mut f64) {
+        // SAFETY: as the caller promised: each block's 12 f64 start 96
+        // bytes apart, so every store is 32-byte aligned and within `dst`.
+        unsafe {
+            for (b, [x, y, z]) in a.into_iter().enumerate() {
+                let xy = _mm256_unpacklo_pd(x.0, y.0);
+                // blend takes its second vector where the bit is set.
+                let zx = _mm256_blend_pd::<0b1010>(z.0, x.0);
+                let yz = _mm256_unpackhi_pd(y.0, z.0);
+                let p = dst.add(12 * b);
+                // [x0 y0 z0 x1], [y1 z1 x2 y2], [z2 x3 y3 z3].
+                _mm256_stream_pd(p, _mm256_permute2f128_pd::<0x20>(xy, zx));
+                _mm256_stream_pd(p.add(4), _mm256_blend_pd::<0b0011>(xy, yz));
+                _mm256_stream_pd(p.add(8), _mm256_permute2f128_pd::<0x31>(zx, yz));
+            }
+        }
+    }
+}
+
+impl F32x8 {
+    /// Streams `[a1, a2, a3]` of two blocks' 8 lanes (16 matrices) to the
+    /// three 64-byte lines at `dst`, as six 32-byte stores. Per block (x,
+    /// y, z = a1, a2, a3), in each 128-bit lane: x, y and z permuted to
+    /// [x0 x3 x2 x1], [y1 y0 y3 y2] and [z2 z1 z0 z3] put every value in
+    /// the slot it has in one of [x0 y0 z0 x1], [y1 z1 x2 y2] and [z2 x3
+    /// y3 z3], so two blends make each; then the 128-bit halves are put
+    /// together (two 128-bit permutes and a blend): 12 instructions for 3
+    /// vectors, 5 of them shuffles, the rest blends.
+    ///
+    /// # Safety
+    /// `dst` is 64-byte aligned and 48 f32 are writable there; AVX2.
+    #[inline(always)]
+    unsafe fn stream3(a: [[Self; 3]; 2], dst: *mut f32) {
+        // SAFETY: as the caller promised: each block's 24 f32 start 96
+        // bytes apart, so every store is 32-byte aligned and within `dst`.
+        unsafe {
+            for (b, [x, y, z]) in a.into_iter().enumerate() {
+                // Lane i of `permute_ps::<imm>` is lane (imm >> 2i) & 3.
+                let px = _mm256_permute_ps::<0x6C>(x.0);
+                let py = _mm256_permute_ps::<0xB1>(y.0);
+                let pz = _mm256_permute_ps::<0xC6>(z.0);
+                // [x0 y0 z0 x1 | x4 y4 z4 x5], [y1 z1 x2 y2 | y5 z5 x6 y6],
+                // [z2 x3 y3 z3 | z6 x7 y7 z7].
+                let q0 = _mm256_blend_ps::<0x44>(_mm256_blend_ps::<0x22>(px, py), pz);
+                let q1 = _mm256_blend_ps::<0x22>(_mm256_blend_ps::<0x99>(px, py), pz);
+                let q2 = _mm256_blend_ps::<0x99>(_mm256_blend_ps::<0x44>(px, py), pz);
+                let p = dst.add(24 * b);
+                _mm256_stream_ps(p, _mm256_permute2f128_ps::<0x20>(q0, q1));
+                _mm256_stream_ps(p.add(8), _mm256_blend_ps::<0x0F>(q0, q2));
+                _mm256_stream_ps(p.add(16), _mm256_permute2f128_ps::<0x31>(q1, q2));
+            }
+        }
+    }
+}
+
 macro_rules! streams {
-    ($angles_stream:ident, $angles:ident, $name:ident, $t:ty, $n:literal) => {
+    (
+        $feat:literal, $angles_stream:ident, $angles:ident,
+        $name:ident, $t:ty, $n:literal, blocks $blocks:literal
+    ) => {
         /// The angles-only slice loop with streaming stores (see above):
         /// the leading matrices up to the first 64-byte boundary of
-        /// `angles` and the tail go through the normal loop, the blocks in
-        /// between are streamed. The same lane code on the same blocks'
-        /// values, so the results are bit for bit those of the normal
-        /// loop (a block's lanes do not depend on each other).
+        /// `angles` and the tail go through the normal loop, the groups of
+        /// `blocks` lane blocks (three output lines) in between are
+        /// streamed. The same lane code on the same blocks' values, so the
+        /// results are bit for bit those of the normal loop (a block's
+        /// lanes do not depend on each other).
         ///
         /// # Safety
-        /// AVX-512 F + DQ must be available; the three slices have equal
-        /// lengths.
-        #[target_feature(enable = "avx512f,avx512dq")]
+        /// The lanes' features must be available; the three slices have
+        /// equal lengths.
+        #[target_feature(enable = $feat)]
         pub(super) unsafe fn $angles_stream<S: BatchSequence, F: LaneForm>(
             input: &[[[$t; 3]; 3]],
             angles: &mut [[$t; 3]],
             locked: &mut [bool],
         ) {
+            // Matrices per three 64-byte lines of angles.
+            const GROUP: usize = $n * $blocks;
+            const _: () = assert!(GROUP * core::mem::size_of::<[$t; 3]>() == 3 * 64);
             // 3 * size_of::<$t>() * k mod 64 reaches every multiple of
-            // align_of::<$t>() for k < $n, so some k < $n aligns.
+            // align_of::<$t>() for k < GROUP, so some k < GROUP aligns.
             let addr = angles.as_ptr() as usize;
-            let peel = (0..$n)
+            let peel = (0..GROUP)
                 .find(|k| (addr + k * core::mem::size_of::<[$t; 3]>()) % 64 == 0)
                 .unwrap_or(0)
                 .min(input.len());
@@ -1184,20 +1259,25 @@ macro_rules! streams {
             let (head_l, locked) = locked.split_at_mut(peel);
             // SAFETY: the features as promised; equal lengths.
             unsafe { $angles::<S, F>(head_in, head_a, head_l) };
-            let mut blocks = input.chunks_exact($n);
-            let mut outs = angles.chunks_exact_mut($n);
-            let mut locks = locked.chunks_exact_mut($n);
-            for ((ms, a), l) in (&mut blocks).zip(&mut outs).zip(&mut locks) {
-                let ms: &[[[$t; 3]; 3]; $n] = ms.try_into().expect("chunks_exact");
+            let mut groups = input.chunks_exact(GROUP);
+            let mut outs = angles.chunks_exact_mut(GROUP);
+            let mut locks = locked.chunks_exact_mut(GROUP);
+            for ((ms, a), l) in (&mut groups).zip(&mut outs).zip(&mut locks) {
+                let ms: &[[[$t; 3]; 3]; GROUP] = ms.try_into().expect("chunks_exact");
                 prefetch_ahead(ms);
-                let m = $name::block(ms);
-                let d: LaneDecomposition<$name> = F::lanes::<S, $name>(&m);
-                // SAFETY: `a` is $n angle triples (three 64-byte lines),
-                // 64-byte aligned after the peel.
-                unsafe { $name::stream3([d.a1, d.a2, d.a3], a.as_mut_ptr().cast::<$t>()) };
-                for (l, h) in l.iter_mut().zip(d.h.store()) {
-                    *l = is_locked(h);
+                let mut v = [[$name::ZERO; 3]; $blocks];
+                for ((ms, v), l) in ms.chunks_exact($n).zip(&mut v).zip(l.chunks_exact_mut($n)) {
+                    let ms: &[[[$t; 3]; 3]; $n] = ms.try_into().expect("chunks_exact");
+                    let m = $name::block(ms);
+                    let d: LaneDecomposition<$name> = F::lanes::<S, $name>(&m);
+                    *v = [d.a1, d.a2, d.a3];
+                    for (l, h) in l.iter_mut().zip(d.h.store()) {
+                        *l = is_locked(h);
+                    }
                 }
+                // SAFETY: `a` is GROUP angle triples (three 64-byte
+                // lines), 64-byte aligned after the peel.
+                unsafe { $name::stream3(v, a.as_mut_ptr().cast::<$t>()) };
             }
             // Streaming stores are weakly ordered: fence them before the
             // caller (or another thread) can read the output.
@@ -1205,7 +1285,7 @@ macro_rules! streams {
             // SAFETY: as for the head.
             unsafe {
                 $angles::<S, F>(
-                    blocks.remainder(),
+                    groups.remainder(),
                     outs.into_remainder(),
                     locks.into_remainder(),
                 )
@@ -1214,8 +1294,10 @@ macro_rules! streams {
     };
 }
 
-streams!(angles_f64_512_stream, angles_f64_512, F64x8, f64, 8);
-streams!(angles_f32_512_stream, angles_f32_512, F32x16, f32, 16);
+streams!("avx512f,avx512dq", angles_f64_512_stream, angles_f64_512, F64x8, f64, 8, blocks 1);
+streams!("avx512f,avx512dq", angles_f32_512_stream, angles_f32_512, F32x16, f32, 16, blocks 1);
+streams!("avx2,fma", angles_f64_stream, angles_f64, F64x4, f64, 4, blocks 2);
+streams!("avx2,fma", angles_f32_stream, angles_f32, F32x8, f32, 8, blocks 2);
 
 /// Whether `$test` accepts every matrix of `$input` (blocks of `$n`
 /// matrices on lanes `$name`, the tail padded with identity matrices),
