@@ -1117,13 +1117,14 @@ const IDX_F64: [[u64; 8]; 6] = {
 const IDX_F32: [[u32; 16]; 6] = interleave3::<16>();
 
 impl F64x8 {
-    /// Streams `[a1, a2, a3]` of the block's 8 lanes to the three 64-byte
-    /// lines at `dst`: two two-source permutes per line.
+    /// Streams `[a1, a2, a3]` of the block's 8 lanes (the whole group:
+    /// `b` is 0 and nothing is held) to the three 64-byte lines at `dst`:
+    /// two two-source permutes per line.
     ///
     /// # Safety
     /// `dst` is 64-byte aligned and 24 f64 are writable there; AVX-512 F.
     #[inline(always)]
-    unsafe fn stream3([a]: [[Self; 3]; 1], dst: *mut f64) {
+    unsafe fn stream3(_b: usize, a: [Self; 3], _held: &mut Self, dst: *mut f64) {
         // SAFETY: as the caller promised; the tables are 64 bytes each.
         unsafe {
             for j in 0..3 {
@@ -1137,13 +1138,14 @@ impl F64x8 {
 }
 
 impl F32x16 {
-    /// Streams `[a1, a2, a3]` of the block's 16 lanes to the three 64-byte
-    /// lines at `dst`: two two-source permutes per line.
+    /// Streams `[a1, a2, a3]` of the block's 16 lanes (the whole group, as
+    /// for [`F64x8::stream3`]) to the three 64-byte lines at `dst`: two
+    /// two-source permutes per line.
     ///
     /// # Safety
     /// `dst` is 64-byte aligned and 48 f32 are writable there; AVX-512 F.
     #[inline(always)]
-    unsafe fn stream3([a]: [[Self; 3]; 1], dst: *mut f32) {
+    unsafe fn stream3(_b: usize, a: [Self; 3], _held: &mut Self, dst: *mut f32) {
         // SAFETY: as the caller promised; the tables are 64 bytes each.
         unsafe {
             for j in 0..3 {
@@ -1156,68 +1158,94 @@ impl F32x16 {
     }
 }
 
+/// The six 32-byte streaming stores of a group of two AVX2 blocks (`v`:
+/// block `b`'s three interleaved vectors, `held` the one carried from
+/// block 0 to block 1, `w` lanes a vector), so that each 64-byte line is
+/// written by two stores in a row: block 0 writes line 0 and holds the
+/// first half of line 1; block 1 writes that, its own second half, and
+/// line 2. Streaming block 0's half line at once would leave the line
+/// part written for a block of work; holding all three vectors spills
+/// them (callgrind, ZXY, 65,536 f64 matrices: streamed minus normal loop
+/// 5.5 instructions a matrix that way, 1.2 this way; f32 2.8 and 0.6).
+/// A macro, as in `F64x8::write`.
+macro_rules! stream_pairs {
+    ($store:ident, $b:expr, $v:expr, $held:expr, $dst:expr, $w:literal) => {{
+        let (v, dst) = ($v, $dst);
+        if $b == 0 {
+            $store(dst, v[0]);
+            $store(dst.add($w), v[1]);
+            $held.0 = v[2];
+        } else {
+            $store(dst.add(2 * $w), $held.0);
+            $store(dst.add(3 * $w), v[0]);
+            $store(dst.add(4 * $w), v[1]);
+            $store(dst.add(5 * $w), v[2]);
+        }
+    }};
+}
+
 impl F64x4 {
-    /// Streams `[a1, a2, a3]` of two blocks' 4 lanes (8 matrices) to the
-    /// three 64-byte lines at `dst`, as six 32-byte stores. Per block
-    /// (x, y, z = a1, a2, a3) the 128-bit pairs [x0 y0 | x2 y2], [z0 x1 |
-    /// z2 x3] and [y1 z1 | y3 z3] (an unpack, a blend, an unpack), then
-    /// each output vector from two of them (two 128-bit permutes and a
-    /// blend): 6 instructions for 3 vectors, 4 of them shuffles.
+    /// Streams `[a1, a2, a3]` of block `b` (0 or 1) of a group's two
+    /// blocks of 4 lanes into the group's three 64-byte lines at `dst`
+    /// (see [`stream_pairs`]). With x, y, z = a1, a2, a3: the 128-bit
+    /// pairs [x0 y0 | x2 y2], [z0 x1 | z2 x3] and [y1 z1 | y3 z3] (an
+    /// unpack, a blend, an unpack), then each output vector from two of
+    /// them (two 128-bit permutes and a blend): 6 instructions, 4 of them
+    /// shuffles.
     ///
     /// # Safety
     /// `dst` is 64-byte aligned and 24 f64 are writable there; AVX2.
     #[inline(always)]
-    unsafe fn stream3(a: [[Self; 3]; 2], dst: *mut f64) {
-        // SAFETY: as the caller promised: each block's 12 f64 start 96
-        // bytes apart, so every store is 32-byte aligned and within `dst`.
+    unsafe fn stream3(b: usize, [x, y, z]: [Self; 3], held: &mut Self, dst: *mut f64) {
+        // SAFETY: as the caller promised.
         unsafe {
-            for (b, [x, y, z]) in a.into_iter().enumerate() {
-                let xy = _mm256_unpacklo_pd(x.0, y.0);
-                // blend takes its second vector where the bit is set.
-                let zx = _mm256_blend_pd::<0b1010>(z.0, x.0);
-                let yz = _mm256_unpackhi_pd(y.0, z.0);
-                let p = dst.add(12 * b);
-                // [x0 y0 z0 x1], [y1 z1 x2 y2], [z2 x3 y3 z3].
-                _mm256_stream_pd(p, _mm256_permute2f128_pd::<0x20>(xy, zx));
-                _mm256_stream_pd(p.add(4), _mm256_blend_pd::<0b0011>(xy, yz));
-                _mm256_stream_pd(p.add(8), _mm256_permute2f128_pd::<0x31>(zx, yz));
-            }
+            let xy = _mm256_unpacklo_pd(x.0, y.0);
+            // blend takes its second vector where the bit is set.
+            let zx = _mm256_blend_pd::<0b1010>(z.0, x.0);
+            let yz = _mm256_unpackhi_pd(y.0, z.0);
+            // [x0 y0 z0 x1], [y1 z1 x2 y2], [z2 x3 y3 z3].
+            let v = [
+                _mm256_permute2f128_pd::<0x20>(xy, zx),
+                _mm256_blend_pd::<0b0011>(xy, yz),
+                _mm256_permute2f128_pd::<0x31>(zx, yz),
+            ];
+            stream_pairs!(_mm256_stream_pd, b, v, held, dst, 4);
         }
     }
 }
 
 impl F32x8 {
-    /// Streams `[a1, a2, a3]` of two blocks' 8 lanes (16 matrices) to the
-    /// three 64-byte lines at `dst`, as six 32-byte stores. Per block (x,
-    /// y, z = a1, a2, a3), in each 128-bit lane: x, y and z permuted to
+    /// Streams `[a1, a2, a3]` of block `b` (0 or 1) of a group's two
+    /// blocks of 8 lanes into the group's three 64-byte lines at `dst`
+    /// (see [`stream_pairs`]). With x, y, z = a1, a2, a3, in each 128-bit
+    /// lane: x, y and z permuted to
     /// [x0 x3 x2 x1], [y1 y0 y3 y2] and [z2 z1 z0 z3] put every value in
     /// the slot it has in one of [x0 y0 z0 x1], [y1 z1 x2 y2] and [z2 x3
     /// y3 z3], so two blends make each; then the 128-bit halves are put
-    /// together (two 128-bit permutes and a blend): 12 instructions for 3
-    /// vectors, 5 of them shuffles, the rest blends.
+    /// together (two 128-bit permutes and a blend): 12 instructions, 5 of
+    /// them shuffles, the rest blends.
     ///
     /// # Safety
     /// `dst` is 64-byte aligned and 48 f32 are writable there; AVX2.
     #[inline(always)]
-    unsafe fn stream3(a: [[Self; 3]; 2], dst: *mut f32) {
-        // SAFETY: as the caller promised: each block's 24 f32 start 96
-        // bytes apart, so every store is 32-byte aligned and within `dst`.
+    unsafe fn stream3(b: usize, [x, y, z]: [Self; 3], held: &mut Self, dst: *mut f32) {
+        // SAFETY: as the caller promised.
         unsafe {
-            for (b, [x, y, z]) in a.into_iter().enumerate() {
-                // Lane i of `permute_ps::<imm>` is lane (imm >> 2i) & 3.
-                let px = _mm256_permute_ps::<0x6C>(x.0);
-                let py = _mm256_permute_ps::<0xB1>(y.0);
-                let pz = _mm256_permute_ps::<0xC6>(z.0);
-                // [x0 y0 z0 x1 | x4 y4 z4 x5], [y1 z1 x2 y2 | y5 z5 x6 y6],
-                // [z2 x3 y3 z3 | z6 x7 y7 z7].
-                let q0 = _mm256_blend_ps::<0x44>(_mm256_blend_ps::<0x22>(px, py), pz);
-                let q1 = _mm256_blend_ps::<0x22>(_mm256_blend_ps::<0x99>(px, py), pz);
-                let q2 = _mm256_blend_ps::<0x99>(_mm256_blend_ps::<0x44>(px, py), pz);
-                let p = dst.add(24 * b);
-                _mm256_stream_ps(p, _mm256_permute2f128_ps::<0x20>(q0, q1));
-                _mm256_stream_ps(p.add(8), _mm256_blend_ps::<0x0F>(q0, q2));
-                _mm256_stream_ps(p.add(16), _mm256_permute2f128_ps::<0x31>(q1, q2));
-            }
+            // Lane i of `permute_ps::<imm>` is lane (imm >> 2i) & 3.
+            let px = _mm256_permute_ps::<0x6C>(x.0);
+            let py = _mm256_permute_ps::<0xB1>(y.0);
+            let pz = _mm256_permute_ps::<0xC6>(z.0);
+            // [x0 y0 z0 x1 | x4 y4 z4 x5], [y1 z1 x2 y2 | y5 z5 x6 y6],
+            // [z2 x3 y3 z3 | z6 x7 y7 z7].
+            let q0 = _mm256_blend_ps::<0x44>(_mm256_blend_ps::<0x22>(px, py), pz);
+            let q1 = _mm256_blend_ps::<0x22>(_mm256_blend_ps::<0x99>(px, py), pz);
+            let q2 = _mm256_blend_ps::<0x99>(_mm256_blend_ps::<0x44>(px, py), pz);
+            let v = [
+                _mm256_permute2f128_ps::<0x20>(q0, q1),
+                _mm256_blend_ps::<0x0F>(q0, q2),
+                _mm256_permute2f128_ps::<0x31>(q1, q2),
+            ];
+            stream_pairs!(_mm256_stream_ps, b, v, held, dst, 8);
         }
     }
 }
@@ -1265,19 +1293,21 @@ macro_rules! streams {
             for ((ms, a), l) in (&mut groups).zip(&mut outs).zip(&mut locks) {
                 let ms: &[[[$t; 3]; 3]; GROUP] = ms.try_into().expect("chunks_exact");
                 prefetch_ahead(ms);
-                let mut v = [[$name::ZERO; 3]; $blocks];
-                for ((ms, v), l) in ms.chunks_exact($n).zip(&mut v).zip(l.chunks_exact_mut($n)) {
+                // The vector carried from block 0 to block 1 (AVX2).
+                let mut held = $name::ZERO;
+                let dst = a.as_mut_ptr().cast::<$t>();
+                let blocks = ms.chunks_exact($n).zip(l.chunks_exact_mut($n));
+                for (b, (ms, l)) in blocks.enumerate() {
                     let ms: &[[[$t; 3]; 3]; $n] = ms.try_into().expect("chunks_exact");
                     let m = $name::block(ms);
                     let d: LaneDecomposition<$name> = F::lanes::<S, $name>(&m);
-                    *v = [d.a1, d.a2, d.a3];
+                    // SAFETY: `dst` is GROUP angle triples (three 64-byte
+                    // lines), 64-byte aligned after the peel; b < $blocks.
+                    unsafe { $name::stream3(b, [d.a1, d.a2, d.a3], &mut held, dst) };
                     for (l, h) in l.iter_mut().zip(d.h.store()) {
                         *l = is_locked(h);
                     }
                 }
-                // SAFETY: `a` is GROUP angle triples (three 64-byte
-                // lines), 64-byte aligned after the peel.
-                unsafe { $name::stream3(v, a.as_mut_ptr().cast::<$t>()) };
             }
             // Streaming stores are weakly ordered: fence them before the
             // caller (or another thread) can read the output.
