@@ -382,14 +382,22 @@ fn interleave_batch(ms: &[[[f64; 3]; 3]]) {
 
 /// Out of cache (4,000,000 matrices: 288 MB in): the angles layout and the
 /// `Decomposition` layout against their read+write floors (read 72 bytes,
-/// write 24 or 56, the size of `Decomposition<f64>`), ZXY vector intrinsic, interleaved, the minimum of 40
-/// rounds.
+/// write 24 or 56, the size of `Decomposition<f64>`), ZXY vector
+/// intrinsic, interleaved, the minimum of 40 rounds; the angles layout
+/// also on the AVX2 lanes forced (the level-forcing hidden
+/// `angles_slice_at`), streamed and with normal stores.
 fn big_batch() {
+    use rotseq::batch::{BatchReal, SimdLevel};
     const BIG: usize = 4_000_000;
     let ms = rotseq_benches::rotations(BIG, 43);
     let mut out = rotseq::batch::buffer::<f64>(BIG);
     let (mut angles, mut locked) = (vec![[0.0; 3]; BIG], vec![false; BIG]);
     let (mut angles2, mut locked2) = (vec![[0.0; 3]; BIG], vec![false; BIG]);
+    let (mut angles3, mut locked3) = (vec![[0.0; 3]; BIG], vec![false; BIG]);
+    let (mut angles4, mut locked4) = (vec![[0.0; 3]; BIG], vec![false; BIG]);
+    let avx2 = |ms: &[[[f64; 3]; 3]], a: &mut [[f64; 3]], l: &mut [bool]| {
+        <f64 as BatchReal>::angles_slice_at::<Zxy, VectorIntrinsic>(SimdLevel::Avx2Fma, ms, a, l);
+    };
     let (mut out24, mut out56) = (vec![[0.0f64; 3]; BIG], vec![[0.0f64; 7]; BIG]);
     let t = interleaved(
         40,
@@ -433,6 +441,14 @@ fn big_batch() {
                     *o = [r[0], r[1], r[2], m[2][0], m[2][1], m[2][2], r[0]];
                 }
             },
+            // The AVX2 lanes, streamed (past the default threshold).
+            &mut || avx2(black_box(&ms), &mut angles3, &mut locked3),
+            &mut || {
+                // The AVX2 lanes with normal stores (streaming off).
+                rotseq::batch::set_stream_min_bytes(usize::MAX);
+                avx2(black_box(&ms), &mut angles4, &mut locked4);
+                rotseq::batch::set_stream_min_bytes(1 << 20);
+            },
         ],
     );
     black_box((&out24, &out56));
@@ -455,10 +471,29 @@ fn big_batch() {
         t[3] / t[1],
         t[0] / t[3]
     );
+    println!(
+        "AVX2 angles (forced; widest here {:?}): streamed {:.2} ns, ratio to the floor {:.3}; normal stores {:.2} ns, ratio {:.3}; streamed/normal {:.3}",
+        rotseq::batch::simd_level(),
+        ns[5],
+        t[5] / t[1],
+        ns[6],
+        t[6] / t[1],
+        t[5] / t[6]
+    );
     assert_eq!(
         (&angles, &locked),
         (&angles2, &locked2),
         "streamed and normal differ"
+    );
+    assert_eq!(
+        (&angles3, &locked3),
+        (&angles4, &locked4),
+        "AVX2 streamed and normal differ"
+    );
+    assert_eq!(
+        (&angles, &locked),
+        (&angles3, &locked3),
+        "AVX2 and the widest level differ"
     );
 }
 
