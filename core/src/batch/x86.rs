@@ -1070,15 +1070,17 @@ runs!(
     prefetch_out false
 );
 
-// Streaming (non-temporal) stores for the angles layout on AVX-512, for
-// batches far larger than the caches: a normal store first reads the
-// output's cache line for ownership (24 bytes more read per f64 matrix,
-// on top of the 72 read and 24 written); a streaming store writes whole
-// lines without reading them. Whole lines need the block's three angle
-// vectors interleaved into `[a1, a2, a3]` order in registers (two
-// two-source permutes per output vector) and a 64-byte aligned
-// destination: a block of 8 f64 or 16 f32 matrices is exactly three
-// lines, so once the first streamed block is aligned all are.
+// Streaming (non-temporal) stores for the angles layout, on AVX-512 and on
+// AVX2, for batches far larger than the caches: a normal store first
+// reads the output's cache line for ownership (24 bytes more read per f64
+// matrix, on top of the 72 read and 24 written); a streaming store writes
+// whole lines without reading them. Whole lines need the angle vectors
+// interleaved into `[a1, a2, a3]` order in registers and a 64-byte
+// aligned destination: 64 / size_of::<T>() matrices (8 f64 or 16 f32;
+// one AVX-512 block, two AVX2 blocks) are exactly three lines, so once
+// the first streamed group is aligned all are. The interleave and the
+// stores are each lane type's `stream3`; the loop around them is one
+// macro, `streams!`.
 
 /// The permute tables that interleave three vectors of `N` lanes (a1, a2,
 /// a3) into the three vectors of `[a1, a2, a3]` per lane: for output
@@ -1128,13 +1130,14 @@ const IDX_F64: [[u64; 8]; 6] = {
 const IDX_F32: [[u32; 16]; 6] = interleave3::<16>();
 
 impl F64x8 {
-    /// Streams `[a1, a2, a3]` of the 8 lanes to the three 64-byte lines at
-    /// `dst`.
+    /// Streams `[a1, a2, a3]` of the block's 8 lanes (the whole group:
+    /// `b` is 0 and nothing is held) to the three 64-byte lines at `dst`:
+    /// two two-source permutes per line.
     ///
     /// # Safety
     /// `dst` is 64-byte aligned and 24 f64 are writable there; AVX-512 F.
     #[inline(always)]
-    unsafe fn stream3(a: [Self; 3], dst: *mut f64) {
+    unsafe fn stream3(_b: usize, a: [Self; 3], _held: &mut Self, dst: *mut f64) {
         // SAFETY: as the caller promised; the tables are 64 bytes each.
         unsafe {
             for j in 0..3 {
@@ -1148,13 +1151,14 @@ impl F64x8 {
 }
 
 impl F32x16 {
-    /// Streams `[a1, a2, a3]` of the 16 lanes to the three 64-byte lines at
-    /// `dst`.
+    /// Streams `[a1, a2, a3]` of the block's 16 lanes (the whole group, as
+    /// for [`F64x8::stream3`]) to the three 64-byte lines at `dst`: two
+    /// two-source permutes per line.
     ///
     /// # Safety
     /// `dst` is 64-byte aligned and 48 f32 are writable there; AVX-512 F.
     #[inline(always)]
-    unsafe fn stream3(a: [Self; 3], dst: *mut f32) {
+    unsafe fn stream3(_b: usize, a: [Self; 3], _held: &mut Self, dst: *mut f32) {
         // SAFETY: as the caller promised; the tables are 64 bytes each.
         unsafe {
             for j in 0..3 {
@@ -1167,28 +1171,127 @@ impl F32x16 {
     }
 }
 
+/// The six 32-byte streaming stores of a group of two AVX2 blocks (`v`:
+/// block `b`'s three interleaved vectors, `held` the one carried from
+/// block 0 to block 1, `w` lanes a vector), so that each 64-byte line is
+/// written by two stores in a row: block 0 writes line 0 and holds the
+/// first half of line 1; block 1 writes that, its own second half, and
+/// line 2. Streaming block 0's half line at once would leave the line
+/// part written for a block of work; holding all three vectors spills
+/// them (callgrind, ZXY, 65,536 f64 matrices: streamed minus normal loop
+/// 5.5 instructions a matrix that way, 1.2 this way; f32 2.8 and 0.6).
+/// A macro, as in `F64x8::write`.
+macro_rules! stream_pairs {
+    ($store:ident, $b:expr, $v:expr, $held:expr, $dst:expr, $w:literal) => {{
+        let (v, dst) = ($v, $dst);
+        if $b == 0 {
+            $store(dst, v[0]);
+            $store(dst.add($w), v[1]);
+            $held.0 = v[2];
+        } else {
+            $store(dst.add(2 * $w), $held.0);
+            $store(dst.add(3 * $w), v[0]);
+            $store(dst.add(4 * $w), v[1]);
+            $store(dst.add(5 * $w), v[2]);
+        }
+    }};
+}
+
+impl F64x4 {
+    /// Streams `[a1, a2, a3]` of block `b` (0 or 1) of a group's two
+    /// blocks of 4 lanes into the group's three 64-byte lines at `dst`
+    /// (see [`stream_pairs`]). With x, y, z = a1, a2, a3: the 128-bit
+    /// pairs [x0 y0 | x2 y2], [z0 x1 | z2 x3] and [y1 z1 | y3 z3] (an
+    /// unpack, a blend, an unpack), then each output vector from two of
+    /// them (two 128-bit permutes and a blend): 6 instructions, 4 of them
+    /// shuffles.
+    ///
+    /// # Safety
+    /// `dst` is 64-byte aligned and 24 f64 are writable there; AVX2.
+    #[inline(always)]
+    unsafe fn stream3(b: usize, [x, y, z]: [Self; 3], held: &mut Self, dst: *mut f64) {
+        // SAFETY: as the caller promised.
+        unsafe {
+            let xy = _mm256_unpacklo_pd(x.0, y.0);
+            // blend takes its second vector where the bit is set.
+            let zx = _mm256_blend_pd::<0b1010>(z.0, x.0);
+            let yz = _mm256_unpackhi_pd(y.0, z.0);
+            // [x0 y0 z0 x1], [y1 z1 x2 y2], [z2 x3 y3 z3].
+            let v = [
+                _mm256_permute2f128_pd::<0x20>(xy, zx),
+                _mm256_blend_pd::<0b0011>(xy, yz),
+                _mm256_permute2f128_pd::<0x31>(zx, yz),
+            ];
+            stream_pairs!(_mm256_stream_pd, b, v, held, dst, 4);
+        }
+    }
+}
+
+impl F32x8 {
+    /// Streams `[a1, a2, a3]` of block `b` (0 or 1) of a group's two
+    /// blocks of 8 lanes into the group's three 64-byte lines at `dst`
+    /// (see [`stream_pairs`]). With x, y, z = a1, a2, a3, in each 128-bit
+    /// lane: x, y and z permuted to
+    /// [x0 x3 x2 x1], [y1 y0 y3 y2] and [z2 z1 z0 z3] put every value in
+    /// the slot it has in one of [x0 y0 z0 x1], [y1 z1 x2 y2] and [z2 x3
+    /// y3 z3], so two blends make each; then the 128-bit halves are put
+    /// together (two 128-bit permutes and a blend): 12 instructions, 5 of
+    /// them shuffles, the rest blends.
+    ///
+    /// # Safety
+    /// `dst` is 64-byte aligned and 48 f32 are writable there; AVX2.
+    #[inline(always)]
+    unsafe fn stream3(b: usize, [x, y, z]: [Self; 3], held: &mut Self, dst: *mut f32) {
+        // SAFETY: as the caller promised.
+        unsafe {
+            // Lane i of `permute_ps::<imm>` is lane (imm >> 2i) & 3.
+            let px = _mm256_permute_ps::<0x6C>(x.0);
+            let py = _mm256_permute_ps::<0xB1>(y.0);
+            let pz = _mm256_permute_ps::<0xC6>(z.0);
+            // [x0 y0 z0 x1 | x4 y4 z4 x5], [y1 z1 x2 y2 | y5 z5 x6 y6],
+            // [z2 x3 y3 z3 | z6 x7 y7 z7].
+            let q0 = _mm256_blend_ps::<0x44>(_mm256_blend_ps::<0x22>(px, py), pz);
+            let q1 = _mm256_blend_ps::<0x22>(_mm256_blend_ps::<0x99>(px, py), pz);
+            let q2 = _mm256_blend_ps::<0x99>(_mm256_blend_ps::<0x44>(px, py), pz);
+            let v = [
+                _mm256_permute2f128_ps::<0x20>(q0, q1),
+                _mm256_blend_ps::<0x0F>(q0, q2),
+                _mm256_permute2f128_ps::<0x31>(q1, q2),
+            ];
+            stream_pairs!(_mm256_stream_ps, b, v, held, dst, 8);
+        }
+    }
+}
+
 macro_rules! streams {
-    ($angles_stream:ident, $angles:ident, $name:ident, $t:ty, $n:literal) => {
+    (
+        $feat:literal, $angles_stream:ident, $angles:ident,
+        $name:ident, $t:ty, $n:literal, blocks $blocks:literal
+    ) => {
         /// The angles-only slice loop with streaming stores (see above):
         /// the leading matrices up to the first 64-byte boundary of
-        /// `angles` and the tail go through the normal loop, the blocks in
-        /// between are streamed. The same lane code on the same blocks'
-        /// values, so the results are bit for bit those of the normal
-        /// loop (a block's lanes do not depend on each other).
+        /// `angles` and the tail go through the normal loop, the groups of
+        /// `blocks` lane blocks (three output lines) in between are
+        /// streamed. The same lane code on the same blocks' values, so the
+        /// results are bit for bit those of the normal loop (a block's
+        /// lanes do not depend on each other).
         ///
         /// # Safety
-        /// AVX-512 F + DQ must be available; the three slices have equal
-        /// lengths.
-        #[target_feature(enable = "avx512f,avx512dq")]
+        /// The lanes' features must be available; the three slices have
+        /// equal lengths.
+        #[target_feature(enable = $feat)]
         pub(super) unsafe fn $angles_stream<S: BatchSequence, F: LaneForm>(
             input: &[[[$t; 3]; 3]],
             angles: &mut [[$t; 3]],
             locked: &mut [bool],
         ) {
+            // Matrices per three 64-byte lines of angles.
+            const GROUP: usize = $n * $blocks;
+            const _: () = assert!(GROUP * core::mem::size_of::<[$t; 3]>() == 3 * 64);
             // 3 * size_of::<$t>() * k mod 64 reaches every multiple of
-            // align_of::<$t>() for k < $n, so some k < $n aligns.
+            // align_of::<$t>() for k < GROUP, so some k < GROUP aligns.
             let addr = angles.as_ptr() as usize;
-            let peel = (0..$n)
+            let peel = (0..GROUP)
                 .find(|k| (addr + k * core::mem::size_of::<[$t; 3]>()) % 64 == 0)
                 .unwrap_or(0)
                 .min(input.len());
@@ -1197,19 +1300,26 @@ macro_rules! streams {
             let (head_l, locked) = locked.split_at_mut(peel);
             // SAFETY: the features as promised; equal lengths.
             unsafe { $angles::<S, F>(head_in, head_a, head_l) };
-            let mut blocks = input.chunks_exact($n);
-            let mut outs = angles.chunks_exact_mut($n);
-            let mut locks = locked.chunks_exact_mut($n);
-            for ((ms, a), l) in (&mut blocks).zip(&mut outs).zip(&mut locks) {
-                let ms: &[[[$t; 3]; 3]; $n] = ms.try_into().expect("chunks_exact");
+            let mut groups = input.chunks_exact(GROUP);
+            let mut outs = angles.chunks_exact_mut(GROUP);
+            let mut locks = locked.chunks_exact_mut(GROUP);
+            for ((ms, a), l) in (&mut groups).zip(&mut outs).zip(&mut locks) {
+                let ms: &[[[$t; 3]; 3]; GROUP] = ms.try_into().expect("chunks_exact");
                 prefetch_ahead(ms);
-                let m = $name::block(ms);
-                let d: LaneDecomposition<$name> = F::lanes::<S, $name>(&m);
-                // SAFETY: `a` is $n angle triples (three 64-byte lines),
-                // 64-byte aligned after the peel.
-                unsafe { $name::stream3([d.a1, d.a2, d.a3], a.as_mut_ptr().cast::<$t>()) };
-                for (l, h) in l.iter_mut().zip(d.h.store()) {
-                    *l = is_locked(h);
+                // The vector carried from block 0 to block 1 (AVX2).
+                let mut held = $name::ZERO;
+                let dst = a.as_mut_ptr().cast::<$t>();
+                let blocks = ms.chunks_exact($n).zip(l.chunks_exact_mut($n));
+                for (b, (ms, l)) in blocks.enumerate() {
+                    let ms: &[[[$t; 3]; 3]; $n] = ms.try_into().expect("chunks_exact");
+                    let m = $name::block(ms);
+                    let d: LaneDecomposition<$name> = F::lanes::<S, $name>(&m);
+                    // SAFETY: `dst` is GROUP angle triples (three 64-byte
+                    // lines), 64-byte aligned after the peel; b < $blocks.
+                    unsafe { $name::stream3(b, [d.a1, d.a2, d.a3], &mut held, dst) };
+                    for (l, h) in l.iter_mut().zip(d.h.store()) {
+                        *l = is_locked(h);
+                    }
                 }
             }
             // Streaming stores are weakly ordered: fence them before the
@@ -1218,7 +1328,7 @@ macro_rules! streams {
             // SAFETY: as for the head.
             unsafe {
                 $angles::<S, F>(
-                    blocks.remainder(),
+                    groups.remainder(),
                     outs.into_remainder(),
                     locks.into_remainder(),
                 )
@@ -1227,8 +1337,10 @@ macro_rules! streams {
     };
 }
 
-streams!(angles_f64_512_stream, angles_f64_512, F64x8, f64, 8);
-streams!(angles_f32_512_stream, angles_f32_512, F32x16, f32, 16);
+streams!("avx512f,avx512dq", angles_f64_512_stream, angles_f64_512, F64x8, f64, 8, blocks 1);
+streams!("avx512f,avx512dq", angles_f32_512_stream, angles_f32_512, F32x16, f32, 16, blocks 1);
+streams!("avx2,fma", angles_f64_stream, angles_f64, F64x4, f64, 4, blocks 2);
+streams!("avx2,fma", angles_f32_stream, angles_f32, F32x8, f32, 8, blocks 2);
 
 /// Whether `$test` accepts every matrix of `$input` (blocks of `$n`
 /// matrices on lanes `$name`, the tail padded with identity matrices),
