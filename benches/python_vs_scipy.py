@@ -95,8 +95,8 @@ def main():
     print("| strategy | ms | ns/matrix |")
     print("|---|---:|---:|")
     for strategy, what in [
-        ("auto", "check + batch per 4096-block, rayon threads (the default)"),
-        ("serial", "check + batch per block, one thread"),
+        ("auto", "checked batch (decompose_batch_checked) per 4096-block, rayon threads (the default)"),
+        ("serial", "checked batch per block, one thread"),
         ("per-element", "SequenceKind::decompose (scalar, checked) per matrix, one thread"),
         ("unchecked", "batch only, no check, one thread (not offered in the API)"),
     ]:

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Every benchmark of BENCHMARKS.md in one run, and its tables from that run.
 
-    python3 scripts/bench_all.py run             # about 25 minutes; writes benches/last_run.log, then renders
+    python3 scripts/bench_all.py run             # about 12 minutes; writes benches/last_run.log, then renders
     python3 scripts/bench_all.py render          # BENCHMARKS.md's generated part, from benches/last_run.log
     python3 scripts/bench_all.py render --check  # fails if BENCHMARKS.md is not what the log gives (CI)
 
@@ -9,12 +9,15 @@
 other: `profile ratios all` (scalar, f32, checked against glam and the libm
 floor), `profile interleave_batch`, `profile big_batch`, `compose_ratio`,
 `quaternion_route`, `scripts/bench_cli.py --callgrind`, callgrind over the
-`profile` bodies, `profile ratios all` a second time, and `cargo bench`
-with `benches/report.py`. Each body's output goes into the log under a
-header with the UTC time and the load average, so the tables, and the
-verdicts on issue 15's targets, are computed from one run's text and can be
-recomputed from the committed log. Nothing is written but the log and the
-part of BENCHMARKS.md between the two `bench_all` markers. Standard library
+`profile` bodies, `profile ratios all` a second time, `cargo bench` with
+`benches/report.py`, and `benches/python_vs_scipy.py` (the Python package
+against SciPy). Each body's output goes into the log under a header with
+the UTC time and the load average, so the tables, and the verdicts on
+issue 15's targets, are computed from one run's text and can be recomputed
+from the committed log. Nothing is written but the log, the part of
+BENCHMARKS.md between the two `bench_all` markers, and the venv the Python
+body runs in (`target/bench/venv`: scripts/requirements.txt, then
+`pip install ./python`, built before the first body). Standard library
 only.
 """
 
@@ -74,6 +77,20 @@ def callgrind(binary, *args):
     sys.exit("no instruction count in valgrind's output")
 
 
+def python_venv():
+    """The interpreter of the bench's venv, with SciPy (scripts/requirements.txt) and this
+    checkout's Python package (`pip install ./python`: maturin's release build) installed."""
+    venv = os.path.join(target_dir(), "bench", "venv")
+    py = os.path.join(venv, "bin", "python")
+    if not os.path.exists(py):
+        subprocess.run([sys.executable, "-m", "venv", venv], check=True)
+    pip = [py, "-m", "pip", "install", "--quiet", "--disable-pip-version-check"]
+    subprocess.run(pip + ["-r", os.path.join(ROOT, "scripts", "requirements.txt")], cwd=ROOT, check=True)
+    # --force-reinstall: the version number does not change between commits.
+    subprocess.run(pip + ["--force-reinstall", "--no-deps", os.path.join(ROOT, "python")], cwd=ROOT, check=True)
+    return py
+
+
 def run(args):
     ex = os.path.join(target_dir(), "release", "examples")
     subprocess.run(["cargo", "build", "--release", "-q", "-p", "rotseq-benches", "--examples"],
@@ -85,6 +102,7 @@ def run(args):
                            capture_output=True, text=True).stdout.strip()
     profile = os.path.join(ex, "profile")
     cli = os.path.join(target_dir(), "release", "rotseq")
+    python = python_venv() if not args.only or "python" in args.only.split(",") else None
 
     def counts():
         none = callgrind(profile, "none")
@@ -107,6 +125,8 @@ def run(args):
         ("callgrind", counts),
         ("ratios_2", [profile, "ratios", "all"]),
         ("criterion", None),
+        ("python", [python, os.path.join(ROOT, "benches", "python_vs_scipy.py"), "--n", "1000000",
+                    "--repeat", "7"]),
     ]
     if args.only:
         bodies = [b for b in bodies if b[0] in args.only.split(",")]
@@ -262,7 +282,7 @@ def render_text(text):
     s = sections(text)
     first = text.splitlines()[0] if text else ""
     need = ["ratios", "interleave_batch", "big_batch", "checked_batch", "compose_ratio", "quaternion_route", "cli", "callgrind",
-            "ratios_2", "criterion"]
+            "ratios_2", "criterion", "python"]
     missing = [n for n in need if n not in s]
     if missing:
         sys.exit(f"{LOG}: no complete section for {', '.join(missing)}: run `python3 scripts/bench_all.py run`")
@@ -283,7 +303,7 @@ def render_text(text):
     w("")
     at = first.removeprefix("run of scripts/bench_all.py at ")
     day, t0 = s["ratios"][0][0].rstrip("Z").split("T")
-    t1 = s["criterion"][2][0].rstrip("Z").split("T")[1]
+    t1 = max(v[2][0] for v in s.values()).rstrip("Z").split("T")[1]
     w(f"One run of `scripts/bench_all.py` at {at}, {day} {t0} to {t1} UTC, "
       f"one-minute load average {min(loads):.2f}-{max(loads):.2f} at the bodies' starts and ends "
       f"(the bench itself is one). Batch path: {level}. Every figure below is from this run's log, "
@@ -416,6 +436,23 @@ def render_text(text):
     w("### criterion (`cargo bench -p rotseq-benches`, then `benches/report.py`; medians, not interleaved)")
     w("")
     o.extend(line.rstrip() for line in s["criterion"][1])
+    w("")
+    w("### Python (`benches/python_vs_scipy.py --n 1000000 --repeat 7`), as printed")
+    w("")
+    w("1,000,000 matrices (72 MB in float64: DRAM-bound, unlike the L2-resident rows above); ms for all of "
+      "them, best of 7; the ratio is SciPy's time over rotseq's.")
+    w("")
+    rows = [[c.strip() for c in line.strip("|").split("|")] for line in s["python"][1] if line.startswith("| `")]
+    full = [floats(r[4])[0] for r in rows if r[0].startswith("`rotseq.as_euler(m)` vs `Rotation.from_matrix")]
+    pre = [floats(r[4])[0] for r in rows if r[0].startswith("`rotseq.as_euler(m)` vs prebuilt")]
+    if not full or not pre:
+        sys.exit(f"{LOG}: section python has no as_euler rows")
+    w(f"The Python issue's targets (float64 `as_euler`): >= 30x `Rotation.from_matrix(m).as_euler()`, "
+      f"this run {span(full, 1, 'x')}, {verdict(min(full) >= 30)}; >= 5x a prebuilt `Rotation`, "
+      f"{span(pre, 1, 'x')}, {verdict(min(pre) >= 5)}.")
+    w("")
+    # The script's own headings, one level down.
+    o.extend(("##" + line if line.startswith("## ") else line).rstrip() for line in s["python"][1])
     w("")
     w(END)
     return re.sub(r"\n{3,}", "\n\n", "\n".join(o)) + "\n"
