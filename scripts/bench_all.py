@@ -214,6 +214,9 @@ def parse_big(lines):
         elif line.startswith("angles "):
             v = floats(line.replace("read 72 + write 24", ""))
             out["angles"] = (v[0], v[1], v[2])
+        elif line.startswith("AVX2 angles"):
+            v = floats(line.split("):", 1)[1])
+            out["avx2"] = (v[0], v[1], v[2], v[3], v[4])
         elif line.startswith("Decomposition "):
             v = floats(line.replace("read 72 + write 56", ""))
             out["decomposition"] = (v[0], v[1], v[2])
@@ -388,6 +391,10 @@ def render_text(text):
     nrm = big["normal"]
     w(f"| angles, normal stores (streaming off) | {nrm[0]:.2f} | {ang[1]:.2f} | {nrm[1]:.3f} |")
     w(f"| `Decomposition` | {de[0]:.2f} | {de[1]:.2f} (read 72 + write 56) | {de[2]:.3f} |")
+    if "avx2" in big:
+        a2 = big["avx2"]
+        w(f"| angles, AVX2 lanes forced, streaming stores | {a2[0]:.2f} | {ang[1]:.2f} | {a2[1]:.3f} |")
+        w(f"| angles, AVX2 lanes forced, normal stores | {a2[2]:.2f} | {ang[1]:.2f} | {a2[3]:.3f} |")
     w("")
     w("### Checked batch (`profile checked_batch`: `decompose_batch_checked` against `decompose_batch`, "
       "tolerance 1e-6, interleaved)")
