@@ -374,7 +374,7 @@ def render_text(text):
             f"{a['f32']:.1f}", f"{a['glam32']:.1f}", f"{a['glam32_ratio']:.2f}", f"{a['checked']:.1f}",
             f"{a['checked_ratio']:.3f}", f"{b['checked_ratio']:.3f}"] for q in SEQS for a, b in [(r1[q], r2[q])]))
     w("")
-    w("### Batch decompose (`profile interleave_batch`, 4096 matrices, interleaved, min of 300 rounds)")
+    w("### Batch decompose (`profile interleave_batch`, 4096 matrices, interleaved, min of 300 rounds in 6 passes over the 12 sequences)")
     w("")
     table(w, ["seq", "f64 batch", "f64 angles", "glam DMat3", "glam / batch", "glam / angles", "f32 batch",
               "f32 angles", "glam Mat3", "glam / f32 angles"],

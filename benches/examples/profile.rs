@@ -119,8 +119,7 @@ fn once<S: Sequence>(mode: &str, i: &Inputs) -> f64 {
 
 /// The interleaved ratios of one sequence: each body timed once a round,
 /// in turn, and the minimum of each over the rounds kept.
-fn ratios<S: Sequence>(i: &Inputs, rounds: usize) -> f64 {
-    let mut best = [f64::INFINITY; 6];
+fn ratios<S: Sequence>(i: &Inputs, rounds: usize, best: &mut [f64; 6]) -> f64 {
     let mut acc = 0.0;
     for _ in 0..rounds {
         let mut time = |k: usize, f: &dyn Fn() -> f64| {
@@ -135,6 +134,11 @@ fn ratios<S: Sequence>(i: &Inputs, rounds: usize) -> f64 {
         time(4, &|| checked::<S>(&i.ms));
         time(5, &|| floor(&i.ms));
     }
+    acc
+}
+
+/// Prints one sequence's line of `ratios` from the minima `best`.
+fn print_ratios<S: Sequence>(i: &Inputs, best: &[f64; 6]) {
     let ns = best.map(|b| b / i.ms.len() as f64 * 1e9);
     println!(
         "{}: f64 {:.1} ns, glam {:.1} ns, glam/rotseq {:.2}, libm floor/rotseq {:.2} | f32 {:.1} ns, glam Mat3 {:.1} ns, glam/rotseq {:.2} | checked {:.1} ns, checked/unchecked {:.3}",
@@ -149,7 +153,6 @@ fn ratios<S: Sequence>(i: &Inputs, rounds: usize) -> f64 {
         ns[4],
         ns[4] / ns[0],
     );
-    acc
 }
 
 /// Calls `$one!(Type)` for each of the twelve sequences.
@@ -201,14 +204,35 @@ fn main() {
         }
         "ratios" => {
             let seq = seq.unwrap_or_else(|| "ALL".into()).to_ascii_uppercase();
-            macro_rules! one {
+            // 200 rounds a sequence in 5 passes over the sequences, not
+            // in one stretch, so that a slow state of the host (about
+            // 1.4x, at times longer than one sequence's stretch) does not
+            // set a whole row's minima.
+            let mut best = [[f64::INFINITY; 6]; 12];
+            for _pass in 0..5 {
+                let mut k = 0;
+                macro_rules! one {
+                    ($s:ident) => {
+                        if seq == "ALL" || seq == rotseq::$s::NAME {
+                            acc += ratios::<rotseq::$s>(&inputs, 40, &mut best[k]);
+                        }
+                        k += 1;
+                    };
+                }
+                each_sequence!(one);
+                let _ = k;
+            }
+            let mut k = 0;
+            macro_rules! show {
                 ($s:ident) => {
                     if seq == "ALL" || seq == rotseq::$s::NAME {
-                        acc += ratios::<rotseq::$s>(&inputs, 200);
+                        print_ratios::<rotseq::$s>(&inputs, &best[k]);
                     }
+                    k += 1;
                 };
             }
-            each_sequence!(one);
+            each_sequence!(show);
+            let _ = k;
         }
         "angles" => {
             let (mut a, mut l) = (vec![[0.0; 3]; ms.len()], vec![false; ms.len()]);
@@ -325,44 +349,57 @@ fn interleave_batch(ms: &[[[f64; 3]; 3]]) {
     println!(
         "seq  | f64 batch  angles  glam   glam/batch glam/angles | f32 batch  angles  glam   glam/batch glam/angles"
     );
-    for kind in rotseq::SequenceKind::ALL {
-        let order = rotseq_benches::glam_order(kind);
-        let form = rotseq::Form::VectorIntrinsic;
-        let (mut sink, mut sink32) = (0.0f64, 0.0f32);
-        let t = interleaved(
-            300,
-            [
-                &mut || {
-                    kind.decompose_batch(form, black_box(ms), &mut out)
-                        .expect("lengths")
-                },
-                &mut || {
-                    kind.decompose_batch_angles(form, black_box(ms), &mut a64, &mut l64)
-                        .expect("lengths")
-                },
-                &mut || {
-                    for m in black_box(&g64) {
-                        let (x, y, z) = m.to_euler(order);
-                        sink += x + y + z;
-                    }
-                },
-                &mut || {
-                    kind.decompose_batch(form, black_box(&ms32), &mut out32)
-                        .expect("lengths")
-                },
-                &mut || {
-                    kind.decompose_batch_angles(form, black_box(&ms32), &mut a32, &mut l32)
-                        .expect("lengths")
-                },
-                &mut || {
-                    for m in black_box(&g32) {
-                        let (x, y, z) = m.to_euler(order);
-                        sink32 += x + y + z;
-                    }
-                },
-            ],
-        );
-        black_box((sink, sink32));
+    // The rounds of each sequence in 6 passes over all 12, not in one
+    // stretch: the host's slow state (about 1.4x) can last longer than one
+    // sequence's stretch (about 0.25 s), and then took a whole row (YZY's
+    // batch and glam alike 1.4x slower in one run); spread over the run,
+    // each minimum has some rounds in the fast state.
+    let mut best = [[f64::INFINITY; 6]; 12];
+    for _pass in 0..6 {
+        for (kind, best) in rotseq::SequenceKind::ALL.into_iter().zip(&mut best) {
+            let order = rotseq_benches::glam_order(kind);
+            let form = rotseq::Form::VectorIntrinsic;
+            let (mut sink, mut sink32) = (0.0f64, 0.0f32);
+            let t = interleaved(
+                50,
+                [
+                    &mut || {
+                        kind.decompose_batch(form, black_box(ms), &mut out)
+                            .expect("lengths")
+                    },
+                    &mut || {
+                        kind.decompose_batch_angles(form, black_box(ms), &mut a64, &mut l64)
+                            .expect("lengths")
+                    },
+                    &mut || {
+                        for m in black_box(&g64) {
+                            let (x, y, z) = m.to_euler(order);
+                            sink += x + y + z;
+                        }
+                    },
+                    &mut || {
+                        kind.decompose_batch(form, black_box(&ms32), &mut out32)
+                            .expect("lengths")
+                    },
+                    &mut || {
+                        kind.decompose_batch_angles(form, black_box(&ms32), &mut a32, &mut l32)
+                            .expect("lengths")
+                    },
+                    &mut || {
+                        for m in black_box(&g32) {
+                            let (x, y, z) = m.to_euler(order);
+                            sink32 += x + y + z;
+                        }
+                    },
+                ],
+            );
+            black_box((sink, sink32));
+            for (b, t) in best.iter_mut().zip(t) {
+                *b = b.min(t);
+            }
+        }
+    }
+    for (kind, t) in rotseq::SequenceKind::ALL.into_iter().zip(best) {
         let ns = t.map(|s| s / n as f64 * 1e9);
         println!(
             "{kind} | {:8.2} {:7.2} {:6.2} {:9.1}x {:9.1}x | {:8.2} {:7.2} {:6.2} {:9.1}x {:9.1}x",
