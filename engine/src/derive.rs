@@ -402,6 +402,29 @@ impl Derivation {
         Ok(v)
     }
 
+    /// Checks that the residual entries for a1 are linear in sin(a3),
+    /// cos(a3): the generated code (the macros' Rust, the emitted C, NumPy
+    /// and MATLAB) feeds them the unscaled pair h sin(a3), h cos(a3), which
+    /// is exact only then (both carry the same h > 0, which atan2 ignores).
+    /// An engine invariant every code generator checks, in one place.
+    #[doc(hidden)]
+    pub fn check_residual_linear(&self) -> Result<(), DeriveError> {
+        let (s, c) = (Factor::sin(Angle::A3), Factor::cos(Angle::A3));
+        for p in [&self.a1_sin, &self.a1_cos] {
+            if p.terms
+                .iter()
+                .any(|t| t.mono.power(&s) + t.mono.power(&c) != 1)
+            {
+                return Err(DeriveError(format!(
+                    "{} ({}): the residual entries for a1 are not linear in sin(a3), cos(a3)",
+                    self.sequence,
+                    self.form.label()
+                )));
+            }
+        }
+        Ok(())
+    }
+
     /// Evaluates the derived formulas on a numeric matrix, with the lock
     /// policy of docs/CONVENTIONS.md: when the cofactor `h` (distance to the
     /// singularity) is at most `threshold`, a3 = 0 and a1 takes the

@@ -304,21 +304,10 @@ fn lock_tokens(l: &LockCase) -> TokenStream {
 /// entries and sn3, cn3, which the generated code sets to the a3 pair's
 /// entries h sin(a3), h cos(a3) without dividing by h. That is exact only
 /// because y and x are linear in (sin a3, cos a3), so both carry the same
-/// factor h > 0 and atan2 ignores it: checked here, for every derivation.
+/// factor h > 0 and atan2 ignores it: checked here
+/// ([`Derivation::check_residual_linear`]), for every derivation.
 fn residual_tokens(d: &Derivation) -> Result<(TokenStream, TokenStream), DeriveError> {
-    let (s, c) = (Factor::sin(Angle::A3), Factor::cos(Angle::A3));
-    for p in [&d.a1_sin, &d.a1_cos] {
-        if p.terms
-            .iter()
-            .any(|t| t.mono.power(&s) + t.mono.power(&c) != 1)
-        {
-            return Err(DeriveError(format!(
-                "{} ({}): the residual entries for a1 are not linear in sin(a3), cos(a3)",
-                d.sequence,
-                d.form.label()
-            )));
-        }
-    }
+    d.check_residual_linear()?;
     let factor = |f: &Factor| -> Option<TokenStream> {
         match f {
             Factor::Entry(r, c) => Some(entry_tokens(usize::from(*r), usize::from(*c), 1)),

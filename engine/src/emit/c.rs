@@ -1,6 +1,6 @@
 //! The C99 / C++11 header: `static inline` double and float functions over `<math.h>` alone.
 
-use super::{Atom, Expr, Plan, Precision, Signed, Step, header_lines};
+use super::{Plan, Precision, Syntax, angle_call, header_lines, numbered};
 
 /// Type names, function suffixes and literals of one precision.
 struct Ty {
@@ -38,29 +38,41 @@ impl Ty {
 /// How C indexes tIJ.
 const INDEXING: &str = "m[i][j] = t(i+1)(j+1), zero-based";
 
-fn entry(e: Signed) -> String {
-    format!(
-        "{}m[{}][{}]",
-        if e.negative { "-" } else { "" },
-        e.row,
-        e.col
-    )
-}
-
-fn atom(a: Atom) -> String {
-    match a {
-        Atom::Entry(r, c) => format!("m[{r}][{c}]"),
-        Atom::Sn3 => "sn3".into(),
-        Atom::Cn3 => "cn3".into(),
-        Atom::Sin(i) => format!("s{}", i + 1),
-        Atom::Cos(i) => format!("c{}", i + 1),
-        Atom::Rate(i) => format!("d{}", i + 1),
-        Atom::Omega(i) => format!("w{}", i + 1),
+impl Syntax for Ty {
+    fn entry(&self, row: usize, col: usize) -> String {
+        format!("m[{row}][{col}]")
     }
-}
-
-fn expr(e: &Expr, t: &Ty) -> String {
-    e.render(&atom, "*", &|n| t.num(n))
+    fn times(&self) -> &'static str {
+        "*"
+    }
+    fn number(&self, n: u64) -> String {
+        self.num(n)
+    }
+    fn assign(&self, name: &str, value: &str) -> String {
+        format!("    const {} {name} = {value};\n", self.name)
+    }
+    fn sqrt(&self) -> String {
+        format!("sqrt{}", self.libm)
+    }
+    fn atan2(&self) -> String {
+        format!("atan2{}", self.libm)
+    }
+    fn lock(&self) -> String {
+        format!(
+            "    const int locked = !(h > ROTSEQ_LOCK_THRESHOLD{});\n",
+            self.own.to_uppercase()
+        )
+    }
+    fn scale(&self) -> String {
+        format!("h <= {one} ? {one} : {one} / h", one = self.num(1))
+    }
+    fn unless_locked(&self, name: &str, value: &str, fallback: u64) -> String {
+        self.assign(name, &format!("locked ? {} : {value}", self.num(fallback)))
+    }
+    fn angle(&self, name: &str, y: &str, x: &str, guarded: bool) -> String {
+        let call = format!("rotseq_atan2_in_range{}({y}, {x})", self.own);
+        angle_call(self, name, &call, guarded)
+    }
 }
 
 fn comment(out: &mut String, lines: &[String]) {
@@ -71,60 +83,41 @@ fn comment(out: &mut String, lines: &[String]) {
     out.push_str(" */\n");
 }
 
+/// The comment `doc`, then `static inline <ret> rotseq_<stem>_<function>(<params>)`
+/// with the precision's suffix, and the opening brace.
+fn open(
+    out: &mut String,
+    p: &Plan,
+    t: &Ty,
+    doc: &[String],
+    ret: &str,
+    function: &str,
+    params: &str,
+) {
+    comment(out, doc);
+    out.push_str(&format!(
+        "static inline {ret} rotseq_{}_{function}{}({params})\n{{\n",
+        p.stem, t.own
+    ));
+}
+
 fn decompose(out: &mut String, p: &Plan, t: &Ty) {
     let mut doc = p.decompose_doc(INDEXING);
     doc.push(format!(
         "Returns 0 when free, 1 when locked; angles = {{a1, a2, a3}} ({}).",
         t.name
     ));
-    comment(out, &doc);
     let ty = t.name;
-    let (l, o) = (t.libm, t.own);
-    out.push_str(&format!(
-        "static inline int rotseq_{}_decompose{o}(const {ty} m[3][3], {ty} angles[3])\n{{\n",
-        p.stem
-    ));
-    for s in &p.steps {
-        match s {
-            Step::Load { name, entry: e } => {
-                out.push_str(&format!("    const {ty} {name} = {};\n", entry(*e)))
-            }
-            Step::Hypot => {
-                out.push_str(&format!("    const {ty} h = sqrt{l}(es * es + ec * ec);\n"))
-            }
-            Step::Middle { sine_like } => {
-                let (y, x) = if *sine_like {
-                    ("mid", "h")
-                } else {
-                    ("h", "mid")
-                };
-                out.push_str(&format!("    const {ty} a2 = atan2{l}({y}, {x});\n"));
-            }
-            Step::Lock => out.push_str(&format!(
-                "    const int locked = !(h > ROTSEQ_LOCK_THRESHOLD{});\n",
-                o.to_uppercase()
-            )),
-            Step::Scale => out.push_str(&format!(
-                "    const {ty} r = h <= {one} ? {one} : {one} / h;\n",
-                one = t.num(1)
-            )),
-            Step::Outer => out.push_str(&format!(
-                "    const {ty} a3 = locked ? {zero} : rotseq_atan2_in_range{o}(es, ec);\n\
-                 \x20   const {ty} sn3 = locked ? {zero} : es * r;\n\
-                 \x20   const {ty} cn3 = locked ? {one} : ec * r;\n",
-                zero = t.num(0),
-                one = t.num(1)
-            )),
-            Step::Residual { y, x } => out.push_str(&format!(
-                "    const {ty} y = {};\n    const {ty} x = {};\n",
-                expr(y, t),
-                expr(x, t)
-            )),
-            Step::First => out.push_str(&format!(
-                "    const {ty} a1 = rotseq_atan2_in_range{o}(y, x);\n"
-            )),
-        }
-    }
+    open(
+        out,
+        p,
+        t,
+        &doc,
+        "int",
+        "decompose",
+        &format!("const {ty} m[3][3], {ty} angles[3]"),
+    );
+    t.steps(out, &p.steps);
     out.push_str("    angles[0] = a1;\n    angles[1] = a2;\n    angles[2] = a3;\n");
     out.push_str("    return locked;\n}\n\n");
 }
@@ -132,34 +125,36 @@ fn decompose(out: &mut String, p: &Plan, t: &Ty) {
 fn compose(out: &mut String, p: &Plan, t: &Ty) {
     let mut doc = p.compose_doc();
     doc.push(format!("m[i][j] = t(i+1)(j+1) ({}).", t.name));
-    comment(out, &doc);
-    let (ty, l, o) = (t.name, t.libm, t.own);
-    out.push_str(&format!(
-        "static inline void rotseq_{}_compose{o}(const {ty} angles[3], {ty} m[3][3])\n{{\n",
-        p.stem
-    ));
-    for i in 0..3 {
-        out.push_str(&format!(
-            "    const {ty} s{n} = sin{l}(angles[{i}]);\n    const {ty} c{n} = cos{l}(angles[{i}]);\n",
-            n = i + 1
-        ));
-    }
+    let ty = t.name;
+    open(
+        out,
+        p,
+        t,
+        &doc,
+        "void",
+        "compose",
+        &format!("const {ty} angles[3], {ty} m[3][3]"),
+    );
+    sines(out, t);
     for (i, row) in p.compose.iter().enumerate() {
         for (j, e) in row.iter().enumerate() {
-            out.push_str(&format!("    m[{i}][{j}] = {};\n", expr(e, t)));
+            out.push_str(&format!("    {} = {};\n", t.entry(i, j), t.expr(e)));
         }
     }
     out.push_str("}\n\n");
 }
 
-fn trig(out: &mut String, t: &Ty) {
-    let (ty, l) = (t.name, t.libm);
+/// s1, c1, ..., c3 from `angles`.
+fn sines(out: &mut String, t: &Ty) {
     for i in 0..3 {
-        out.push_str(&format!(
-            "    const {ty} s{n} = sin{l}(angles[{i}]);\n    const {ty} c{n} = cos{l}(angles[{i}]);\n",
-            n = i + 1
-        ));
+        let n = i + 1;
+        out.push_str(&t.assign(&format!("s{n}"), &format!("sin{}(angles[{i}])", t.libm)));
+        out.push_str(&t.assign(&format!("c{n}"), &format!("cos{}(angles[{i}])", t.libm)));
     }
+}
+
+fn trig(out: &mut String, t: &Ty) {
+    sines(out, t);
     // Not every form uses every sine and cosine: silence -Wunused.
     out.push_str("    (void)s1; (void)c1; (void)s2; (void)c2; (void)s3; (void)c3;\n");
 }
@@ -171,20 +166,24 @@ fn angular_velocity(out: &mut String, p: &Plan, t: &Ty) {
         "angles, rates = {{a1, a2, a3}}, {{da1, da2, da3}} ({}); the outputs may alias the inputs.",
         t.name
     ));
-    comment(out, &doc);
-    let (ty, o) = (t.name, t.own);
-    out.push_str(&format!(
-        "static inline void rotseq_{}_angular_velocity{o}(const {ty} angles[3], const {ty} rates[3], {ty} omega_moving[3], {ty} omega_fixed[3])\n{{\n",
-        p.stem
-    ));
+    let ty = t.name;
+    open(
+        out,
+        p,
+        t,
+        &doc,
+        "void",
+        "angular_velocity",
+        &format!(
+            "const {ty} angles[3], const {ty} rates[3], {ty} omega_moving[3], {ty} omega_fixed[3]"
+        ),
+    );
     trig(out, t);
     out.push_str(&format!(
         "    const {ty} d1 = rates[0];\n    const {ty} d2 = rates[1];\n    const {ty} d3 = rates[2];\n"
     ));
-    for (name, es) in [("wm", &r.omega_moving), ("wf", &r.omega_fixed)] {
-        for (i, e) in es.iter().enumerate() {
-            out.push_str(&format!("    const {ty} {name}{i} = {};\n", expr(e, t)));
-        }
+    for (name, e) in numbered([("wm", &r.omega_moving), ("wf", &r.omega_fixed)]) {
+        out.push_str(&t.assign(&name, &t.expr(e)));
     }
     for i in 0..3 {
         out.push_str(&format!(
@@ -204,12 +203,16 @@ fn angle_rates(out: &mut String, p: &Plan, t: &Ty) {
         "infinite (rotseq's RatesError::Singular / NonFinite), rates untouched then ({}).",
         t.name
     ));
-    comment(out, &doc);
-    let (ty, o) = (t.name, t.own);
-    out.push_str(&format!(
-        "static inline int rotseq_{}_angle_rates{o}(const {ty} angles[3], const {ty} omega_moving[3], {ty} rates[3])\n{{\n",
-        p.stem
-    ));
+    let ty = t.name;
+    open(
+        out,
+        p,
+        t,
+        &doc,
+        "int",
+        "angle_rates",
+        &format!("const {ty} angles[3], const {ty} omega_moving[3], {ty} rates[3]"),
+    );
     out.push_str(&format!(
         "    const {ty} w1 = omega_moving[0];\n    const {ty} w2 = omega_moving[1];\n    const {ty} w3 = omega_moving[2];\n"
     ));
@@ -222,13 +225,11 @@ fn angle_rates(out: &mut String, p: &Plan, t: &Ty) {
     trig(out, t);
     out.push_str(&format!(
         "    const {ty} lock = {};\n    if (lock == {}) {{\n        return 1;\n    }}\n",
-        atom(r.lock),
+        t.atom(r.lock),
         t.num(0)
     ));
-    for (name, es) in [("whole", &r.whole), ("over", &r.over)] {
-        for (i, e) in es.iter().enumerate() {
-            out.push_str(&format!("    const {ty} {name}{i} = {};\n", expr(e, t)));
-        }
+    for (name, e) in numbered([("whole", &r.whole), ("over", &r.over)]) {
+        out.push_str(&t.assign(&name, &t.expr(e)));
     }
     for i in 0..3 {
         out.push_str(&format!(

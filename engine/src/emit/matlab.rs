@@ -1,136 +1,132 @@
 //! The MATLAB / GNU Octave functions: one `.m` file per function, vectorised over 3x3xN arrays.
 
-use super::{Atom, Expr, Plan, Signed, Step, header_lines};
+use super::{Expr, Plan, Syntax, header_lines, numbered};
 
 /// How MATLAB indexes tIJ.
 const INDEXING: &str = "m(i,j,k) = tij of matrix k, one-based";
 
-fn entry(e: Signed) -> String {
-    format!(
-        "{}m({},{},:)",
-        if e.negative { "-" } else { "" },
-        e.row + 1,
-        e.col + 1
-    )
-}
+/// The MATLAB spelling: one-based indexing over the third dimension,
+/// elementwise operators; constants take the input's class (`cast`), so
+/// single stays single.
+struct Matlab;
 
-fn atom(a: Atom) -> String {
-    match a {
-        Atom::Entry(r, c) => format!("m({},{},:)", r + 1, c + 1),
-        Atom::Sn3 => "sn3".into(),
-        Atom::Cn3 => "cn3".into(),
-        Atom::Sin(i) => format!("s{}", i + 1),
-        Atom::Cos(i) => format!("c{}", i + 1),
-        Atom::Rate(i) => format!("d{}", i + 1),
-        Atom::Omega(i) => format!("w{}", i + 1),
+impl Syntax for Matlab {
+    fn entry(&self, row: usize, col: usize) -> String {
+        format!("m({},{},:)", row + 1, col + 1)
+    }
+    fn times(&self) -> &'static str {
+        ".*"
+    }
+    fn number(&self, n: u64) -> String {
+        format!("cast({n}, cls)")
+    }
+    fn assign(&self, name: &str, value: &str) -> String {
+        format!("  {name} = {value};\n")
+    }
+    fn sqrt(&self) -> String {
+        "sqrt".into()
+    }
+    fn atan2(&self) -> String {
+        "atan2".into()
+    }
+    // eps(cls): 2 eps of the input's class, rotseq's lock threshold.
+    fn lock(&self) -> String {
+        self.assign("locked", "~(h > 2 * eps(cls))")
+    }
+    // max ignores NaN here, unlike C's: a NaN h is locked, so r is unused then.
+    fn scale(&self) -> String {
+        "cast(1, cls) ./ max(h, cast(1, cls))".into()
+    }
+    fn unless_locked(&self, name: &str, value: &str, fallback: u64) -> String {
+        self.assign(name, value) + &format!("  {name}(locked) = {fallback};\n")
+    }
+    // No in-range atan2 to call: -pi is mapped to pi in place.
+    fn angle(&self, name: &str, y: &str, x: &str, guarded: bool) -> String {
+        let mut s = self.assign(name, &format!("atan2({y}, {x})"));
+        s.push_str(&format!(
+            "  {name}({name} <= -cast(pi, cls)) = cast(pi, cls);\n"
+        ));
+        if guarded {
+            s.push_str(&format!("  {name}(locked) = 0;\n"));
+        }
+        s
     }
 }
 
-/// Constants take the input's class (`cast`), so single stays single.
-fn num(n: u64) -> String {
-    format!("cast({n}, cls)")
+/// What the help comment of one function says: its H1 line is ` NAME
+/// <what> of <sequence> (<form>) from <from>`, `doc` follows.
+struct Help<'a> {
+    what: &'a str,
+    from: &'a str,
+    doc: Vec<String>,
 }
 
-fn expr(e: &Expr) -> String {
-    e.render(&atom, ".*", &num)
-}
-
-fn comment(out: &mut String, first: &str, lines: &[String]) {
-    out.push_str(&format!("%{first}\n"));
-    for l in lines {
+/// Opens the file of `rotseq_<stem>_<function>`: the signature `function
+/// <outputs> = NAME(<inputs>)`, the help comment and the file header.
+/// Returns the function's name and the text so far.
+fn open(
+    p: &Plan,
+    function: &str,
+    outputs: &str,
+    inputs: &str,
+    help: Help,
+    version: &str,
+) -> (String, String) {
+    let name = format!("rotseq_{}_{function}", p.stem);
+    let mut out = format!("function {outputs} = {name}({inputs})\n");
+    out.push_str(&format!(
+        "% {} {} of {} ({}) from {}\n",
+        name.to_uppercase(),
+        help.what,
+        p.sequence.name(),
+        p.form.label(),
+        help.from
+    ));
+    for l in &help.doc {
         out.push_str(&format!("%   {l}\n").replace("   \n", "\n"));
     }
-}
-
-fn header(out: &mut String, version: &str) {
     out.push_str("%\n");
     for l in header_lines(version, "matlab", INDEXING) {
         out.push_str(&format!("% {l}\n"));
     }
+    (name, out)
 }
 
 /// One `.m` file: (file name, contents).
 pub type File = (String, String);
 
 fn decompose(p: &Plan, version: &str) -> File {
-    let name = format!("rotseq_{}_decompose", p.stem);
-    let mut out = format!("function [angles, locked] = {name}(m)\n");
     let mut doc = p.decompose_doc(INDEXING);
     doc.push(String::new());
     doc.push("m: 3x3xN (double or single); angles: Nx3 of its class, [a1 a2 a3] per row;".into());
     doc.push("locked: Nx1 logical.".into());
-    comment(
-        &mut out,
-        &format!(
-            " {} angles of {} ({}) from 3x3xN rotation matrices",
-            name.to_uppercase(),
-            p.sequence.name(),
-            p.form.label()
-        ),
-        &doc,
-    );
-    header(&mut out, version);
+    let help = Help {
+        what: "angles",
+        from: "3x3xN rotation matrices",
+        doc,
+    };
+    let (name, mut out) = open(p, "decompose", "[angles, locked]", "m", help, version);
     out.push_str(&format!(
         "  if ~isfloat(m) || size(m, 1) ~= 3 || size(m, 2) ~= 3\n\
          \x20   error('rotseq:shape', '{name}: expected a 3x3xN double or single array');\n\
          \x20 end\n"
     ));
     out.push_str("  cls = class(m);\n  m = reshape(m, 3, 3, []);\n");
-    for s in &p.steps {
-        match s {
-            Step::Load { name, entry: e } => out.push_str(&format!("  {name} = {};\n", entry(*e))),
-            Step::Hypot => out.push_str("  h = sqrt(es .* es + ec .* ec);\n"),
-            Step::Middle { sine_like } => {
-                let (y, x) = if *sine_like {
-                    ("mid", "h")
-                } else {
-                    ("h", "mid")
-                };
-                out.push_str(&format!("  a2 = atan2({y}, {x});\n"));
-            }
-            // eps(cls): 2 eps of the input's class, rotseq's lock threshold.
-            Step::Lock => out.push_str("  locked = ~(h > 2 * eps(cls));\n"),
-            // max ignores NaN here, unlike C's: a NaN h is locked, so r is unused then.
-            Step::Scale => out.push_str("  r = cast(1, cls) ./ max(h, cast(1, cls));\n"),
-            Step::Outer => out.push_str(
-                "  a3 = atan2(es, ec);\n\
-                 \x20 a3(a3 <= -cast(pi, cls)) = cast(pi, cls);\n\
-                 \x20 a3(locked) = 0;\n\
-                 \x20 sn3 = es .* r;\n\
-                 \x20 sn3(locked) = 0;\n\
-                 \x20 cn3 = ec .* r;\n\
-                 \x20 cn3(locked) = 1;\n",
-            ),
-            Step::Residual { y, x } => {
-                out.push_str(&format!("  y = {};\n  x = {};\n", expr(y), expr(x)))
-            }
-            Step::First => out.push_str(
-                "  a1 = atan2(y, x);\n\
-                 \x20 a1(a1 <= -cast(pi, cls)) = cast(pi, cls);\n",
-            ),
-        }
-    }
+    Matlab.steps(&mut out, &p.steps);
     out.push_str("  angles = [a1(:), a2(:), a3(:)];\n  locked = locked(:);\nend\n");
     (format!("{name}.m"), out)
 }
 
 fn compose(p: &Plan, version: &str) -> File {
-    let name = format!("rotseq_{}_compose", p.stem);
-    let mut out = format!("function m = {name}(angles)\n");
     let mut doc = p.compose_doc();
     doc.push(String::new());
     doc.push("angles: Nx3 (double or single), [a1 a2 a3] per row; m: 3x3xN of its class.".into());
-    comment(
-        &mut out,
-        &format!(
-            " {} 3x3xN rotation matrices of {} ({}) from Nx3 angles",
-            name.to_uppercase(),
-            p.sequence.name(),
-            p.form.label()
-        ),
-        &doc,
-    );
-    header(&mut out, version);
+    let help = Help {
+        what: "3x3xN rotation matrices",
+        from: "Nx3 angles",
+        doc,
+    };
+    let (name, mut out) = open(p, "compose", "m", "angles", help, version);
     out.push_str(&format!(
         "  if ~isfloat(angles) || size(angles, 2) ~= 3 || ndims(angles) ~= 2\n\
          \x20   error('rotseq:shape', '{name}: expected an Nx3 double or single array');\n\
@@ -146,7 +142,7 @@ fn compose(p: &Plan, version: &str) -> File {
     out.push_str("  m = zeros(3, 3, n, cls);\n");
     for (i, row) in p.compose.iter().enumerate() {
         for (j, e) in row.iter().enumerate() {
-            out.push_str(&format!("  m({},{},:) = {};\n", i + 1, j + 1, expr(e)));
+            out.push_str(&Matlab.assign(&Matlab.entry(i, j), &Matlab.expr(e)));
         }
     }
     out.push_str("end\n");
@@ -176,41 +172,39 @@ fn trig(out: &mut String) {
 /// would be a scalar, so it is spread over the rows.
 fn column(e: &Expr) -> String {
     if e.0.iter().all(|p| p.atoms.is_empty()) {
-        format!("({}) .* ones(n, 1, cls)", expr(e))
+        format!("({}) .* ones(n, 1, cls)", Matlab.expr(e))
     } else {
-        expr(e)
+        Matlab.expr(e)
     }
 }
 
 fn angular_velocity(p: &Plan, version: &str) -> File {
     let r = &p.rates;
-    let name = format!("rotseq_{}_angular_velocity", p.stem);
-    let mut out = format!("function [omega_moving, omega_fixed] = {name}(angles, rates)\n");
     let mut doc = r.velocity_doc(p);
     doc.push(String::new());
     doc.push("angles, rates: Nx3 (double or single; single when both are), [a1 a2 a3] and".into());
     doc.push("[da1 da2 da3] per row; omega_moving, omega_fixed: Nx3.".into());
-    comment(
-        &mut out,
-        &format!(
-            " {} angular velocity of {} ({}) from Nx3 angles and rates",
-            name.to_uppercase(),
-            p.sequence.name(),
-            p.form.label()
-        ),
-        &doc,
+    let help = Help {
+        what: "angular velocity",
+        from: "Nx3 angles and rates",
+        doc,
+    };
+    let (name, mut out) = open(
+        p,
+        "angular_velocity",
+        "[omega_moving, omega_fixed]",
+        "angles, rates",
+        help,
+        version,
     );
-    header(&mut out, version);
     pair(&mut out, &name, "angles", "rates");
     out.push_str("  n = size(angles, 1);\n");
     trig(&mut out);
     for k in 1..=3 {
         out.push_str(&format!("  d{k} = rates(:, {k});\n"));
     }
-    for (v, es) in [("wm", &r.omega_moving), ("wf", &r.omega_fixed)] {
-        for (i, e) in es.iter().enumerate() {
-            out.push_str(&format!("  {v}{i} = {};\n", column(e)));
-        }
+    for (v, e) in numbered([("wm", &r.omega_moving), ("wf", &r.omega_fixed)]) {
+        out.push_str(&Matlab.assign(&v, &column(e)));
     }
     out.push_str("  omega_moving = [wm0, wm1, wm2];\n  omega_fixed = [wf0, wf1, wf2];\nend\n");
     (format!("{name}.m"), out)
@@ -218,8 +212,6 @@ fn angular_velocity(p: &Plan, version: &str) -> File {
 
 fn angle_rates(p: &Plan, version: &str) -> File {
     let r = &p.rates;
-    let name = format!("rotseq_{}_angle_rates", p.stem);
-    let mut out = format!("function [rates, singular] = {name}(angles, omega_moving)\n");
     let mut doc = r.rates_doc(
         p,
         "rates: Nx3, NaN in the rows that are singular or have a NaN or infinite input;",
@@ -227,28 +219,28 @@ fn angle_rates(p: &Plan, version: &str) -> File {
     doc.push("singular: Nx1 logical, true where rotseq returns RatesError::Singular.".into());
     doc.push(String::new());
     doc.push("angles, omega_moving: Nx3 (double or single; single when both are).".into());
-    comment(
-        &mut out,
-        &format!(
-            " {} angle rates of {} ({}) from Nx3 angles and moving-frame angular velocities",
-            name.to_uppercase(),
-            p.sequence.name(),
-            p.form.label()
-        ),
-        &doc,
+    let help = Help {
+        what: "angle rates",
+        from: "Nx3 angles and moving-frame angular velocities",
+        doc,
+    };
+    let (name, mut out) = open(
+        p,
+        "angle_rates",
+        "[rates, singular]",
+        "angles, omega_moving",
+        help,
+        version,
     );
-    header(&mut out, version);
     pair(&mut out, &name, "angles", "omega_moving");
     out.push_str("  n = size(angles, 1);\n");
     for k in 1..=3 {
         out.push_str(&format!("  w{k} = omega_moving(:, {k});\n"));
     }
     trig(&mut out);
-    out.push_str(&format!("  lock = {};\n", atom(r.lock)));
-    for (v, es) in [("whole", &r.whole), ("over", &r.over)] {
-        for (i, e) in es.iter().enumerate() {
-            out.push_str(&format!("  {v}{i} = {};\n", column(e)));
-        }
+    out.push_str(&format!("  lock = {};\n", Matlab.atom(r.lock)));
+    for (v, e) in numbered([("whole", &r.whole), ("over", &r.over)]) {
+        out.push_str(&Matlab.assign(&v, &column(e)));
     }
     out.push_str(
         "  rates = [whole0 + over0 ./ lock, whole1 + over1 ./ lock, whole2 + over2 ./ lock];\n\

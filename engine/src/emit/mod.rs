@@ -312,19 +312,7 @@ impl Plan {
     /// the residual is not linear in sin a3, cos a3, which the unscaled
     /// pair relies on, as the Rust generator checks too.
     pub fn new(d: &Derivation) -> Result<Plan, DeriveError> {
-        let (s, c) = (Factor::sin(Angle::A3), Factor::cos(Angle::A3));
-        for p in [&d.a1_sin, &d.a1_cos] {
-            if p.terms
-                .iter()
-                .any(|t| t.mono.power(&s) + t.mono.power(&c) != 1)
-            {
-                return Err(DeriveError(format!(
-                    "{} ({}): the residual entries for a1 are not linear in sin(a3), cos(a3)",
-                    d.sequence,
-                    d.form.label()
-                )));
-            }
-        }
+        d.check_residual_linear()?;
         let residual_atom = |f: &Factor| match f {
             Factor::Entry(r, c) => Some(Atom::Entry(usize::from(*r), usize::from(*c))),
             Factor::Sin(a) if a.single() == Some(Angle::A3) => Some(Atom::Sn3),
@@ -448,6 +436,123 @@ pub fn header_lines(version: &str, language: &str, indexing: &str) -> Vec<String
         "  a1 + a3 or a1 - a3 the matrix determines; the decomposition reports it (locked = 1 / true).".into(),
         "- accuracy: the angles rebuild the input to within 4 eps plus its own deviation from orthonormality.".into(),
     ]
+}
+
+/// How one language spells the code every language shares: the atoms of
+/// an [`Expr`] and the statements of the decompose [`Step`]s. The walk over
+/// the steps ([`Syntax::steps`]) is written once here, so the languages
+/// differ only in spelling, not in what they compute or in what order.
+pub(crate) trait Syntax {
+    /// The input entry `m[row][col]` (zero-based) as the language indexes it.
+    fn entry(&self, row: usize, col: usize) -> String;
+    /// The elementwise product operator.
+    fn times(&self) -> &'static str;
+    /// An integer constant of the computation's floating-point type.
+    fn number(&self, n: u64) -> String;
+    /// The statement `name = value` (declaring `name` where the language
+    /// declares), indented, ended and with its newline.
+    fn assign(&self, name: &str, value: &str) -> String;
+    /// The square root function.
+    fn sqrt(&self) -> String;
+    /// The plain atan2 function (range [-pi, pi]: -pi for y = -0, x < 0).
+    fn atan2(&self) -> String;
+    /// The [`Step::Lock`] statement: `locked = !(h > threshold)`.
+    fn lock(&self) -> String;
+    /// The value of `r` in [`Step::Scale`].
+    fn scale(&self) -> String;
+    /// `name = value`, but `fallback` where `locked`.
+    fn unless_locked(&self, name: &str, value: &str, fallback: u64) -> String;
+    /// `name = atan2(y, x)` mapped into (-pi, pi]; 0 where `locked` when
+    /// `guarded`.
+    fn angle(&self, name: &str, y: &str, x: &str, guarded: bool) -> String;
+
+    /// One factor: the entries as the language indexes them, the rest by
+    /// the names every language shares.
+    fn atom(&self, a: Atom) -> String {
+        match a {
+            Atom::Entry(r, c) => self.entry(r, c),
+            Atom::Sn3 => "sn3".into(),
+            Atom::Cn3 => "cn3".into(),
+            Atom::Sin(i) => format!("s{}", i + 1),
+            Atom::Cos(i) => format!("c{}", i + 1),
+            Atom::Rate(i) => format!("d{}", i + 1),
+            Atom::Omega(i) => format!("w{}", i + 1),
+        }
+    }
+
+    /// A signed input entry.
+    fn signed(&self, e: Signed) -> String {
+        format!(
+            "{}{}",
+            if e.negative { "-" } else { "" },
+            self.entry(e.row, e.col)
+        )
+    }
+
+    /// An expression in the language.
+    fn expr(&self, e: &Expr) -> String {
+        e.render(&|a| self.atom(a), self.times(), &|n| self.number(n))
+    }
+
+    /// The statements of `steps`, in order.
+    fn steps(&self, out: &mut String, steps: &[Step]) {
+        let t = self.times();
+        for s in steps {
+            out.push_str(&match s {
+                Step::Load { name, entry } => self.assign(name, &self.signed(*entry)),
+                Step::Hypot => self.assign("h", &format!("{}(es {t} es + ec {t} ec)", self.sqrt())),
+                Step::Middle { sine_like } => {
+                    let (y, x) = if *sine_like {
+                        ("mid", "h")
+                    } else {
+                        ("h", "mid")
+                    };
+                    self.assign("a2", &format!("{}({y}, {x})", self.atan2()))
+                }
+                Step::Lock => self.lock(),
+                Step::Scale => self.assign("r", &self.scale()),
+                Step::Outer => [
+                    self.angle("a3", "es", "ec", true),
+                    self.unless_locked("sn3", &format!("es {t} r"), 0),
+                    self.unless_locked("cn3", &format!("ec {t} r"), 1),
+                ]
+                .concat(),
+                Step::Residual { y, x } => {
+                    self.assign("y", &self.expr(y)) + &self.assign("x", &self.expr(x))
+                }
+                Step::First => self.angle("a1", "y", "x", false),
+            });
+        }
+    }
+}
+
+/// `name = value`, guarded by [`Syntax::unless_locked`] (fallback 0) when
+/// `guarded`: [`Syntax::angle`] for a language with an in-range atan2
+/// function to call.
+pub(crate) fn angle_call<S: Syntax + ?Sized>(
+    s: &S,
+    name: &str,
+    value: &str,
+    guarded: bool,
+) -> String {
+    if guarded {
+        s.unless_locked(name, value, 0)
+    } else {
+        s.assign(name, value)
+    }
+}
+
+/// The three expressions of each group, named `{group}0` to `{group}2`
+/// (`wm0`, `whole1`, ...), as the rate functions of every language hold
+/// them.
+pub(crate) fn numbered<'a>(
+    groups: [(&'a str, &'a [Expr; 3]); 2],
+) -> impl Iterator<Item = (String, &'a Expr)> {
+    groups.into_iter().flat_map(|(name, es)| {
+        es.iter()
+            .enumerate()
+            .map(move |(i, e)| (format!("{name}{i}"), e))
+    })
 }
 
 /// Which floating-point type a scalar rendering is for.

@@ -1,42 +1,52 @@
 //! The NumPy module: functions vectorised over (..., 3, 3) and (..., 3) arrays, no Python loops.
 
-use super::{Atom, Expr, Plan, Signed, Step, header_lines};
+use super::{Plan, Syntax, angle_call, header_lines, numbered};
 
 /// How NumPy indexes tIJ.
 const INDEXING: &str = "m[..., i, j] = t(i+1)(j+1), zero-based";
 
-fn entry(e: Signed) -> String {
-    format!(
-        "{}m[..., {}, {}]",
-        if e.negative { "-" } else { "" },
-        e.row,
-        e.col
-    )
-}
+/// The NumPy spelling; integer constants as arrays of the input's type, so
+/// that float32 stays float32 under every NumPy casting rule.
+struct NumPy;
 
-fn atom(a: Atom) -> String {
-    match a {
-        Atom::Entry(r, c) => format!("m[..., {r}, {c}]"),
-        Atom::Sn3 => "sn3".into(),
-        Atom::Cn3 => "cn3".into(),
-        Atom::Sin(i) => format!("s{}", i + 1),
-        Atom::Cos(i) => format!("c{}", i + 1),
-        Atom::Rate(i) => format!("d{}", i + 1),
-        Atom::Omega(i) => format!("w{}", i + 1),
+impl Syntax for NumPy {
+    fn entry(&self, row: usize, col: usize) -> String {
+        format!("m[..., {row}, {col}]")
+    }
+    fn times(&self) -> &'static str {
+        "*"
+    }
+    fn number(&self, n: u64) -> String {
+        format!("_const({n}, dt)")
+    }
+    fn assign(&self, name: &str, value: &str) -> String {
+        format!("    {name} = {value}\n")
+    }
+    fn sqrt(&self) -> String {
+        "np.sqrt".into()
+    }
+    fn atan2(&self) -> String {
+        "np.arctan2".into()
+    }
+    fn lock(&self) -> String {
+        self.assign("locked", "~(h > _threshold(dt))")
+    }
+    fn scale(&self) -> String {
+        "_const(1, dt) / np.maximum(h, _const(1, dt))".into()
+    }
+    fn unless_locked(&self, name: &str, value: &str, fallback: u64) -> String {
+        let fallback = self.number(fallback);
+        self.assign(name, &format!("np.where(locked, {fallback}, {value})"))
+    }
+    fn angle(&self, name: &str, y: &str, x: &str, guarded: bool) -> String {
+        angle_call(self, name, &format!("_atan2_in_range({y}, {x})"), guarded)
     }
 }
 
-/// Integer constants as arrays of the input's type, so that float32 stays
-/// float32 under every NumPy casting rule.
-fn num(n: u64) -> String {
-    format!("_const({n}, dt)")
-}
-
-fn expr(e: &Expr) -> String {
-    e.render(&atom, "*", &num)
-}
-
-fn docstring(out: &mut String, lines: &[String], extra: &[&str]) {
+/// `def <stem>_<function>(<args>):` and its docstring: `lines` (the first
+/// a summary line), then `extra`, the arguments and results, as a paragraph.
+fn def(out: &mut String, p: &Plan, function: &str, args: &str, lines: &[String], extra: &str) {
+    out.push_str(&format!("def {}_{function}({args}):\n", p.stem));
     out.push_str("    \"\"\"");
     for (i, l) in lines.iter().enumerate() {
         if i > 0 {
@@ -48,69 +58,39 @@ fn docstring(out: &mut String, lines: &[String], extra: &[&str]) {
             out.push('\n');
         }
     }
-    for l in extra {
-        out.push_str(&format!("\n    {l}\n"));
-    }
+    out.push_str(&format!("\n    {extra}\n"));
     out.push_str("    \"\"\"\n");
 }
 
 fn decompose(out: &mut String, p: &Plan) {
-    out.push_str(&format!("def {}_decompose(m):\n", p.stem));
-    docstring(
+    def(
         out,
+        p,
+        "decompose",
+        "m",
         &p.decompose_doc(INDEXING),
-        &[
-            "m: array of shape (..., 3, 3), float32 kept, anything else as float64.\n    Returns (angles, locked): angles (..., 3) of m's type, locked (...) bool.",
-        ],
+        "m: array of shape (..., 3, 3), float32 kept, anything else as float64.\n    Returns (angles, locked): angles (..., 3) of m's type, locked (...) bool.",
     );
     out.push_str("    m = _matrices(m)\n    dt = m.dtype\n");
-    for s in &p.steps {
-        match s {
-            Step::Load { name, entry: e } => out.push_str(&format!("    {name} = {}\n", entry(*e))),
-            Step::Hypot => out.push_str("    h = np.sqrt(es * es + ec * ec)\n"),
-            Step::Middle { sine_like } => {
-                let (y, x) = if *sine_like {
-                    ("mid", "h")
-                } else {
-                    ("h", "mid")
-                };
-                out.push_str(&format!("    a2 = np.arctan2({y}, {x})\n"));
-            }
-            Step::Lock => out.push_str("    locked = ~(h > _threshold(dt))\n"),
-            Step::Scale => out.push_str("    r = _const(1, dt) / np.maximum(h, _const(1, dt))\n"),
-            Step::Outer => out.push_str(
-                "    a3 = np.where(locked, _const(0, dt), _atan2_in_range(es, ec))\n\
-                 \x20   sn3 = np.where(locked, _const(0, dt), es * r)\n\
-                 \x20   cn3 = np.where(locked, _const(1, dt), ec * r)\n",
-            ),
-            Step::Residual { y, x } => {
-                out.push_str(&format!("    y = {}\n    x = {}\n", expr(y), expr(x)))
-            }
-            Step::First => out.push_str("    a1 = _atan2_in_range(y, x)\n"),
-        }
-    }
+    NumPy.steps(out, &p.steps);
     out.push_str("    return np.stack([a1, a2, a3], axis=-1), locked\n\n\n");
 }
 
 fn compose(out: &mut String, p: &Plan) {
-    out.push_str(&format!("def {}_compose(angles):\n", p.stem));
-    docstring(
+    def(
         out,
+        p,
+        "compose",
+        "angles",
         &p.compose_doc(),
-        &["angles: array of shape (..., 3); returns (..., 3, 3) of its type."],
+        "angles: array of shape (..., 3); returns (..., 3, 3) of its type.",
     );
     out.push_str("    a = _angles(angles)\n    dt = a.dtype\n");
-    out.push_str("    with np.errstate(invalid=\"ignore\"):\n");
-    for i in 0..3 {
-        out.push_str(&format!(
-            "        s{n} = np.sin(a[..., {i}])\n        c{n} = np.cos(a[..., {i}])\n",
-            n = i + 1
-        ));
-    }
+    trig(out);
     out.push_str("    m = np.empty(a.shape[:-1] + (3, 3), dtype=dt)\n");
     for (i, row) in p.compose.iter().enumerate() {
         for (j, e) in row.iter().enumerate() {
-            out.push_str(&format!("    m[..., {i}, {j}] = {}\n", expr(e)));
+            out.push_str(&NumPy.assign(&NumPy.entry(i, j), &NumPy.expr(e)));
         }
     }
     out.push_str("    return m\n\n\n");
@@ -128,52 +108,45 @@ fn trig(out: &mut String) {
 
 fn angular_velocity(out: &mut String, p: &Plan) {
     let r = &p.rates;
-    out.push_str(&format!(
-        "def {}_angular_velocity(angles, rates):\n",
-        p.stem
-    ));
-    docstring(
+    def(
         out,
+        p,
+        "angular_velocity",
+        "angles, rates",
         &r.velocity_doc(p),
-        &[
-            "angles, rates: arrays of shape (..., 3), broadcast together; float32 kept when both are.\n    Returns (omega_moving, omega_fixed), each (..., 3).",
-        ],
+        "angles, rates: arrays of shape (..., 3), broadcast together; float32 kept when both are.\n    Returns (omega_moving, omega_fixed), each (..., 3).",
     );
     out.push_str("    a, d = _pair(angles, rates)\n    dt = a.dtype\n");
     trig(out);
     for i in 0..3 {
         out.push_str(&format!("    d{n} = d[..., {i}]\n", n = i + 1));
     }
-    for (name, es) in [("wm", &r.omega_moving), ("wf", &r.omega_fixed)] {
-        for (i, e) in es.iter().enumerate() {
-            out.push_str(&format!("    {name}{i} = {}\n", expr(e)));
-        }
+    for (name, e) in numbered([("wm", &r.omega_moving), ("wf", &r.omega_fixed)]) {
+        out.push_str(&NumPy.assign(&name, &NumPy.expr(e)));
     }
     out.push_str("    return _stack3(wm0, wm1, wm2, a), _stack3(wf0, wf1, wf2, a)\n\n\n");
 }
 
 fn angle_rates(out: &mut String, p: &Plan) {
     let r = &p.rates;
-    out.push_str(&format!(
-        "def {}_angle_rates(angles, omega_moving):\n",
-        p.stem
-    ));
-    docstring(
+    def(
         out,
+        p,
+        "angle_rates",
+        "angles, omega_moving",
         &r.rates_doc(p, "Returns (rates, singular): rates (..., 3), NaN where singular or where an input is NaN or infinite."),
-        &["angles, omega_moving: arrays of shape (..., 3), broadcast together; float32 kept when both are.\n    singular (...) bool: True where rotseq returns RatesError::Singular (False for NaN/inf input)."],
+        "angles, omega_moving: arrays of shape (..., 3), broadcast together; float32 kept when both are.\n    singular (...) bool: True where rotseq returns RatesError::Singular (False for NaN/inf input).",
     );
     out.push_str("    a, w = _pair(angles, omega_moving)\n    dt = a.dtype\n");
     for i in 0..3 {
         out.push_str(&format!("    w{n} = w[..., {i}]\n", n = i + 1));
     }
     trig(out);
-    out.push_str(&format!("    lock = {}\n", atom(r.lock)));
+    out.push_str(&format!("    lock = {}\n", NumPy.atom(r.lock)));
     out.push_str("    with np.errstate(divide=\"ignore\", invalid=\"ignore\", over=\"ignore\"):\n");
-    for (name, es) in [("whole", &r.whole), ("over", &r.over)] {
-        for (i, e) in es.iter().enumerate() {
-            out.push_str(&format!("        {name}{i} = {}\n", expr(e)));
-        }
+    for (name, e) in numbered([("whole", &r.whole), ("over", &r.over)]) {
+        // One level deeper: inside the errstate block.
+        out.push_str(&format!("    {}", NumPy.assign(&name, &NumPy.expr(e))));
     }
     out.push_str(
         concat!(
