@@ -3,32 +3,12 @@
 
 use rotseq::{FORMULA_PAGE, Form, SequenceKind};
 use std::io::{BufRead, BufReader, Write};
-use std::process::{Command, Output, Stdio};
+use std::process::Output;
 use std::thread;
 
 mod common;
 
-use common::{BIN, run};
-
-/// The captured stdout as text.
-fn stdout(o: &Output) -> String {
-    String::from_utf8(o.stdout.clone()).expect("stdout is UTF-8")
-}
-
-/// The captured stderr as text.
-fn stderr(o: &Output) -> String {
-    String::from_utf8(o.stderr.clone()).expect("stderr is UTF-8")
-}
-
-/// The command-line flags that select `form`.
-fn form_flags(form: Form) -> Vec<&'static str> {
-    match form {
-        Form::FrameIntrinsic => vec![],
-        Form::FrameExtrinsic => vec!["--extrinsic"],
-        Form::VectorIntrinsic => vec!["--vector"],
-        Form::VectorExtrinsic => vec!["--vector", "--extrinsic"],
-    }
-}
+use common::{form_flags, run, spawn, stderr, stdout};
 
 /// Parses `a1,a2,a3,LOCK`.
 fn decomposed(line: &str) -> ([f64; 3], String) {
@@ -489,13 +469,7 @@ fn huge_line_is_malformed_not_fatal() {
 /// Starts `args` with a stream of `line` on stdin, reads one line of
 /// output, closes the pipe and returns how the process ended.
 fn close_stdout_early(args: &[&str], line: &'static str) -> Output {
-    let mut child = Command::new(BIN)
-        .args(args)
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .expect("spawn rotseq");
+    let mut child = spawn(args);
     let mut input = child.stdin.take().unwrap();
     let writer = thread::spawn(move || {
         let chunk = line.repeat(1000);

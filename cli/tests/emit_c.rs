@@ -58,6 +58,22 @@ fn is_euler(k: SequenceKind) -> bool {
     a[0] == a[2]
 }
 
+/// The middle angles at which `k` locks: 0 and pi (Euler), +-pi/2 (Cardan).
+fn lock_middles(k: SequenceKind) -> [f64; 2] {
+    use std::f64::consts::PI;
+    if is_euler(k) {
+        [0.0, PI]
+    } else {
+        [PI / 2.0, -PI / 2.0]
+    }
+}
+
+/// Middle angles approaching the lock at `at` from inside the range,
+/// 1e-1 to 1e-16 away.
+fn toward(at: f64) -> impl Iterator<Item = f64> {
+    (1..=16).map(move |e| at + 10f64.powi(-e) * if at > 0.0 { -1.0 } else { 1.0 })
+}
+
 /// The inputs of one form: random rotations, multiples of rotations,
 /// matrices with a NaN or infinite entry, rotations near lock with entry
 /// noise, and exact-lock rotations (the a3 pair exactly zero).
@@ -92,15 +108,9 @@ fn inputs(k: SequenceKind, f: Form, rng: &mut Rng) -> Vec<M> {
             v.push(m);
         }
     }
-    let locks: [f64; 2] = if is_euler(k) {
-        [0.0, PI]
-    } else {
-        [PI / 2.0, -PI / 2.0]
-    };
-    for at in locks {
-        for e in 1..=16 {
-            let offset = 10f64.powi(-e) * if at > 0.0 { -1.0 } else { 1.0 };
-            let mut m = compose([rng.unit() * PI, at + offset, rng.unit() * PI]);
+    for at in lock_middles(k) {
+        for a2 in toward(at) {
+            let mut m = compose([rng.unit() * PI, a2, rng.unit() * PI]);
             for row in &mut m {
                 for x in row.iter_mut() {
                     *x += rng.unit() * 2.0 * f64::EPSILON;
@@ -401,15 +411,9 @@ fn rate_inputs(k: SequenceKind, rng: &mut Rng) -> Vec<[f64; 6]> {
         };
         v.push(vec3(rng, a2));
     }
-    let locks: [f64; 2] = if is_euler(k) {
-        [0.0, PI]
-    } else {
-        [PI / 2.0, -PI / 2.0]
-    };
-    for at in locks {
-        for e in 1..=16 {
-            let offset = 10f64.powi(-e) * if at > 0.0 { -1.0 } else { 1.0 };
-            v.push(vec3(rng, at + offset));
+    for at in lock_middles(k) {
+        for a2 in toward(at) {
+            v.push(vec3(rng, a2));
         }
         for _ in 0..5 {
             v.push(vec3(rng, at));

@@ -16,16 +16,15 @@ use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 use std::time::{Duration, Instant};
 
-const BIN: &str = env!("CARGO_BIN_EXE_rotseq");
+mod common;
+
+use common::{BIN, SAMPLE_HIP, data};
+
 /// Address-space limit for the bomb runs.
 const AS_LIMIT: &str = "--as=268435456";
 
 fn sample() -> Vec<u8> {
-    fs::read(
-        Path::new(env!("CARGO_MANIFEST_DIR"))
-            .join("../tests/data/c3d-org-sample03/gait-pig-nz.c3d"),
-    )
-    .unwrap()
+    fs::read(data("c3d-org-sample03/gait-pig-nz.c3d")).unwrap()
 }
 
 fn tmp(name: &str) -> PathBuf {
@@ -52,18 +51,8 @@ fn run(args: &[&str]) -> (Output, Duration) {
 
 /// The hip of the sample: markers of the sample's pelvis and right femur.
 fn hip(file: &Path, extra: &[&str]) -> (Output, Duration) {
-    let mut args = vec![
-        "joint-angles",
-        file.to_str().unwrap(),
-        "--preset",
-        "hip",
-        "--proximal",
-        "SACR,RASI,LASI",
-        "--proximal-axes",
-        "z,x",
-        "--distal",
-        "RFEO,RFEA,RFEL,RFEP",
-    ];
+    let mut args = vec!["joint-angles", file.to_str().unwrap()];
+    args.extend_from_slice(&SAMPLE_HIP);
     args.extend_from_slice(extra);
     run(&args)
 }

@@ -6,46 +6,22 @@
 
 use rotseq_mocap::Preset;
 use std::path::PathBuf;
-use std::process::{Command, Output};
-
-/// The binary under test.
-const BIN: &str = env!("CARGO_BIN_EXE_rotseq");
+use std::process::Command;
 
 #[path = "../../mocap/tests/common/vicon.rs"]
 mod vicon;
 use vicon::{JOINTS, Sample, TOLERANCE_DEG, bone, deviation, sample};
 
-fn data(name: &str) -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("../tests/data")
-        .join(name)
-}
+mod common;
 
-fn run(args: &[&str]) -> Output {
-    Command::new(BIN).args(args).output().expect("run rotseq")
-}
-
-/// Parses the command's CSV: header and rows of fields.
-fn csv(text: &str) -> (Vec<String>, Vec<Vec<String>>) {
-    let mut lines = text.lines();
-    let header = lines
-        .next()
-        .unwrap()
-        .split(',')
-        .map(str::to_string)
-        .collect();
-    let rows = lines
-        .map(|l| l.split(',').map(str::to_string).collect())
-        .collect();
-    (header, rows)
-}
+use common::{BIN, SAMPLE_HIP, csv, data, run_no_stdin};
 
 #[test]
 fn command_matches_vicon_for_each_preset() {
     let s = Sample::load();
     let file = sample();
     for (preset, prox, dist, vicon) in JOINTS {
-        let out = run(&[
+        let out = run_no_stdin(&[
             "joint-angles",
             file.to_str().unwrap(),
             "--preset",
@@ -95,7 +71,7 @@ fn plot_and_output_file() {
     let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR"));
     let csv_path = dir.join("right-hip.csv");
     let svg_path = dir.join("right-hip.svg");
-    let out = run(&[
+    let out = run_no_stdin(&[
         "joint-angles",
         sample().to_str().unwrap(),
         "--preset",
@@ -132,7 +108,7 @@ fn plot_and_output_file() {
 
 #[test]
 fn unknown_label_lists_the_closest() {
-    let out = run(&[
+    let out = run_no_stdin(&[
         "joint-angles",
         sample().to_str().unwrap(),
         "--sequence",
@@ -159,36 +135,26 @@ fn raw_markers_are_valid_in_the_sample_and_the_unlabelled_ones_missing() {
     // them as negative), but varying camera masks: they are valid. `*5` is
     // -1 in every frame.
     let file = sample();
-    let out = run(&[
-        "joint-angles",
-        file.to_str().unwrap(),
-        "--preset",
-        "hip",
-        "--proximal",
-        "SACR,RASI,LASI",
-        "--proximal-axes",
-        "z,x",
-        "--distal",
-        "RFEO,RFEA,RFEL,RFEP",
-    ]);
+    let hip = [&["joint-angles", file.to_str().unwrap()][..], &SAMPLE_HIP].concat();
+    let out = run_no_stdin(&hip);
     assert!(
         out.status.success(),
         "{}",
         String::from_utf8_lossy(&out.stderr)
     );
     assert!(out.stderr.is_empty());
-    let out = run(&[
-        "joint-angles",
-        file.to_str().unwrap(),
-        "--preset",
-        "hip",
-        "--proximal",
-        "SACR,RASI,*5",
-        "--proximal-axes",
-        "z,x",
-        "--distal",
-        "RFEO,RFEA,RFEL,RFEP",
-    ]);
+    let unlabelled: Vec<&str> = hip
+        .iter()
+        .map(|&a| {
+            if a == "SACR,RASI,LASI" {
+                "SACR,RASI,*5"
+            } else {
+                a
+            }
+        })
+        .collect();
+    assert_ne!(unlabelled, hip);
+    let out = run_no_stdin(&unlabelled);
     assert!(out.status.success());
     let (_, rows) = csv(std::str::from_utf8(&out.stdout).unwrap());
     assert_eq!(rows.len(), 301, "nothing dropped");
@@ -205,7 +171,7 @@ fn csv_input_with_gaps_and_the_arm_at_rest() {
     // HUMX is missing in frames 45-49.
     let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR"));
     let svg_path = dir.join("arm.svg");
-    let out = run(&[
+    let out = run_no_stdin(&[
         "joint-angles",
         data("arm-at-rest.csv").to_str().unwrap(),
         "--preset",
@@ -312,12 +278,12 @@ fn usage_errors() {
     ] {
         let mut all = vec!["joint-angles", f];
         all.extend(args);
-        let out = run(&all);
+        let out = run_no_stdin(&all);
         assert_eq!(out.status.code(), Some(2), "{all:?}");
         let err = String::from_utf8(out.stderr).unwrap();
         assert!(err.contains(needle), "{err}");
     }
-    let out = run(&[
+    let out = run_no_stdin(&[
         "joint-angles",
         "/nonexistent.c3d",
         "--sequence",

@@ -5,25 +5,17 @@
 
 use c3dio::C3d;
 use std::path::PathBuf;
-use std::process::{Command, Output};
+use std::process::Output;
 
-const BIN: &str = env!("CARGO_BIN_EXE_rotseq");
+mod common;
 
-fn data(name: &str) -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("../tests/data")
-        .join(name)
-}
+use common::{csv, data, run_no_stdin};
 
 fn gait() -> String {
     data("c3d-org-sample03/gait-pig-nz.c3d")
         .to_str()
         .unwrap()
         .to_string()
-}
-
-fn run(args: &[&str]) -> Output {
-    Command::new(BIN).args(args).output().expect("run rotseq")
 }
 
 fn ok(out: &Output) -> String {
@@ -33,18 +25,6 @@ fn ok(out: &Output) -> String {
         String::from_utf8_lossy(&out.stderr)
     );
     String::from_utf8(out.stdout.clone()).unwrap()
-}
-
-/// Header and rows of the command's CSV.
-fn csv(text: &str) -> (Vec<String>, Vec<Vec<String>>) {
-    let mut lines = text.lines();
-    let header = lines.next().unwrap().split(',').map(String::from).collect();
-    (
-        header,
-        lines
-            .map(|l| l.split(',').map(String::from).collect())
-            .collect(),
-    )
 }
 
 /// Vicon's point `label` in every frame, read with c3dio directly.
@@ -70,7 +50,7 @@ fn pelvis_relative_to_the_walking_direction_is_vicons() {
         ("pig-right-pelvis", "RPelvisAngles"),
         ("pig-left-pelvis", "LPelvisAngles"),
     ] {
-        let out = ok(&run(&[
+        let out = ok(&run_no_stdin(&[
             "joint-angles",
             &file,
             "--preset",
@@ -101,7 +81,7 @@ fn pelvis_relative_to_the_walking_direction_is_vicons() {
     }
     // Against the lab axes the subject, walking along -X, is turned by
     // 180 degrees: a different, valid answer.
-    let out = ok(&run(&[
+    let out = ok(&run_no_stdin(&[
         "joint-angles",
         &file,
         "--preset",
@@ -117,7 +97,7 @@ fn pelvis_relative_to_the_walking_direction_is_vicons() {
     let v = vicon("RPelvisAngles")[0];
     assert!((a[2] - v[2]).abs() > 90.0, "{a:?}");
     // A reference frame takes no --proximal-axes.
-    let out = run(&[
+    let out = run_no_stdin(&[
         "joint-angles",
         &file,
         "--preset",
@@ -153,10 +133,10 @@ fn continuous_leaves_the_gait_hips_and_knees_unchanged() {
             "--distal",
             &d,
         ];
-        let plain = ok(&run(&args));
+        let plain = ok(&run_no_stdin(&args));
         let mut with = args.to_vec();
         with.push("--continuous");
-        assert_eq!(ok(&run(&with)), plain, "{preset}: they never wrap");
+        assert_eq!(ok(&run_no_stdin(&with)), plain, "{preset}: they never wrap");
     }
 }
 
@@ -191,10 +171,10 @@ fn the_arm_at_rest_is_continuous_through_yxy_lock() {
         }
         worst
     };
-    let canonical = ok(&run(&args));
+    let canonical = ok(&run_no_stdin(&args));
     let mut with = args.to_vec();
     with.push("--continuous");
-    let out = run(&with);
+    let out = run_no_stdin(&with);
     let continuous = ok(&out);
     let err = String::from_utf8(out.stderr).unwrap();
     assert!(
@@ -219,7 +199,7 @@ fn the_arm_at_rest_is_continuous_through_yxy_lock() {
 #[test]
 fn velocity_columns_are_named_and_central() {
     let file = gait();
-    let out = ok(&run(&[
+    let out = ok(&run_no_stdin(&[
         "joint-angles",
         &file,
         "--preset",
@@ -267,7 +247,7 @@ fn velocity_columns_are_named_and_central() {
 
 #[test]
 fn compare_sequences_ranks_the_hip_and_a_shoulder_abduction() {
-    let out = ok(&run(&[
+    let out = ok(&run_no_stdin(&[
         "joint-angles",
         &gait(),
         "--proximal",
@@ -338,7 +318,7 @@ fn abduction_csv() -> PathBuf {
 #[test]
 fn compare_sequences_on_a_shoulder_abduction_to_90_degrees() {
     let file = abduction_csv();
-    let out = ok(&run(&[
+    let out = ok(&run_no_stdin(&[
         "joint-angles",
         file.to_str().unwrap(),
         "--proximal",
@@ -374,7 +354,7 @@ fn compare_sequences_on_a_shoulder_abduction_to_90_degrees() {
     assert_eq!(rows[rank("XYX")][5], "100.0%");
     // With --plot the summary figure.
     let svg = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("compare.svg");
-    ok(&run(&[
+    ok(&run_no_stdin(&[
         "joint-angles",
         file.to_str().unwrap(),
         "--proximal",
@@ -411,7 +391,7 @@ fn velocity_without_times_is_a_one_line_error() {
         "HUMO,HUMX,HUMY,HUMZ",
         "--velocity",
     ];
-    let out = run(&args);
+    let out = run_no_stdin(&args);
     assert_eq!(out.status.code(), Some(1));
     let err = String::from_utf8(out.stderr).unwrap();
     assert_eq!(err.lines().count(), 1, "{err}");
@@ -423,7 +403,7 @@ fn velocity_without_times_is_a_one_line_error() {
     // 100 Hz 100 deg/s about the distal and proximal x.
     let mut with = args.to_vec();
     with.extend(["--rate", "100", "--degrees"]);
-    let (_, rows) = csv(&ok(&run(&with)));
+    let (_, rows) = csv(&ok(&run_no_stdin(&with)));
     for r in &rows[1..90] {
         let w: Vec<f64> = r[6..].iter().map(|c| c.parse().unwrap()).collect();
         for (k, want) in [100.0, 0.0, 0.0, 100.0, 0.0, 0.0].iter().enumerate() {

@@ -4,28 +4,10 @@
 
 use rotseq::{Angles, Form, SequenceKind};
 use std::f64::consts::{FRAC_PI_2, PI};
-use std::process::Output;
 
 mod common;
 
-use common::run;
-
-fn stdout(o: &Output) -> String {
-    String::from_utf8(o.stdout.clone()).unwrap()
-}
-
-fn stderr(o: &Output) -> String {
-    String::from_utf8(o.stderr.clone()).unwrap()
-}
-
-fn form_flags(form: Form) -> Vec<&'static str> {
-    match form {
-        Form::FrameIntrinsic => vec![],
-        Form::FrameExtrinsic => vec!["--extrinsic"],
-        Form::VectorIntrinsic => vec!["--vector"],
-        Form::VectorExtrinsic => vec!["--vector", "--extrinsic"],
-    }
-}
+use common::{form_flags, run, stderr, stdout};
 
 /// The matrices of a trajectory as decompose's input lines.
 fn input(k: SequenceKind, f: Form, traj: &[[f64; 3]]) -> String {
