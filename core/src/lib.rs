@@ -122,6 +122,8 @@ mod sincos;
 
 #[doc(hidden)]
 pub mod __private;
+#[doc(hidden)]
+pub mod ulps;
 
 pub use angles::{Angles, Combination, Decomposition, Lock, LockAt};
 pub use batch::BatchSequence;

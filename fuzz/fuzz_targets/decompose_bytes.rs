@@ -14,6 +14,7 @@
 
 use libfuzzer_sys::fuzz_target;
 use rotseq::batch::{self, BatchReal};
+use rotseq::ulps::{ulps32, ulps64};
 use rotseq::{Form, Real, SequenceKind, check_rotation};
 
 fn floats<T: Copy, const W: usize>(data: &[u8], from: fn([u8; W]) -> T) -> Option<[[T; 3]; 3]> {
@@ -63,24 +64,6 @@ fn one<T: BatchReal>(m: &[[T; 3]; 3], kind: SequenceKind, form: Form) {
         }
         Err(e) => assert!(!e.to_string().is_empty()),
     }
-}
-
-/// Distance in ulp through the ordered integer images (0.0 and -0.0 are
-/// 0 apart).
-fn ulps64(a: f64, b: f64) -> u64 {
-    let key = |x: f64| {
-        let i = x.to_bits() as i64;
-        if i < 0 { i64::MIN - i } else { i }
-    };
-    key(a).abs_diff(key(b))
-}
-
-fn ulps32(a: f32, b: f32) -> u32 {
-    let key = |x: f32| {
-        let i = x.to_bits() as i32;
-        if i < 0 { i32::MIN - i } else { i }
-    };
-    key(a).abs_diff(key(b))
 }
 
 fn atan2_bounds(m64: Option<[[f64; 3]; 3]>, m32: Option<[[f32; 3]; 3]>) {

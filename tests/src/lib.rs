@@ -170,25 +170,10 @@ pub fn axis_indices(k: rotseq::SequenceKind) -> [usize; 3] {
     k.axes().map(|a| a as usize)
 }
 
-/// Distance in units in the last place, through the ordered integer
-/// images of the floats (so 0.0 and -0.0 are 0 apart, and the count is
-/// exact across binades and signs).
-pub fn ulps64(a: f64, b: f64) -> u64 {
-    let key = |x: f64| {
-        let i = x.to_bits() as i64;
-        if i < 0 { i64::MIN - i } else { i }
-    };
-    key(a).abs_diff(key(b))
-}
-
-/// [`ulps64`] in single precision.
-pub fn ulps32(a: f32, b: f32) -> u32 {
-    let key = |x: f32| {
-        let i = x.to_bits() as i32;
-        if i < 0 { i32::MIN - i } else { i }
-    };
-    key(a).abs_diff(key(b))
-}
+/// Distance in units in the last place (0.0 and -0.0 are 0 apart), in
+/// double and single precision: rotseq's own, which its unit tests and the
+/// fuzz targets use too.
+pub use rotseq::ulps::{ulps32, ulps64};
 
 /// `check_rotation`'s contract written out plainly, as the checks were
 /// before any fast path (the reference of the `properties` and

@@ -221,21 +221,7 @@ mod tests {
     use super::*;
     use crate::batch::SimdLevel;
     use crate::batch::x86::{F32x8, F32x16, F64x4, F64x8};
-
-    fn ulps64(a: f64, b: f64) -> u64 {
-        let key = |x: f64| {
-            let i = x.to_bits() as i64;
-            if i < 0 { i64::MIN - i } else { i }
-        };
-        key(a).abs_diff(key(b))
-    }
-    fn ulps32(a: f32, b: f32) -> u32 {
-        let key = |x: f32| {
-            let i = x.to_bits() as i32;
-            if i < 0 { i32::MIN - i } else { i }
-        };
-        key(a).abs_diff(key(b))
-    }
+    use crate::ulps::{ulps32, ulps64};
 
     /// Arguments: a grid over 8 turns, the doubles around every k pi/2
     /// below the bound, the nearest one (29 pi/2, 2^-60.5 away), zeros,
