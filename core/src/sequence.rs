@@ -1,5 +1,5 @@
 //! The [`Sequence`] trait that every generated sequence type implements,
-//! and the run-time [`SequenceKind`](crate::SequenceKind)'s parsing.
+//! and the run-time [`SequenceKind`]'s parsing.
 
 use crate::check::{self, RotationError, RotationInput};
 use crate::{

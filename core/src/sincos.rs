@@ -93,7 +93,7 @@ fn quadrant(x: f64) -> (f64, u64) {
 }
 
 /// cos(q pi/2) and sin(q pi/2) by quadrant: sin(r + q pi/2) = sin r
-/// COS_Q[q] + cos r SIN_Q[q], and cos likewise; every product is exact
+/// `COS_Q[q]` + cos r `SIN_Q[q]`, and cos likewise; every product is exact
 /// (by 0 or +-1), so this is the quadrant's swap and signs without a branch.
 const COS_Q: [f64; 4] = [1.0, 0.0, -1.0, 0.0];
 const SIN_Q: [f64; 4] = [0.0, 1.0, 0.0, -1.0];

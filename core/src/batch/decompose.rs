@@ -10,9 +10,9 @@
 use super::lanes::Lanes;
 use crate::{Combination, Real};
 
-/// [`Real::atan2_poly`](crate::Real::atan2_poly) mapped into (-pi, pi], on lanes: the
-/// polynomial kernel ([`Lanes::atan2_poly`]) mapped into (-pi, pi] the same
-/// way, where the kernel gives -pi as libm does.
+/// [`Real::atan2_poly`] mapped into (-pi, pi], on lanes: the polynomial
+/// kernel ([`Lanes::atan2_poly`]) mapped into (-pi, pi] the same way, where
+/// the kernel gives -pi as libm does.
 #[inline(always)]
 fn atan2_lanes_in_range<L: Lanes>(y: L, x: L) -> L {
     let a = y.atan2_poly(x);

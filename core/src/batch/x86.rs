@@ -1393,7 +1393,8 @@ macro_rules! accepts_f64 {
         }
 
         /// The generic lane test alone over `input` (`accepted_generic`'s
-        /// operations): the second test of [`$accepted`], and what the
+        /// operations): the second test of the accepting function above
+        /// (`accepted_f64`, `accepted_f64_512`), and what the
         /// checked decomposition runs on a block its fused certificate did
         /// not accept whole.
         ///
@@ -1406,11 +1407,12 @@ macro_rules! accepts_f64 {
         }
 
         /// The checked decomposition of one block on these lanes: the
-        /// decomposition loop with the first accepting test of [`$accepted`]
-        /// fused into it (the certificate where the tolerance is in its
-        /// proven range, else the generic test). `out` is what the
-        /// unchecked loop writes; true only if `check_rotation` accepts
-        /// every matrix, false when the test did not accept them all.
+        /// decomposition loop with the first test of the accepting function
+        /// above (`accepted_f64`, `accepted_f64_512`) fused into it (the
+        /// certificate where the tolerance is in its proven range, else the
+        /// generic test). `out` is what the unchecked loop writes; true only
+        /// if `check_rotation` accepts every matrix, false when the test did
+        /// not accept them all.
         ///
         /// # Safety
         /// The lanes' features must be available; `input` and `out` have
