@@ -393,79 +393,62 @@ fn to64(m: &M3f) -> M3 {
     m.map(|r| r.map(f64::from))
 }
 
-/// f32's lane test is the generic one (`accepted_f32*` in
-/// `core/src/batch/x86.rs`): a deviation of 0.9 t in any one entry of
-/// M M^T - I accepted at every level, alone and in a slice; the same
-/// construction at 1.1 t refused by `check_rotation` and by every level.
-#[test]
-fn f32_lanes_accept_a_deviation_just_inside_the_tolerance() {
-    for t in [1e-5f32, 1e-4, 1e-3, 0.01, 0.1] {
-        let tf = f64::from(t);
-        let cases = generic_cases(tf, 0.9, to32, to64);
-        let ms: Vec<M3f> = cases.iter().map(|c| c.0).collect();
-        for level in LEVELS {
-            for (m, what) in &cases {
-                assert!(f32::accepted_slice_at(level, &[*m], t), "{level:?} {what}");
-            }
-            assert!(f32::accepted_slice_at(level, &ms, t), "{level:?} {t:e}");
-            assert_eq!(batch::check_rotations_at(level, &ms, t), Ok(()));
+/// The generic lane test at every level against `check_rotation`, for
+/// matrices of type `T` (`to` rounds a construction to it, `back` reads it
+/// as f64 for the independent deviation): each entry of M M^T - I alone
+/// at 0.9 t accepted, alone and in a slice, and by the batch check; the
+/// same construction at 1.1 t refused by `check_rotation` and by every
+/// level.
+fn generic_boundary<T: BatchReal>(t: T, to: fn(&M3) -> [[T; 3]; 3], back: fn(&[[T; 3]; 3]) -> M3) {
+    let tf = t.to_f64();
+    let cases = generic_cases(tf, 0.9, to, back);
+    let ms: Vec<[[T; 3]; 3]> = cases.iter().map(|c| c.0).collect();
+    for level in LEVELS {
+        for (m, what) in &cases {
+            assert!(T::generic_slice_at(level, &[*m], t), "{level:?} {what}");
+            assert!(T::accepted_slice_at(level, &[*m], t), "{level:?} {what}");
         }
-        for (b, base) in bases().iter().enumerate() {
-            for k in 0..6 {
-                let what = format!("f32 t {t:e}, base {b}, entry {k} at 1.1 t");
-                let m = to32(&at_deviation(|s| generic_move(base, k, s), tf, &what));
-                // Rounded to f32: within 0.2% of 1.1 t still.
-                assert!(deviation(&to64(&m)) > 1.09 * tf, "{what}");
-                assert!(
-                    matches!(
-                        check_rotation(&m, t),
-                        Err(RotationError::NotOrthonormal { .. })
-                    ),
-                    "{what}: {:?}",
-                    check_rotation(&m, t)
-                );
-                for level in LEVELS {
-                    assert!(!f32::accepted_slice_at(level, &[m], t), "{level:?} {what}");
-                }
+        assert!(T::generic_slice_at(level, &ms, t), "{level:?} {tf:e}");
+        assert!(T::accepted_slice_at(level, &ms, t), "{level:?} {tf:e}");
+        assert_eq!(batch::check_rotations_at(level, &ms, t), Ok(()));
+    }
+    for (b, base) in bases().iter().enumerate() {
+        for k in 0..6 {
+            let what = format!("t {tf:e}, base {b}, entry {k} at 1.1 t");
+            let m = to(&at_deviation(|s| generic_move(base, k, s), tf, &what));
+            // Rounded to f32: within 0.2% of 1.1 t still.
+            assert!(deviation(&back(&m)) > 1.09 * tf, "{what}");
+            assert!(
+                matches!(
+                    check_rotation(&m, t),
+                    Err(RotationError::NotOrthonormal { .. })
+                ),
+                "{what}: {:?}",
+                check_rotation(&m, t)
+            );
+            for level in LEVELS {
+                assert!(!T::generic_slice_at(level, &[m], t), "{level:?} {what}");
+                assert!(!T::accepted_slice_at(level, &[m], t), "{level:?} {what}");
             }
         }
     }
 }
 
+/// f32's lane test is the generic one (`accepted_f32*` in
+/// `core/src/batch/x86.rs`).
+#[test]
+fn f32_lanes_accept_a_deviation_just_inside_the_tolerance() {
+    for t in [1e-5f32, 1e-4, 1e-3, 0.01, 0.1] {
+        generic_boundary(t, to32, to64);
+    }
+}
+
 /// f64's generic lane test (the second test after the certificate, and
-/// the only one outside its range, 0.1 and 0.5 here): 0.9 t accepted at
-/// every level, 1.1 t refused.
+/// the only one outside its range, 0.1 and 0.5 here).
 #[test]
 fn f64_generic_lanes_accept_a_deviation_just_inside_the_tolerance() {
     for t in [1e-12, 1e-9, 1e-6, 1e-3, 0.1, 0.5] {
-        let cases = generic_cases(t, 0.9, |m| *m, |m| *m);
-        let ms: Vec<M3> = cases.iter().map(|c| c.0).collect();
-        for level in LEVELS {
-            for (m, what) in &cases {
-                assert!(f64::generic_slice_at(level, &[*m], t), "{level:?} {what}");
-                assert!(f64::accepted_slice_at(level, &[*m], t), "{level:?} {what}");
-            }
-            assert!(f64::generic_slice_at(level, &ms, t), "{level:?} {t:e}");
-            assert_eq!(batch::check_rotations_at(level, &ms, t), Ok(()));
-        }
-        for (b, base) in bases().iter().enumerate() {
-            for k in 0..6 {
-                let what = format!("t {t:e}, base {b}, entry {k} at 1.1 t");
-                let m = at_deviation(|s| generic_move(base, k, s), t, &what);
-                assert!(
-                    matches!(
-                        check_rotation(&m, t),
-                        Err(RotationError::NotOrthonormal { .. })
-                    ),
-                    "{what}: {:?}",
-                    check_rotation(&m, t)
-                );
-                for level in LEVELS {
-                    assert!(!f64::generic_slice_at(level, &[m], t), "{level:?} {what}");
-                    assert!(!f64::accepted_slice_at(level, &[m], t), "{level:?} {what}");
-                }
-            }
-        }
+        generic_boundary(t, |m| *m, |m| *m);
     }
 }
 
