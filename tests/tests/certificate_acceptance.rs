@@ -322,6 +322,16 @@ fn the_certificate_accepts_values_just_inside_its_limit() {
     }
 }
 
+/// `check_rotation` refuses `m` as not orthonormal (finite, not a
+/// reflection: the deviation is what is past the tolerance).
+fn refused_as_not_orthonormal<T: rotseq::Real>(m: &[[T; 3]; 3], t: T, what: &str) {
+    let got = check_rotation(m, t);
+    assert!(
+        matches!(got, Err(RotationError::NotOrthonormal { .. })),
+        "{what}: {got:?}"
+    );
+}
+
 /// The same constructions scaled until the contract's deviation is 1.1 t:
 /// `check_rotation` refuses each, and no level's certificate, lane test or
 /// batch check accepts one.
@@ -332,14 +342,7 @@ fn the_same_constructions_past_the_tolerance_are_refused() {
             for (name, d) in directions() {
                 let what = format!("t {t:e}, base {b}, {name} scaled to 1.1 t");
                 let m = at_deviation(|s| certificate_move(base, d.map(|x| x * s)), t, &what);
-                assert!(
-                    matches!(
-                        check_rotation(&m, t),
-                        Err(RotationError::NotOrthonormal { .. })
-                    ),
-                    "{what}: {:?}",
-                    check_rotation(&m, t)
-                );
+                refused_as_not_orthonormal(&m, t, &what);
                 for level in LEVELS {
                     assert!(!certified_at(level, &[m], t), "{level:?} {what}");
                     assert!(!f64::accepted_slice_at(level, &[m], t), "{level:?} {what}");
@@ -418,14 +421,7 @@ fn generic_boundary<T: BatchReal>(t: T, to: fn(&M3) -> [[T; 3]; 3], back: fn(&[[
             let m = to(&at_deviation(|s| generic_move(base, k, s), tf, &what));
             // Rounded to f32: within 0.2% of 1.1 t still.
             assert!(deviation(&back(&m)) > 1.09 * tf, "{what}");
-            assert!(
-                matches!(
-                    check_rotation(&m, t),
-                    Err(RotationError::NotOrthonormal { .. })
-                ),
-                "{what}: {:?}",
-                check_rotation(&m, t)
-            );
+            refused_as_not_orthonormal(&m, t, &what);
             for level in LEVELS {
                 assert!(!T::generic_slice_at(level, &[m], t), "{level:?} {what}");
                 assert!(!T::accepted_slice_at(level, &[m], t), "{level:?} {what}");
