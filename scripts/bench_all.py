@@ -224,7 +224,8 @@ def parse_big(lines):
 
 
 def parse_checked_batch(lines):
-    """{matrices: {seq: (unchecked, checked, scalar checked, check alone, checked/unchecked)}}."""
+    """{matrices: {seq: (unchecked, checked, scalar checked, check alone, checked/unchecked,
+    f32 unchecked, f32 checked, f32 checked/unchecked)}}."""
     out, n = {}, None
     for line in lines:
         m = re.match(r"checked batch, (\d+) matrices", line)
@@ -232,10 +233,13 @@ def parse_checked_batch(lines):
             n = int(m.group(1))
             out[n] = {}
             continue
-        m = re.match(r"(\w{3}) \|(.*)\|(.*)$", line)
+        m = re.match(r"(\w{3}) \|([^|]*)\|([^|]*)\|([^|]*)$", line)
         if m and n and m.group(1) in SEQS:
-            a, b = floats(m.group(2)), floats(m.group(3))
-            out[n][m.group(1)] = (a[0], a[1], a[2], a[3], b[0])
+            a, b, c = floats(m.group(2)), floats(m.group(3)), floats(m.group(4))
+            out[n][m.group(1)] = (a[0], a[1], a[2], a[3], b[0], c[0], c[1], c[2])
+        elif n and line[:3] in SEQS:
+            sys.exit(f"{LOG}: section checked_batch: a line without the three groups of columns "
+                     f"(f64 times | ratios | f32): {line!r}: run `python3 scripts/bench_all.py run`")
     return out
 
 
@@ -342,9 +346,9 @@ def render_text(text):
     w(f"| checked <= 1.10x unchecked, every sequence | {span([x for v in chk.values() for x in v], 3)}; "
       f"{within[0]} and {within[1]} of 12 within 1.10 in the two passes; worst {', '.join(worst)} "
       f"| {verdict(all(max(v) <= 1.10 for v in chk.values()))} |")
-    cb_r = {n: [cb[n][q][4] for q in SEQS] for n in sorted(cb)}
+    cb_r = {n: ([cb[n][q][4] for q in SEQS], [cb[n][q][7] for q in SEQS]) for n in sorted(cb)}
     w("| (no target) checked batch / unchecked batch | " + "; ".join(
-        f"{n:,} matrices {span(v, 3)}" for n, v in cb_r.items()) + " | - |")
+        f"{n:,} matrices {span(v, 3)} (f32 {span(v32, 3)})" for n, (v, v32) in cb_r.items()) + " | - |")
     w(f"| batch f64 <= 7 ns in cache | angles layout {span(a_ns)} ns ({sum(x <= 7 for x in a_ns)} of 12); "
       f"`Decomposition` {span(b_ns)} ns ({sum(x <= 7 for x in b_ns)} of 12) "
       f"| {'met with the angles layout' if max(a_ns) <= 7 else '**not met**'}"
@@ -397,16 +401,20 @@ def render_text(text):
         w(f"| angles, AVX2 lanes forced, normal stores | {a2[2]:.2f} | {ang[1]:.2f} | {a2[3]:.3f} |")
     w("")
     w("### Checked batch (`profile checked_batch`: `decompose_batch_checked` against `decompose_batch`, "
-      "tolerance 1e-6, interleaved)")
+      "tolerance 1e-6 (f64) and 1e-4 (f32), interleaved)")
     w("")
     w("ns per matrix; the scalar checked loop is `Sequence::decompose` per matrix, the check alone "
-      "`batch::check_rotations`.")
+      "`batch::check_rotations`; the f32 columns are the same rotations rounded to `[[f32; 3]; 3]`, whose "
+      "lanes run the generic accepting test.")
     w("")
     sizes = sorted(cb)
     table(w, ["seq"] + [c for n in sizes for c in (f"{n:,}: unchecked", "checked", "checked / unchecked",
-                                                    "scalar checked", "check alone")],
+                                                    "scalar checked", "check alone", "f32 unchecked",
+                                                    "f32 checked", "f32 checked / unchecked")],
           ([q] + [c for n in sizes for v in [cb[n][q]] for c in (f"{v[0]:.2f}", f"{v[1]:.2f}", f"{v[4]:.3f}",
-                                                                 f"{v[2]:.2f}", f"{v[3]:.2f}")] for q in SEQS))
+                                                                 f"{v[2]:.2f}", f"{v[3]:.2f}", f"{v[5]:.2f}",
+                                                                 f"{v[6]:.2f}", f"{v[7]:.3f}")]
+           for q in SEQS))
     w("")
     w(f"### Compose (`compose_ratio`: {comp_head.removeprefix('ns per triple, ')})")
     w("")

@@ -20,7 +20,9 @@
 //! the checked batch (`decompose_batch_checked`), the scalar checked loop
 //! (the `checked` body: `Sequence::decompose` per matrix) and the check
 //! alone (`batch::check_rotations`), per sequence, in cache (4096
-//! matrices) and out of cache (1,000,000), both sizes by default.
+//! matrices) and out of cache (1,000,000), both sizes by default; then, in
+//! the same rounds, the unchecked and the checked batch on the same
+//! rotations rounded to f32 (whose lanes run the generic accepting test).
 
 use rotseq::batch::BatchSequence;
 use rotseq::{Sequence, VectorIntrinsic, Zxy};
@@ -590,8 +592,10 @@ fn stream_sizes() {
 
 /// The checked batch against the unchecked batch and the scalar checked
 /// loop, per sequence (vector intrinsic, f64, the default tolerance 1e-6),
-/// on `n` rotations: ns per matrix, minima over interleaved rounds (at
-/// least 200).
+/// on `n` rotations, and the f32 checked batch against the f32 unchecked
+/// batch (the same rotations rounded, f32's default tolerance 1e-4) as the
+/// last columns: ns per matrix, minima over interleaved rounds (at least
+/// 200).
 fn checked_batch(n: usize) {
     let ms = rotseq_benches::rotations(n, 43);
     let rounds = (400_000_000 / (n * 20)).clamp(200, 2000);
@@ -600,7 +604,7 @@ fn checked_batch(n: usize) {
         rotseq::batch::simd_level()
     );
     println!(
-        "seq | unchecked  checked  scalar checked  check alone | checked/unchecked  scalar/checked"
+        "seq | unchecked  checked  scalar checked  check alone | checked/unchecked  scalar/checked | f32 unchecked  f32 checked  f32 checked/unchecked"
     );
     macro_rules! one {
         ($s:ident) => {
@@ -611,10 +615,15 @@ fn checked_batch(n: usize) {
 }
 
 fn checked_batch_one<S: BatchSequence>(ms: &[M3], rounds: usize) {
-    let tol = 1e-6;
+    use rotseq::Real;
+    let tol = f64::DEFAULT_TOLERANCE;
+    let tol32 = f32::DEFAULT_TOLERANCE;
     let n = ms.len();
+    let ms32 = to_f32(ms);
     let mut out = rotseq::batch::buffer::<f64>(n);
     let mut out2 = rotseq::batch::buffer::<f64>(n);
+    let mut out32 = rotseq::batch::buffer::<f32>(n);
+    let mut out32c = rotseq::batch::buffer::<f32>(n);
     let mut sink = 0.0;
     let t = interleaved(
         rounds,
@@ -630,19 +639,32 @@ fn checked_batch_one<S: BatchSequence>(ms: &[M3], rounds: usize) {
             // instructions a matrix instead of 310).
             &mut || sink += checked::<S>(ms),
             &mut || rotseq::batch::check_rotations(black_box(ms), tol).expect("rotations pass"),
+            // f32: no certificate for f32 on the lanes, so these time the
+            // generic accepting test fused into the decomposition.
+            &mut || {
+                S::decompose_batch(VectorIntrinsic, black_box(&ms32), &mut out32).expect("lengths")
+            },
+            &mut || {
+                S::decompose_batch_checked(VectorIntrinsic, black_box(&ms32), &mut out32c, tol32)
+                    .expect("f32 rotations pass")
+            },
         ],
     );
     assert_eq!(out, out2, "checked and unchecked batch differ");
+    assert_eq!(out32, out32c, "f32 checked and unchecked batch differ");
     black_box(sink);
     let ns = t.map(|s| s / n as f64 * 1e9);
     println!(
-        "{} | {:9.2} {:8.2} {:15.2} {:12.2} | {:17.3} {:15.2}",
+        "{} | {:9.2} {:8.2} {:15.2} {:12.2} | {:17.3} {:15.2} | {:13.2} {:12.2} {:21.3}",
         S::NAME,
         ns[0],
         ns[1],
         ns[2],
         ns[3],
         t[1] / t[0],
-        t[2] / t[1]
+        t[2] / t[1],
+        ns[4],
+        ns[5],
+        t[5] / t[4]
     );
 }
