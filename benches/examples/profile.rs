@@ -22,7 +22,8 @@
 //! alone (`batch::check_rotations`), per sequence, in cache (4096
 //! matrices) and out of cache (1,000,000), both sizes by default; then, in
 //! the same rounds, the unchecked and the checked batch on the same
-//! rotations rounded to f32 (whose lanes run the generic accepting test).
+//! rotations rounded to f32 (whose lanes run the cross-product certificate
+//! at f32's default tolerance, as f64's do at its own).
 
 use rotseq::batch::BatchSequence;
 use rotseq::{Sequence, VectorIntrinsic, Zxy};
@@ -639,8 +640,8 @@ fn checked_batch_one<S: BatchSequence>(ms: &[M3], rounds: usize) {
             // instructions a matrix instead of 310).
             &mut || sink += checked::<S>(ms),
             &mut || rotseq::batch::check_rotations(black_box(ms), tol).expect("rotations pass"),
-            // f32: no certificate for f32 on the lanes, so these time the
-            // generic accepting test fused into the decomposition.
+            // f32: the certificate (1e-4 is in f32's range, 2^-15 to
+            // 1/16) fused into the decomposition, as for f64.
             &mut || {
                 S::decompose_batch(VectorIntrinsic, black_box(&ms32), &mut out32).expect("lengths")
             },

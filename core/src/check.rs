@@ -186,7 +186,10 @@ pub(crate) fn accepted_generic<T: Real>(m: &[[T; 3]; 3], tolerance: T) -> bool {
 /// |d1 - 1|^2 + |r2_1 - c_1|^2 + |o01|^2 <= (t/8)^2, the lanes of three
 /// SSE2 pairs: (d0 - 1, d1 - 1), (e6 - c0, e7 - c1), (e8 - c2, o01).
 ///
-/// Why that never accepts what [`refusal`] refuses (u = 2^-53):
+/// Why that never accepts what [`refusal`] refuses (u = 2^-53; the steps
+/// use only t >= 512u and t <= 1/16, so the batch lanes' version,
+/// `certificate` in `core/src/batch/checked.rs`, reuses them for f32 with
+/// u = 2^-24 and t in [2^-15, 1/16]):
 /// * a NaN or infinity anywhere makes a lane's sum NaN or infinite, which
 ///   `<=` refuses: an entry of row 0 or 1 enters c0 or c1 (e0, e3 in c1;
 ///   e1, e4 in c0; e2, e5 in both), and a non-finite operand makes its

@@ -8,15 +8,19 @@
 //! them; and the same constructions just past the contract's limit (the
 //! tolerance itself) must be refused.
 //!
-//! The f64 certificate (`certificate` in `core/src/batch/checked.rs`, six
-//! values in two lanes of three squares against (t/8)^2) is reached alone
+//! The lanes' certificate (`certificate` in `core/src/batch/checked.rs`,
+//! six values in two lanes of three squares against (t/8)^2, for f64 with
+//! t in [2^-44, 1/16] and for f32 with t in [2^-15, 1/16]) is reached alone
 //! through the fused test of the checked decomposition,
 //! `BatchReal::decompose_block_checked_at` (true only if the first test
 //! accepts every matrix): `accepted_slice_at` follows a refusal of the
 //! certificate with the generic test, which accepts these matrices anyway,
 //! so it would not notice a too strict certificate. At the scalar level the
-//! fused test is `check_rotation`'s own SSE2 certificate. The generic test
-//! (f32's only lane test, and f64's second one and outside the
+//! fused test is `check_rotation`'s own accepting test (for f64 its SSE2
+//! certificate; for f32 the generic test, which accepts these too). The
+//! f32 constructions are rounded to f32 and their values computed from
+//! the f32 entries (exact in f64: their products are) in double-double.
+//! The generic test (the second lane test, and the only one outside the
 //! certificate's range) is held to its own limit: a deviation of 0.9 t
 //! accepted. Accuracy only: no timing here.
 
@@ -201,13 +205,14 @@ fn at_deviation(build: impl Fn(f64) -> M3, t: f64, what: &str) -> M3 {
     m
 }
 
-/// A matrix the certificate must accept, with what it is for messages.
-struct Case {
-    m: M3,
+/// A matrix the certificate must accept (of type `M`: f64 or f32 entries),
+/// with what it is for messages.
+struct Case<M> {
+    m: M,
     what: String,
 }
 
-/// The f64 constructions for tolerance `t` at the certificate's limit:
+/// The constructions for tolerance `t` at the certificate's limit:
 /// each value alone at +-0.9 t/8 (its lane sum 0.81 (t/8)^2), and each
 /// lane's three values at +-sqrt(0.3) t/8 (the lane sum 0.9 (t/8)^2),
 /// lane A, lane B, and both; as unit directions, to be scaled by t/8.
@@ -245,19 +250,41 @@ fn directions() -> Vec<(String, [f64; 6])> {
 /// Below 1e-12 (t/8 a few hundred ulps of 1 or less) only on the exact
 /// bases: a composed rotation's few ulps, and the entries' roundings, are
 /// then more than that 1%.
-fn certificate_cases(t: f64) -> Vec<Case> {
+fn certificate_cases(t: f64) -> Vec<Case<M3>> {
+    let exact_only = if t < 1e-12 { 24 } else { usize::MAX };
+    certificate_cases_as(t, exact_only, 0.01, |m| *m, |m| *m)
+}
+
+/// [`certificate_cases`] rounded to f32 (`to32`), the values computed from
+/// the f32 entries: within 2% of t/8 of their sizes (the entries'
+/// rounding, 2^-25 of 1, is 0.24% of t/8 at t = 1e-4, a few of them
+/// more: measured within 1%, not 0.5%), the lane sums within 4% of theirs
+/// and below 0.92 (t/8)^2. Every base: t/8 >= 2^-18 is 128 ulps of 1 in f32.
+fn certificate_cases32(t: f32) -> Vec<Case<M3f>> {
+    certificate_cases_as(f64::from(t), usize::MAX, 0.02, to32, to64)
+}
+
+/// The constructions on the first `bases` bases, rounded by `round`, each
+/// value (exactly, from the entries as `back` reads them) within `off` t/8
+/// of its size and each lane sum within 2 `off` (t/8)^2 of its own and
+/// below 0.92 (t/8)^2.
+fn certificate_cases_as<M>(
+    t: f64,
+    bases_used: usize,
+    off: f64,
+    round: impl Fn(&M3) -> M,
+    back: impl Fn(&M) -> M3,
+) -> Vec<Case<M>> {
     let unit = t / 8.0;
     let mut cases = Vec::new();
-    let exact_only = if t < 1e-12 { 24 } else { usize::MAX };
-    for (b, base) in bases().iter().enumerate().take(exact_only) {
+    for (b, base) in bases().iter().enumerate().take(bases_used) {
         for (name, d) in directions() {
-            let m = certificate_move(base, d.map(|x| x * unit));
+            let m = round(&certificate_move(base, d.map(|x| x * unit)));
             let what = format!("t {t:e}, base {b}, {name}");
-            let v = values(&m);
+            let v = values(&back(&m));
             for k in 0..6 {
-                let off = (v[k] / unit - d[k]).abs();
                 assert!(
-                    off < 0.01,
+                    (v[k] / unit - d[k]).abs() < off,
                     "construction: {what}: {} = {:.5} t/8, want {:+.5}",
                     NAMES[k],
                     v[k] / unit,
@@ -268,7 +295,7 @@ fn certificate_cases(t: f64) -> Vec<Case> {
             for (l, lane) in LANES.iter().enumerate() {
                 let want: f64 = lane.iter().map(|&k| d[k] * d[k]).sum();
                 assert!(
-                    (sums[l] - want).abs() < 0.02 && sums[l] < 0.92,
+                    (sums[l] - want).abs() < 2.0 * off && sums[l] < 0.92,
                     "construction: {what}: lane sum {l} {:.5} (t/8)^2, want {want:.3}",
                     sums[l]
                 );
@@ -280,13 +307,11 @@ fn certificate_cases(t: f64) -> Vec<Case> {
 }
 
 /// The certificate alone at `level` over `ms`: the checked decomposition's
-/// fused first test (the lanes' `certificate` for f64 in its range; the
-/// scalar level's `check_rotation` accepting test).
-fn certified_at(level: SimdLevel, ms: &[M3], t: f64) -> bool {
-    let mut out = batch::buffer::<f64>(ms.len());
-    <f64 as BatchReal>::decompose_block_checked_at::<Zxy, VectorIntrinsic>(
-        level, ms, &mut out, false, t,
-    )
+/// fused first test (the lanes' `certificate` in its range; the scalar
+/// level's `check_rotation` accepting test).
+fn certified_at<T: BatchReal>(level: SimdLevel, ms: &[[[T; 3]; 3]], t: T) -> bool {
+    let mut out = batch::buffer::<T>(ms.len());
+    T::decompose_block_checked_at::<Zxy, VectorIntrinsic>(level, ms, &mut out, false, t)
 }
 
 /// Every level's certificate accepts every matrix just inside its limit,
@@ -346,6 +371,73 @@ fn the_same_constructions_past_the_tolerance_are_refused() {
                 for level in LEVELS {
                     assert!(!certified_at(level, &[m], t), "{level:?} {what}");
                     assert!(!f64::accepted_slice_at(level, &[m], t), "{level:?} {what}");
+                    assert_eq!(
+                        batch::check_rotations_at(level, &[m], t).map_err(|r| r.error),
+                        check_rotation(&m, t),
+                        "{level:?} {what}"
+                    );
+                }
+            }
+        }
+    }
+}
+
+/// Tolerances in f32's certificate range [2^-15, 1/16] where the f32
+/// rounding of the constructions stays within 2% of t/8: the default
+/// (1e-4) up to the high end.
+const CERT_TOLERANCES32: [f32; 4] = [1e-4, 1e-3, 0.01, 0.0625];
+
+/// f32's lanes run the certificate too: every level's fused test accepts
+/// every f32 matrix just inside its limit, alone and the whole slice, and
+/// so do the lanes' full accepting test, the batch check and
+/// `check_rotation`.
+#[test]
+fn the_f32_certificate_accepts_values_just_inside_its_limit() {
+    for t in CERT_TOLERANCES32 {
+        let cases = certificate_cases32(t);
+        let ms: Vec<M3f> = cases.iter().map(|c| c.m).collect();
+        for level in LEVELS {
+            for c in &cases {
+                assert!(
+                    certified_at(level, &[c.m], t),
+                    "{level:?} f32: the certificate refused {} (values {:?} t/8)",
+                    c.what,
+                    values(&to64(&c.m)).map(|x| x / (f64::from(t) / 8.0))
+                );
+            }
+            assert!(
+                certified_at(level, &ms, t),
+                "{level:?} f32 t {t:e}: the slice"
+            );
+            assert!(f32::accepted_slice_at(level, &ms, t), "{level:?} f32 {t:e}");
+            assert_eq!(batch::check_rotations_at(level, &ms, t), Ok(()));
+        }
+        for c in &cases {
+            assert_eq!(check_rotation(&c.m, t), Ok(()), "f32 {}", c.what);
+        }
+    }
+}
+
+/// The f32 constructions scaled until the contract's deviation is 1.1 t
+/// (at least 1.09 t once rounded to f32): `check_rotation` refuses each,
+/// and no level's certificate, lane test or batch check accepts one.
+#[test]
+fn the_same_f32_constructions_past_the_tolerance_are_refused() {
+    for t in CERT_TOLERANCES32 {
+        let tf = f64::from(t);
+        for (b, base) in bases().iter().enumerate() {
+            for (name, d) in directions() {
+                let what = format!("f32 t {t:e}, base {b}, {name} scaled to 1.1 t");
+                let m = to32(&at_deviation(
+                    |s| certificate_move(base, d.map(|x| x * s)),
+                    tf,
+                    &what,
+                ));
+                assert!(deviation(&to64(&m)) > 1.09 * tf, "{what}");
+                refused_as_not_orthonormal(&m, t, &what);
+                for level in LEVELS {
+                    assert!(!certified_at(level, &[m], t), "{level:?} {what}");
+                    assert!(!f32::accepted_slice_at(level, &[m], t), "{level:?} {what}");
                     assert_eq!(
                         batch::check_rotations_at(level, &[m], t).map_err(|r| r.error),
                         check_rotation(&m, t),
@@ -430,8 +522,8 @@ fn generic_boundary<T: BatchReal>(t: T, to: fn(&M3) -> [[T; 3]; 3], back: fn(&[[
     }
 }
 
-/// f32's lane test is the generic one (`accepted_f32*` in
-/// `core/src/batch/x86.rs`).
+/// f32's generic lane test (the second test after the certificate, and
+/// the only one outside its range [2^-15, 1/16], 1e-5 and 0.1 here).
 #[test]
 fn f32_lanes_accept_a_deviation_just_inside_the_tolerance() {
     for t in [1e-5f32, 1e-4, 1e-3, 0.01, 0.1] {

@@ -108,19 +108,20 @@ impl From<Refused> for CheckedBatchError {
 /// block where some matrix was not accepted is checked matrix by matrix
 /// with [`check_rotation`]. The lane tests, each proven never to accept
 /// what `check_rotation` refuses:
-/// - f64, `tolerance` in [2^-44, 1/16]: first the cross-product
-///   certificate of `check_rotation`'s SSE2 test (`accepted_f64` in
-///   `core/src/check.rs`: rows 0 and 1 orthonormal and row 2 their cross
-///   product to within an eighth of the tolerance), computed with fused
-///   multiply-adds (the rounding bounds that proof needs are shown at the
-///   lane version, `certificate` in `core/src/batch/checked.rs`), then, for a block it
-///   did not accept whole, the entries of M M^T and the determinant
-///   (`accepted_generic`), which measured rotations with noise between an
-///   eighth of the tolerance and the tolerance pass;
-/// - f64 outside that range, and f32: the entries of M M^T and the
-///   determinant (`accepted_generic`'s operations, the same IEEE
-///   operations in the same order, so its proof applies lane by lane),
-///   proven there for every tolerance.
+/// - `tolerance` in [2^-44, 1/16] for f64, [2^-15, 1/16] for f32: first
+///   the cross-product certificate of `check_rotation`'s SSE2 test
+///   (`accepted_f64` in `core/src/check.rs`: rows 0 and 1 orthonormal and
+///   row 2 their cross product to within an eighth of the tolerance),
+///   computed with fused multiply-adds (the rounding bounds that proof
+///   needs, for both types, are shown at the lane version, `certificate`
+///   in `core/src/batch/checked.rs`), then, for a block it did not accept
+///   whole, the entries of M M^T and the determinant (`accepted_generic`),
+///   which measured rotations with noise between an eighth of the
+///   tolerance and the tolerance pass;
+/// - outside that range: the entries of M M^T and the determinant
+///   (`accepted_generic`'s operations, the same IEEE operations in the
+///   same order, so its proof applies lane by lane), proven there for
+///   every tolerance.
 ///
 /// Without the lanes (another CPU) the test is the scalar accepting test
 /// of `check_rotation` itself, then the generic one, each folded over the
@@ -242,9 +243,9 @@ pub fn decompose_batch_checked_at<S: BatchSequence, F: FormSpec, T: BatchReal>(
 /// noise between an eighth of the tolerance and the tolerance, where the
 /// certificate does not), then, if that does not accept it whole either,
 /// [`check_rotation`] matrix by matrix (the answer). Where the fused test
-/// was the generic one (f32, f64 outside the certificate's range), its
-/// second run here repeats it: only on blocks it refused, where the
-/// per-matrix check follows anyway.
+/// was the generic one (outside the certificate's range), its second run
+/// here repeats it: only on blocks it refused, where the per-matrix check
+/// follows anyway.
 #[cold]
 #[inline(never)]
 fn not_accepted<T: BatchReal>(
@@ -283,38 +284,75 @@ pub(crate) fn generic_scalar<T: BatchReal>(ms: &[[[T; 3]; 3]], tolerance: T) -> 
         .fold(true, |ok, m| ok & accepted_generic(m, tolerance))
 }
 
-/// The squared limit of the cross-product certificate for `tolerance`, as
-/// `check_rotation`'s SSE2 test computes it ((tolerance / 8)^2), or `None`
-/// outside the tolerances that test is proven for.
+/// The element types the lanes' cross-product certificate ([`certificate`])
+/// runs on, with the tolerances its proof covers for each.
+pub(crate) trait CertificateRange: crate::Real {
+    /// The tolerances t the certificate is proven for: t >= 512u (so the
+    /// lanes' few roundings, some u each, are small against t) and
+    /// t <= 1/16 (so the squares of the deviations are small against
+    /// them), u the unit roundoff.
+    const RANGE: (Self, Self);
+}
+
+/// u = 2^-53: 2^-44 to 1/16, the range of `check_rotation`'s SSE2 test
+/// (`check::sse2::RANGE`), whose proof the certificate's builds on.
+#[cfg(target_arch = "x86_64")]
+impl CertificateRange for f64 {
+    const RANGE: (f64, f64) = crate::check::sse2::RANGE;
+}
+
+/// u = 2^-24: 2^-15 (about 3.1e-5) to 1/16; f32's default tolerance,
+/// 1e-4, is in it.
+#[cfg(target_arch = "x86_64")]
+impl CertificateRange for f32 {
+    const RANGE: (f32, f32) = (1.0 / 32_768.0, 0.0625);
+}
+
+/// The squared limit of the cross-product certificate for `tolerance`
+/// ((tolerance / 8)^2, as `check_rotation`'s SSE2 test computes it for
+/// f64), or `None` outside the tolerances it is proven for
+/// ([`CertificateRange::RANGE`]; NaN included).
 #[cfg(target_arch = "x86_64")]
 #[inline(always)]
-pub(crate) fn certificate_limit2(tolerance: f64) -> Option<f64> {
-    let (lo, hi) = crate::check::sse2::RANGE;
-    let limit = tolerance * 0.125;
+pub(crate) fn certificate_limit2<T: CertificateRange>(tolerance: T) -> Option<T> {
+    let (lo, hi) = T::RANGE;
+    // Exact: a power of two, and t/8 >= 2^-18 is far from underflow, as
+    // is its square (2^-36 at least).
+    let limit = tolerance * T::from_f64(0.125);
     ((tolerance >= lo) & (tolerance <= hi)).then_some(limit * limit)
 }
 
 /// The cross-product certificate of `check_rotation`'s SSE2 test
-/// (`accepted_f64` in `core/src/check.rs`) on lanes of matrices, one
-/// matrix per lane, with fused multiply-adds (every lane level has FMA):
-/// the same six values as there, with c = r0 x r1,
+/// (`accepted_f64` in `core/src/check.rs`) on lanes of matrices, f64 or
+/// f32, one matrix per lane, with fused multiply-adds (every lane level
+/// has FMA): the same six values as there, with c = r0 x r1,
 /// d0 - 1, d1 - 1, o01 = r0 . r1, and e6 - c0, e7 - c1, e8 - c2, in two
 /// sums of three squares, lane A |d0 - 1|^2 + |e6 - c0|^2 + |e8 - c2|^2,
 /// lane B |d1 - 1|^2 + |e7 - c1|^2 + |o01|^2, each against `limit2`
 /// ((tolerance / 8)^2, from [`certificate_limit2`]): 30 operations a lane
 /// step against 42 with separate products and sums.
 ///
-/// Why it never accepts what `check_rotation`'s ordered checks refuse: the
-/// proof at `accepted_f64` needs only that an accepted lane has every
-/// entry finite and, in exact arithmetic, |d0 - 1|, |d1 - 1|, |o01| <=
-/// t/8 + 4u and |e6 - c0|, |e7 - c1|, |e8 - c2| <= t/8 + 6u (u = 2^-53,
-/// t >= 2^-44 = 512u); the rest of it is about exact values. Here:
+/// Why it never accepts what `check_rotation`'s ordered checks refuse, for
+/// both types: u is the unit roundoff of the lane type (2^-53 for f64,
+/// 2^-24 for f32) and t is in [`CertificateRange::RANGE`], [512u, 1/16]
+/// (f64 [2^-44, 1/16], f32 [2^-15, 1/16]). The proof at `accepted_f64`
+/// is in units of u and uses only t >= 512u and t <= 1/16, so it holds
+/// for f32 as written once its two premises hold: an accepted lane has
+/// every entry finite and, in exact arithmetic, |d0 - 1|, |d1 - 1|,
+/// |o01| <= t/8 + 4u and |e6 - c0|, |e7 - c1|, |e8 - c2| <= t/8 + 6u; and
+/// `check_rotation`'s ordered checks (`refusal`) run in the matrix's own
+/// type, so their dots are within 4u of exact with that type's u. Here:
 /// * every entry enters a value squared (e0..e5 in d0 - 1 or d1 - 1) or as
 ///   the addend of a residual (e6, e7, e8), so a NaN or infinity makes a
-///   lane's sum NaN or infinite, which `<=` refuses;
+///   lane's sum NaN or infinite, which `<=` refuses; so does an overflow
+///   (large finite entries, nearer for f32): an infinite product or
+///   partial stays infinite or NaN through every later sum, product and
+///   square, never finite again;
 /// * a sum accepted in floating point (three roundings of non-negative
-///   terms, and limit2 = (t/8)^2 rounded once) bounds each computed value
-///   by t/8 (1 + 3u);
+///   terms, and limit2 = (t/8)^2 rounded once, a normal number for both
+///   types: at least 2^-36) bounds each computed value by t/8 (1 + 3u); a
+///   square that underflows is of a value below 2^-63 (f32), far below
+///   t/8;
 /// * d0 - 1 is fma(e2, e2, fma(e1, e1, fma(e0, e0, -1))): three roundings,
 ///   of partial values in [-1, t/8 + 4u] (squares only add), so within 3u
 ///   of the exact value; o01 = fma(e2, e5, fma(e1, e4, e0 e3)): partials
@@ -322,8 +360,9 @@ pub(crate) fn certificate_limit2(tolerance: f64) -> Option<f64> {
 ///   1 + t/8 + 4u), within 2.1u; each residual, e.g.
 ///   fma(e2, e4, e6) - e1 e5 for e6 - c0, has the product e1 e5 (at most
 ///   1.01) and the partial e6 + e2 e4 (at most 1.1, since the residual is
-///   small) rounded, and the residual itself: within 2.2u. So the bounds
-///   hold, with room.
+///   small) rounded, and the residual itself: within 2.2u. Subnormal
+///   entries or results add at most half the smallest subnormal (2^-150
+///   for f32) a rounding, far below u. So the bounds hold, with room.
 #[cfg_attr(not(target_arch = "x86_64"), allow(dead_code))]
 #[inline(always)]
 pub(crate) fn certificate<L: Lanes>(m: &[[L; 3]; 3], limit2: L) -> L::Mask {

@@ -282,8 +282,7 @@ pub trait BatchReal: Real + Send + Sync + sealed::Sealed {
     /// The generic accepting test alone (`accepted_generic`'s operations)
     /// over `ms` on the lanes of `level`, as
     /// [`BatchReal::accepted_slice_at`]: the second test of a block the
-    /// checked decomposition's fused test did not accept whole. For f32
-    /// that is [`BatchReal::accepted_slice_at`] itself.
+    /// checked decomposition's fused test did not accept whole.
     #[doc(hidden)]
     fn generic_slice_at(level: SimdLevel, ms: &[[[Self; 3]; 3]], tolerance: Self) -> bool;
     /// [`BatchReal::decompose_block_at`] with the first accepting test of
@@ -552,8 +551,8 @@ batch_real!(
     compose_f32_512,
     accepted_f32,
     accepted_f32_512,
-    accepted_f32,
-    accepted_f32_512,
+    generic_f32,
+    generic_f32_512,
     checked_f32,
     checked_f32_512
 );

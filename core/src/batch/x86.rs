@@ -1368,23 +1368,28 @@ macro_rules! every_block {
     }};
 }
 
-macro_rules! accepts_f64 {
+/// The accepting functions of the checked batch for element type `$t`
+/// on lanes `$name` (`$n` matrices a step), the same structure for f64
+/// and f32: the cross-product certificate where the tolerance is in its
+/// proven range (`checked::certificate_limit2`), then the generic test,
+/// then (in the caller) `check_rotation` per matrix.
+macro_rules! accepts {
     (
-        $feat:literal, $accepted:ident, $generic:ident, $checked:ident, $decompose:ident,
-        $name:ident, $n:literal
+        $t:ty, $feat:literal, $accepted:ident, $generic:ident, $checked:ident,
+        $decompose:ident, $name:ident, $n:literal
     ) => {
-        /// The accepting test of `batch::check_rotations` for f64 on these
-        /// lanes: the cross-product certificate where the tolerance is in
-        /// its proven range, then (for a slice it did not accept whole) the
+        /// The accepting test of `batch::check_rotations` on these lanes:
+        /// the cross-product certificate where the tolerance is in its
+        /// proven range, then (for a slice it did not accept whole) the
         /// generic test; true only if `check_rotation` accepts every matrix.
         ///
         /// # Safety
         /// The lanes' features must be available.
         #[target_feature(enable = $feat)]
-        pub(super) unsafe fn $accepted(input: &[[[f64; 3]; 3]], tolerance: f64) -> bool {
+        pub(super) unsafe fn $accepted(input: &[[[$t; 3]; 3]], tolerance: $t) -> bool {
             if let Some(limit2) = checked::certificate_limit2(tolerance) {
                 let b = $name::splat(limit2);
-                if every_block!(input, $name, f64, $n, |m| checked::certificate(&m, b)) {
+                if every_block!(input, $name, $t, $n, |m| checked::certificate(&m, b)) {
                     return true;
                 }
             }
@@ -1393,36 +1398,34 @@ macro_rules! accepts_f64 {
         }
 
         /// The generic lane test alone over `input` (`accepted_generic`'s
-        /// operations): the second test of the accepting function above
-        /// (`accepted_f64`, `accepted_f64_512`), and what the
-        /// checked decomposition runs on a block its fused certificate did
-        /// not accept whole.
+        /// operations): the second test of the accepting function above,
+        /// and what the checked decomposition runs on a block its fused
+        /// test did not accept whole.
         ///
         /// # Safety
         /// The lanes' features must be available.
         #[target_feature(enable = $feat)]
-        pub(super) unsafe fn $generic(input: &[[[f64; 3]; 3]], tolerance: f64) -> bool {
+        pub(super) unsafe fn $generic(input: &[[[$t; 3]; 3]], tolerance: $t) -> bool {
             let t = $name::splat(tolerance);
-            every_block!(input, $name, f64, $n, |m| checked::generic(&m, t))
+            every_block!(input, $name, $t, $n, |m| checked::generic(&m, t))
         }
 
         /// The checked decomposition of one block on these lanes: the
         /// decomposition loop with the first test of the accepting function
-        /// above (`accepted_f64`, `accepted_f64_512`) fused into it (the
-        /// certificate where the tolerance is in its proven range, else the
-        /// generic test). `out` is what the unchecked loop writes; true only
-        /// if `check_rotation` accepts every matrix, false when the test did
-        /// not accept them all.
+        /// above fused into it (the certificate where the tolerance is in
+        /// its proven range, else the generic test). `out` is what the
+        /// unchecked loop writes; true only if `check_rotation` accepts
+        /// every matrix, false when the test did not accept them all.
         ///
         /// # Safety
         /// The lanes' features must be available; `input` and `out` have
         /// equal lengths.
         #[target_feature(enable = $feat)]
         pub(super) unsafe fn $checked<S: BatchSequence, F: LaneForm>(
-            input: &[[[f64; 3]; 3]],
-            out: &mut [Decomposition<f64>],
+            input: &[[[$t; 3]; 3]],
+            out: &mut [Decomposition<$t>],
             far: bool,
-            tolerance: f64,
+            tolerance: $t,
         ) -> bool {
             let all = $name::ZERO.le($name::ZERO);
             // SAFETY (both): the same features; equal lengths.
@@ -1443,45 +1446,8 @@ macro_rules! accepts_f64 {
     };
 }
 
-macro_rules! accepts_f32 {
-    ($feat:literal, $accepted:ident, $checked:ident, $decompose:ident, $name:ident, $n:literal) => {
-        /// The accepting test of `batch::check_rotations` for f32 on these
-        /// lanes: the generic test (`accepted_generic`'s operations); true
-        /// only if `check_rotation` accepts every matrix.
-        ///
-        /// # Safety
-        /// The lanes' features must be available.
-        #[target_feature(enable = $feat)]
-        pub(super) unsafe fn $accepted(input: &[[[f32; 3]; 3]], tolerance: f32) -> bool {
-            let t = $name::splat(tolerance);
-            every_block!(input, $name, f32, $n, |m| checked::generic(&m, t))
-        }
-
-        /// The checked decomposition of one block on these lanes: the
-        /// decomposition loop with the generic test fused into it, as
-        /// for f64.
-        ///
-        /// # Safety
-        /// The lanes' features must be available; `input` and `out` have
-        /// equal lengths.
-        #[target_feature(enable = $feat)]
-        pub(super) unsafe fn $checked<S: BatchSequence, F: LaneForm>(
-            input: &[[[f32; 3]; 3]],
-            out: &mut [Decomposition<f32>],
-            far: bool,
-            tolerance: f32,
-        ) -> bool {
-            let test = Generic {
-                tolerance: $name::splat(tolerance),
-                ok: $name::ZERO.le($name::ZERO),
-            };
-            // SAFETY: the same features; equal lengths.
-            $name::all(unsafe { $decompose::<S, F, _>(input, out, far, test) }.ok)
-        }
-    };
-}
-
-accepts_f64!(
+accepts!(
+    f64,
     "avx2,fma",
     accepted_f64,
     generic_f64,
@@ -1490,7 +1456,8 @@ accepts_f64!(
     F64x4,
     4
 );
-accepts_f64!(
+accepts!(
+    f64,
     "avx512f,avx512dq",
     accepted_f64_512,
     generic_f64_512,
@@ -1499,17 +1466,21 @@ accepts_f64!(
     F64x8,
     8
 );
-accepts_f32!(
+accepts!(
+    f32,
     "avx2,fma",
     accepted_f32,
+    generic_f32,
     checked_f32,
     decompose_f32,
     F32x8,
     8
 );
-accepts_f32!(
+accepts!(
+    f32,
     "avx512f,avx512dq",
     accepted_f32_512,
+    generic_f32_512,
     checked_f32_512,
     decompose_f32_512,
     F32x16,
