@@ -405,7 +405,7 @@ def render_text(text):
     w("")
     w("ns per matrix; the scalar checked loop is `Sequence::decompose` per matrix, the check alone "
       "`batch::check_rotations`; the f32 columns are the same rotations rounded to `[[f32; 3]; 3]`, whose "
-      "lanes run the generic accepting test.")
+      "lanes run the cross-product certificate too (1e-4 is in its f32 range).")
     w("")
     sizes = sorted(cb)
     table(w, ["seq"] + [c for n in sizes for c in (f"{n:,}: unchecked", "checked", "checked / unchecked",

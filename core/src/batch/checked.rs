@@ -316,8 +316,8 @@ impl CertificateRange for f32 {
 #[inline(always)]
 pub(crate) fn certificate_limit2<T: CertificateRange>(tolerance: T) -> Option<T> {
     let (lo, hi) = T::RANGE;
-    // Exact: a power of two, and t/8 >= 2^-18 is far from underflow, as
-    // is its square (2^-36 at least).
+    // Exact: a power of two, and t/8 (at least 2^-47 for f64, 2^-18 for
+    // f32) is far from underflow, as is its square.
     let limit = tolerance * T::from_f64(0.125);
     ((tolerance >= lo) & (tolerance <= hi)).then_some(limit * limit)
 }
