@@ -53,15 +53,10 @@ fn stem(k: SequenceKind, f: Form) -> String {
     format!("{}_{}", k.name().to_lowercase(), f.name().replace('-', "_"))
 }
 
-fn is_euler(k: SequenceKind) -> bool {
-    let a = k.axes();
-    a[0] == a[2]
-}
-
 /// The middle angles at which `k` locks: 0 and pi (Euler), +-pi/2 (Cardan).
 fn lock_middles(k: SequenceKind) -> [f64; 2] {
     use std::f64::consts::PI;
-    if is_euler(k) {
+    if k.is_euler() {
         [0.0, PI]
     } else {
         [PI / 2.0, -PI / 2.0]
@@ -82,7 +77,7 @@ fn inputs(k: SequenceKind, f: Form, rng: &mut Rng) -> Vec<M> {
     let mut v = Vec::new();
     let compose = |a: [f64; 3]| k.compose_rows(f, Angles::new(a[0], a[1], a[2]));
     for _ in 0..200 {
-        let a2 = if is_euler(k) {
+        let a2 = if k.is_euler() {
             (rng.unit() + 1.0) * PI / 2.0
         } else {
             rng.unit() * PI / 2.0
@@ -94,7 +89,7 @@ fn inputs(k: SequenceKind, f: Form, rng: &mut Rng) -> Vec<M> {
     // ones, which are below the lock threshold.
     for scale in [3.0, 1e-20] {
         for _ in 0..10 {
-            let a2 = if is_euler(k) { 1.0 } else { 0.5 };
+            let a2 = if k.is_euler() { 1.0 } else { 0.5 };
             let m = compose([rng.unit() * PI, a2 + rng.unit() * 0.5, rng.unit() * PI]);
             v.push(m.map(|r| r.map(|x| x * scale)));
         }
@@ -404,7 +399,7 @@ fn rate_inputs(k: SequenceKind, rng: &mut Rng) -> Vec<[f64; 6]> {
         ]
     };
     for _ in 0..100 {
-        let a2 = if is_euler(k) {
+        let a2 = if k.is_euler() {
             (rng.unit() + 1.0) * PI / 2.0
         } else {
             rng.unit() * PI / 2.0
