@@ -36,10 +36,12 @@ as the map's preamble says):
   what it is).
 
 A peer that cannot run here (no g++ or Eigen headers, no node or three.js
-installed, no kineticstoolkit) is skipped with a loud line; the last line
-counts the peers checked, failed and skipped.
+installed, no kineticstoolkit) is named with a loud line and makes the run
+fail (exit 1), since CI installs every peer; `--allow-skip` accepts it on a
+machine where a peer cannot be installed. The last line counts the peers
+checked, failed and skipped.
 
-Usage: python3 scripts/peers/check_peers.py path/to/rotseq
+Usage: python3 scripts/peers/check_peers.py path/to/rotseq [--allow-skip]
 """
 
 import json
@@ -418,6 +420,11 @@ def main():
                 failed += 1
     tail = f", {len(skipped)} skipped" if skipped else ""
     print(f"peers check: {passed} passed, {failed} failed{tail}")
+    # A peer that could not run is a failure unless asked otherwise: CI
+    # installs every peer, so a skip there means a check did not happen.
+    if skipped and "--allow-skip" not in sys.argv:
+        print(f"peers check: {', '.join(skipped)} could not run (pass --allow-skip to accept that locally)")
+        return 1
     return 1 if failed else 0
 
 
