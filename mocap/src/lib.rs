@@ -78,4 +78,4 @@ pub mod velocity;
 
 pub use markers::{MarkerError, Trial};
 pub use presets::Preset;
-pub use segment::{Construction, SegmentError, segment_frame};
+pub use segment::{Construction, DefinitionError, SegmentError, check_definition, segment_frame};

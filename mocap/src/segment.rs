@@ -152,6 +152,92 @@ impl From<RotationError> for SegmentError {
     }
 }
 
+/// Why a segment's definition (the labels of its markers) is refused
+/// before any frame is read: a frame built from it could never be right.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum DefinitionError {
+    /// The construction reads a different number of markers.
+    MarkerCount {
+        /// Markers the construction reads.
+        expected: usize,
+        /// Labels given.
+        found: usize,
+    },
+    /// One label is given twice: the two markers coincide in every frame,
+    /// so every frame would be refused (or, as an axis pair, collinear).
+    RepeatedMarker {
+        /// The label.
+        label: String,
+        /// Zero-based position of its first occurrence.
+        first: usize,
+        /// Zero-based position of its second occurrence.
+        second: usize,
+    },
+}
+
+impl fmt::Display for DefinitionError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            DefinitionError::MarkerCount { expected, found } => write!(
+                f,
+                "a segment frame of this construction needs {expected} markers, {found} given"
+            ),
+            DefinitionError::RepeatedMarker {
+                label,
+                first,
+                second,
+            } => write!(
+                f,
+                "marker `{label}` is named twice (markers {} and {}); the segment's frame needs different markers",
+                first + 1,
+                second + 1
+            ),
+        }
+    }
+}
+
+impl std::error::Error for DefinitionError {}
+
+/// Checks a segment's marker labels against its construction before any
+/// frame is read: the right number of labels, no label twice (compared
+/// exactly, after trimming surrounding whitespace). A repeated label would
+/// make every frame coincident, so the whole trial would be refused frame
+/// by frame; this names the mistake once instead.
+///
+/// ```
+/// use rotseq_mocap::segment::{Construction, DefinitionError, check_definition};
+///
+/// assert!(check_definition(Construction::AxisPoints, &["PELO", "PELA", "PELL", "PELP"]).is_ok());
+/// let e = check_definition(Construction::AxisPoints, &["PELO", "PELO", "PELL", "PELP"]);
+/// assert_eq!(
+///     e,
+///     Err(DefinitionError::RepeatedMarker { label: "PELO".into(), first: 0, second: 1 })
+/// );
+/// ```
+pub fn check_definition<S: AsRef<str>>(
+    construction: Construction,
+    labels: &[S],
+) -> Result<(), DefinitionError> {
+    let expected = construction.marker_count();
+    if labels.len() != expected {
+        return Err(DefinitionError::MarkerCount {
+            expected,
+            found: labels.len(),
+        });
+    }
+    for (second, b) in labels.iter().enumerate() {
+        let b = b.as_ref().trim();
+        if let Some(first) = labels[..second].iter().position(|a| a.as_ref().trim() == b) {
+            return Err(DefinitionError::RepeatedMarker {
+                label: b.to_string(),
+                first,
+                second,
+            });
+        }
+    }
+    Ok(())
+}
+
 /// Relative size below which a direction or cross product counts as zero:
 /// markers are at least millimetres apart on segments tens of centimetres
 /// long, so this only catches genuinely coincident or collinear markers.
@@ -313,6 +399,54 @@ mod tests {
         assert!((q.transpose() * q - Matrix3::identity()).abs().max() < 1e-14);
         assert!((q.determinant() - 1.0).abs() < 1e-14);
         assert!((q - r).abs().max() < 1e-2);
+    }
+
+    #[test]
+    fn a_repeated_marker_is_refused_by_the_definition() {
+        let four = Construction::AxisPoints;
+        let three = Construction::ThreePoints {
+            axis: Axis::Z,
+            plane: Axis::X,
+        };
+        assert_eq!(check_definition(four, &["O", "X", "Y", "Z"]), Ok(()));
+        assert_eq!(check_definition(three, &["O", "A", "P"]), Ok(()));
+        for (labels, label, first, second) in [
+            (vec!["PELO", "PELO", "PELL", "PELP"], "PELO", 0, 1),
+            (vec!["O", "X", "Y", " X"], "X", 1, 3),
+            (vec!["O", "O", "O", "O"], "O", 0, 1),
+        ] {
+            let e = check_definition(four, &labels).unwrap_err();
+            assert_eq!(
+                e,
+                DefinitionError::RepeatedMarker {
+                    label: label.into(),
+                    first,
+                    second
+                }
+            );
+            assert!(
+                e.to_string()
+                    .contains(&format!("marker `{label}` is named twice"))
+            );
+        }
+        assert_eq!(
+            check_definition(three, &["O", "A", "A"]),
+            Err(DefinitionError::RepeatedMarker {
+                label: "A".into(),
+                first: 1,
+                second: 2
+            })
+        );
+        assert_eq!(
+            check_definition(three, &["O", "A", "P", "Q"]),
+            Err(DefinitionError::MarkerCount {
+                expected: 3,
+                found: 4
+            })
+        );
+        // Labels that differ only in case are different labels here (the
+        // reader resolves case-folded matches itself).
+        assert_eq!(check_definition(four, &["O", "X", "Y", "x"]), Ok(()));
     }
 
     #[test]

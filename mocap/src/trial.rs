@@ -9,7 +9,9 @@
 
 use crate::joint::{TrialError, TrialFrame, trial_joint_angles};
 use crate::markers::Trial;
-use crate::segment::{Construction, SegmentError, segment_frame};
+use crate::segment::{
+    Construction, DefinitionError, SegmentError, check_definition, segment_frame,
+};
 use nalgebra::{Rotation3, Vector3};
 use rotseq::SequenceKind;
 use std::error::Error;
@@ -67,6 +69,16 @@ pub enum TrialAnglesError {
     },
     /// The joint rotation of a row could not be decomposed.
     Joint(TrialError),
+    /// A segment's marker labels define no frame (a label named twice, the
+    /// wrong number of labels): refused before any row is read.
+    Definition {
+        /// The segment.
+        side: Side,
+        /// Its marker labels.
+        markers: Vec<String>,
+        /// What was wrong.
+        error: DefinitionError,
+    },
 }
 
 impl fmt::Display for TrialAnglesError {
@@ -87,6 +99,11 @@ impl fmt::Display for TrialAnglesError {
                 markers.join(",")
             ),
             TrialAnglesError::Joint(e) => e.fmt(f),
+            TrialAnglesError::Definition {
+                side,
+                markers,
+                error,
+            } => write!(f, "{side} segment ({}): {error}", markers.join(",")),
         }
     }
 }
@@ -140,6 +157,13 @@ pub(crate) fn segment_frames(
     progress: &mut impl FnMut(usize),
     refused: &mut Vec<Refusal>,
 ) -> Result<Vec<Option<Rotation3<f64>>>, TrialAnglesError> {
+    check_definition(segment.construction, &segment.markers).map_err(|error| {
+        TrialAnglesError::Definition {
+            side,
+            markers: segment.markers.clone(),
+            error,
+        }
+    })?;
     let tracks = segment
         .markers
         .iter()
@@ -260,6 +284,17 @@ pub fn trial_angles_lenient(
     distal: &Segment,
     mut progress: impl FnMut(usize),
 ) -> Result<TrialAngles, TrialAnglesError> {
+    // Both definitions before any row: a bad distal one must not wait for
+    // the proximal rows.
+    for (segment, side) in [(proximal, Side::Proximal), (distal, Side::Distal)] {
+        check_definition(segment.construction, &segment.markers).map_err(|error| {
+            TrialAnglesError::Definition {
+                side,
+                markers: segment.markers.clone(),
+                error,
+            }
+        })?;
+    }
     let n = trial.frames.len();
     let mut angles = Vec::with_capacity(n);
     let mut refused = Vec::new();
@@ -393,6 +428,30 @@ mod tests {
                 error: SegmentError::Coincident { marker: 1 },
             }],
             "once, though the distal segment (the same markers) is refused too"
+        );
+
+        // A label named twice: refused before any row, not row by row.
+        let mut twice = four("D");
+        twice.markers[2] = "DX".into();
+        let e = trial_angles_lenient(&t, SequenceKind::Zxy, &four("P"), &twice, |_| {
+            panic!("no row is read")
+        })
+        .unwrap_err();
+        assert_eq!(
+            e,
+            TrialAnglesError::Definition {
+                side: Side::Distal,
+                markers: twice.markers.clone(),
+                error: DefinitionError::RepeatedMarker {
+                    label: "DX".into(),
+                    first: 1,
+                    second: 2
+                },
+            }
+        );
+        assert_eq!(
+            e.to_string(),
+            "distal segment (DO,DX,DX,DZ): marker `DX` is named twice (markers 2 and 3); the segment's frame needs different markers"
         );
 
         let t = trial(vec![good]);
