@@ -1,5 +1,6 @@
 //! `rotseq emit`: the derived compose, decompose and rate functions as a C header, a NumPy module or MATLAB/Octave files.
 
+use crate::output::Outputs;
 use clap::{Args, Subcommand, ValueEnum};
 use rotseq_engine::emit::{Plan, c, matlab, numpy};
 use rotseq_engine::{Form, Sequence};
@@ -87,7 +88,7 @@ pub struct Selection {
 pub struct CodeArgs {
     #[command(flatten)]
     selection: Selection,
-    /// Write to FILE (through a temporary file and a rename) instead of stdout
+    /// Write to FILE (through a temporary file and a rename; `-` is stdout; a device or FIFO is written directly) instead of stdout
     #[arg(long, value_name = "FILE")]
     out: Option<PathBuf>,
 }
@@ -129,27 +130,18 @@ fn fail(msg: &str, code: u8) -> ExitCode {
     ExitCode::from(code)
 }
 
-/// Writes `text` to `path` through a temporary file in the same folder
-/// and a rename, so a failure never leaves a half-written file.
-fn write_atomic(path: &Path, text: &str) -> io::Result<()> {
-    let name = path
-        .file_name()
-        .ok_or_else(|| io::Error::new(io::ErrorKind::InvalidInput, "not a file name"))?;
-    let tmp = path.with_file_name(format!(".{}.tmp", name.to_string_lossy()));
-    let result = fs::write(&tmp, text).and_then(|()| fs::rename(&tmp, path));
-    if result.is_err() {
-        let _ = fs::remove_file(&tmp);
-    }
-    result
-}
-
-fn output(text: &str, out: Option<&Path>) -> ExitCode {
-    match out {
-        None => super::print(text),
-        Some(p) => match write_atomic(p, text) {
-            Ok(()) => ExitCode::SUCCESS,
-            Err(e) => fail(&format!("writing {}: {e}", p.display()), 1),
-        },
+/// Writes `texts` (each a path, `None` for stdout, and its text) with
+/// the same safety as `joint-angles`' outputs (cli/src/output.rs): checked
+/// and opened first, regular files through temporary files renamed into
+/// place only when all are written, devices and FIFOs written directly.
+fn output(texts: &[(Option<PathBuf>, String)]) -> ExitCode {
+    let requests: Vec<(&str, Option<&Path>)> =
+        texts.iter().map(|(p, _)| ("--out", p.as_deref())).collect();
+    let written = Outputs::prepare(None, &requests)
+        .and_then(|o| o.commit(|i, _, w| w.write_all(texts[i].1.as_bytes())));
+    match written {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => fail(&e, 1),
     }
 }
 
@@ -157,23 +149,21 @@ fn output(text: &str, out: Option<&Path>) -> ExitCode {
 pub fn run(args: &EmitArgs) -> Result<ExitCode, ExitCode> {
     let version = env!("CARGO_PKG_VERSION");
     Ok(match &args.language {
-        Language::C(a) => output(&c::header(&plans(&a.selection)?, version), a.out.as_deref()),
-        Language::Numpy(a) => output(
-            &numpy::module(&plans(&a.selection)?, version),
-            a.out.as_deref(),
-        ),
+        Language::C(a) => output(&[(a.out.clone(), c::header(&plans(&a.selection)?, version))]),
+        Language::Numpy(a) => {
+            output(&[(a.out.clone(), numpy::module(&plans(&a.selection)?, version))])
+        }
         Language::Matlab(a) => {
             let files = matlab::files(&plans(&a.selection)?, version);
             if let Err(e) = fs::create_dir_all(&a.out) {
                 return Err(fail(&format!("creating {}: {e}", a.out.display()), 1));
             }
-            for (name, text) in files {
-                let p = a.out.join(name);
-                if let Err(e) = write_atomic(&p, &text) {
-                    return Err(fail(&format!("writing {}: {e}", p.display()), 1));
-                }
-            }
-            ExitCode::SUCCESS
+            // All the files or none: one set of outputs.
+            let texts: Vec<(Option<PathBuf>, String)> = files
+                .into_iter()
+                .map(|(name, text)| (Some(a.out.join(name)), text))
+                .collect();
+            output(&texts)
         }
     })
 }

@@ -6,7 +6,7 @@
 //! reports on stderr.
 
 use crate::joint_trials::{self, Proximal};
-use crate::output::{Staged, check_distinct};
+use crate::output::Outputs;
 use crate::plot;
 use clap::Args;
 use rotseq::{Axis, SequenceKind};
@@ -15,8 +15,8 @@ use rotseq_mocap::markers::{self, MarkerError, Trial};
 use rotseq_mocap::trial::{Refusal, Segment, TrialAngles, trial_angles_lenient};
 use rotseq_mocap::{Construction, Preset};
 use std::fmt::Write as _;
-use std::io::{self, BufWriter, ErrorKind, IsTerminal, Write};
-use std::path::PathBuf;
+use std::io::{self, IsTerminal, Write};
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 /// `joint-angles --help`.
@@ -249,6 +249,9 @@ fn segment_spec(which: &str, markers: &str, axes: Option<&str>) -> Result<Segmen
             ));
         }
     };
+    // A label twice fixes no frame in any row: refused before anything is read.
+    rotseq_mocap::check_definition(construction, &list)
+        .map_err(|e| format!("{which} segment (--{which} {}): {e}", list.join(",")))?;
     Ok(Segment {
         markers: list,
         construction,
@@ -404,23 +407,6 @@ fn write_csv<W: Write>(
     out.flush()
 }
 
-/// Writes the CSV to stdout (streamed; a closed stdout is not an error).
-fn write_stdout(
-    trial: &Trial,
-    angles: &[TrialFrame],
-    conv: &Convention,
-    degrees: bool,
-    velocity: Option<&[Option<joint_trials::JointVelocity>]>,
-) -> Result<(), Failure> {
-    let out = BufWriter::with_capacity(64 * 1024, io::stdout().lock());
-    match write_csv(out, trial, angles, conv, degrees, velocity) {
-        Ok(()) => Ok(()),
-        // A closed stdout (`| head`) is not an error.
-        Err(e) if e.kind() == ErrorKind::BrokenPipe => Ok(()),
-        Err(e) => Err(failed(format!("writing output: {e}"))),
-    }
-}
-
 /// Reads the trial; a truncated C3D is an error, or with --allow-partial
 /// a warning and the frames present.
 fn load_trial(args: &JointAnglesArgs, wanted: &[String]) -> Result<Trial, Failure> {
@@ -550,20 +536,22 @@ fn run_inner(args: &JointAnglesArgs) -> Result<(), Failure> {
         .chain(&distal.markers)
         .cloned()
         .collect();
-    // Before anything is read or written: no output may be the input or
-    // another output.
-    let outputs: Vec<(&str, &std::path::Path)> = [
-        ("--output", &args.output),
+    // Before anything is read or written: every output checked (not the
+    // input, not each other, not a directory, its directory writable) and
+    // opened; the CSV (or the comparison) goes to stdout without --output.
+    let mut requests: Vec<(&str, Option<&Path>)> = vec![("--output", args.output.as_deref())];
+    for (flag, p) in [
         ("--plot", &args.plot),
         ("--plot-velocity", &args.plot_velocity),
-    ]
-    .into_iter()
-    .filter_map(|(flag, p)| p.as_deref().map(|p| (flag, p)))
-    .collect();
-    check_distinct(&args.file, &outputs).map_err(failed)?;
+    ] {
+        if let Some(p) = p {
+            requests.push((flag, Some(p.as_path())));
+        }
+    }
+    let outputs = Outputs::prepare(Some(&args.file), &requests).map_err(failed)?;
     let trial = load_trial(args, &wanted)?;
     let Some(conv) = conv else {
-        return write_comparison(args, &trial, &proximal, &distal);
+        return write_comparison(args, outputs, &trial, &proximal, &distal);
     };
     let TrialAngles {
         mut angles,
@@ -604,15 +592,6 @@ fn run_inner(args: &JointAnglesArgs) -> Result<(), Failure> {
     } else {
         None
     };
-    let mut staged = Staged::default();
-    match &args.output {
-        Some(path) => staged
-            .stage("--output", path, |w| {
-                write_csv(w, &trial, &angles, &conv, args.degrees, velocity.as_deref())
-            })
-            .map_err(failed)?,
-        None => write_stdout(&trial, &angles, &conv, args.degrees, velocity.as_deref())?,
-    }
     let missing = angles.iter().filter(|f| f.is_none()).count() - refused.len();
     let locked = angles
         .iter()
@@ -640,6 +619,20 @@ fn run_inner(args: &JointAnglesArgs) -> Result<(), Failure> {
             "{locked} frame(s) at gimbal lock: {a3}, a1 holds the combination in the lock column"
         );
     }
+    drop(err);
+    // A run that computes nothing is not a success a script could mistake
+    // for one: nothing is written.
+    if angles.iter().all(Option::is_none) {
+        return Err(failed(if angles.is_empty() {
+            "the trial has no frames; nothing written".into()
+        } else {
+            format!(
+                "no frame yields an angle: all {} frame(s) are missing a marker or refused by the segment geometry; nothing written",
+                angles.len()
+            )
+        }));
+    }
+    let mut plot_svg = None;
     if let Some(path) = &args.plot {
         let x_is_time = trial.times.iter().all(Option::is_some);
         let svg = plot::svg(&plot::Series {
@@ -668,19 +661,32 @@ fn run_inner(args: &JointAnglesArgs) -> Result<(), Failure> {
             velocity: false,
         })
         .map_err(|e| failed(format!("drawing {}: {e}", path.display())))?;
-        staged
-            .stage("--plot", path, |w| w.write_all(svg.as_bytes()))
-            .map_err(failed)?;
+        plot_svg = Some(svg);
     }
+    let mut velocity_svg = None;
     if let (Some(path), Some(w)) = (&args.plot_velocity, &velocity) {
         let svg = velocity_plot(args, &trial, &conv, &proximal, &distal, w)
             .map_err(|e| failed(format!("drawing {}: {e}", path.display())))?;
-        staged
-            .stage("--plot-velocity", path, |w| w.write_all(svg.as_bytes()))
-            .map_err(failed)?;
+        velocity_svg = Some(svg);
     }
-    // Every output is complete: only now replace the old files.
-    staged.commit().map_err(failed)
+    // Everything is computed: write the outputs, and only then replace the
+    // old files.
+    outputs
+        .commit(|_, flag, w| match flag {
+            "--output" => write_csv(w, &trial, &angles, &conv, args.degrees, velocity.as_deref()),
+            "--plot" => svg_bytes(w, &plot_svg),
+            "--plot-velocity" => svg_bytes(w, &velocity_svg),
+            other => Err(io::Error::other(format!("no content for {other}"))),
+        })
+        .map_err(failed)
+}
+
+/// Writes an SVG drawn before the commit.
+fn svg_bytes(w: &mut dyn Write, svg: &Option<String>) -> io::Result<()> {
+    match svg {
+        Some(s) => w.write_all(s.as_bytes()),
+        None => Err(io::Error::other("the plot was not drawn")),
+    }
 }
 
 /// `--proximal`: `lab`, `progression`, or a segment's markers.
@@ -769,26 +775,14 @@ fn velocity_title(
 /// --output), and with --plot the summary figure.
 fn write_comparison(
     args: &JointAnglesArgs,
+    outputs: Outputs,
     trial: &Trial,
     proximal: &Proximal,
     distal: &Segment,
 ) -> Result<(), Failure> {
     let reports = joint_trials::compare(trial, proximal, distal).map_err(failed)?;
     let table = rotseq_mocap::compare::markdown(&reports);
-    let mut staged = Staged::default();
-    match &args.output {
-        Some(path) => staged
-            .stage("--output", path, |w| w.write_all(table.as_bytes()))
-            .map_err(failed)?,
-        None => {
-            let mut out = io::stdout().lock();
-            match out.write_all(table.as_bytes()).and_then(|()| out.flush()) {
-                Ok(()) => {}
-                Err(e) if e.kind() == ErrorKind::BrokenPipe => {}
-                Err(e) => return Err(failed(format!("writing output: {e}"))),
-            }
-        }
-    }
+    let mut plot_svg = None;
     if let Some(path) = &args.plot {
         let file = file_label(args);
         let prox = match proximal {
@@ -803,11 +797,15 @@ fn write_comparison(
             &reports,
         )
         .map_err(|e| failed(format!("drawing {}: {e}", path.display())))?;
-        staged
-            .stage("--plot", path, |w| w.write_all(svg.as_bytes()))
-            .map_err(failed)?;
+        plot_svg = Some(svg);
     }
-    staged.commit().map_err(failed)
+    outputs
+        .commit(|_, flag, w| match flag {
+            "--output" => w.write_all(table.as_bytes()),
+            "--plot" => svg_bytes(w, &plot_svg),
+            other => Err(io::Error::other(format!("no content for {other}"))),
+        })
+        .map_err(failed)
 }
 
 /// `rotseq joint-angles`: 0 on success (and on a closed stdout), 1 for
@@ -847,9 +845,20 @@ mod tests {
             ("A,B,C", Some("x,x")),
             ("A,B,C", Some("x")),
             ("A,B,C", Some("w,x")),
+            ("A,B,A,D", None),
+            ("A,B,B", Some("z,x")),
         ] {
             assert!(segment_spec("distal", m, a).is_err(), "{m} {a:?}");
         }
+    }
+
+    #[test]
+    fn a_marker_named_twice_is_one_line_naming_the_segment_and_the_marker() {
+        let e = segment_spec("proximal", "PELO,PELO, PELL,PELP", None).unwrap_err();
+        assert_eq!(
+            e,
+            "proximal segment (--proximal PELO,PELO,PELL,PELP): marker `PELO` is named twice (markers 1 and 2); the segment's frame needs different markers"
+        );
     }
 
     #[test]
