@@ -38,10 +38,17 @@ segment frame (coincident, collinear), keeps its row with empty angles and
 lock `missing`; the numbers of such frames are reported on stderr (with
 --strict a refused frame is an error). Nothing is interpolated, nothing
 dropped. A C3D file with fewer frames than its header says, or a CSV cut
-inside its last row, is an error unless --allow-partial. Every output
-(--output, --plot, --plot-velocity) is written to a temporary file and
-renamed into place only when all are complete; an output that is the input
-or another output is refused.
+inside its last row, is an error unless --allow-partial. A run in which
+no frame yields an angle exits 1 and writes nothing; a segment that names
+a marker twice is refused before FILE is read.
+
+Outputs (--output, --plot, --plot-velocity): `-` is stdout. Every output
+is checked before FILE is read (a directory, an output that is the input
+or another output, two outputs on stdout are refused). A regular file is
+written to a temporary file and renamed into place only when all outputs
+are complete; a device, FIFO or /dev/stdout is written directly after the
+regular outputs are complete and before they are renamed, and its write
+errors are errors.
 
 Trials: --continuous gives each frame the solution nearest the previous
 frame (angles run on past +-180 and through gimbal lock, where a3 keeps
@@ -139,10 +146,10 @@ pub struct JointAnglesArgs {
     /// Angles in degrees (default radians)
     #[arg(long)]
     degrees: bool,
-    /// Write the CSV to this file instead of stdout
+    /// Write the CSV to this file instead of stdout (`-`: stdout; a device or FIFO is written directly)
     #[arg(long, short, value_name = "FILE.csv")]
     output: Option<PathBuf>,
-    /// Also draw the three angles against time as an SVG
+    /// Also draw the three angles against time as an SVG (`-`: stdout, with --output FILE)
     #[arg(long, value_name = "FILE.svg")]
     plot: Option<PathBuf>,
     /// Frame rate in Hz for a CSV without a `time` column (C3D files carry theirs)
@@ -154,7 +161,7 @@ pub struct JointAnglesArgs {
     /// Add the joint angular velocity columns w_distal_{x,y,z}, w_proximal_{x,y,z} (rad/s, or deg/s with --degrees)
     #[arg(long)]
     velocity: bool,
-    /// Draw the angular velocity against time as an SVG (with --velocity)
+    /// Draw the angular velocity against time as an SVG (with --velocity; `-`: stdout)
     #[arg(long, value_name = "FILE.svg", requires = "velocity")]
     plot_velocity: Option<PathBuf>,
     /// Rank the 12 sequences by closest approach to gimbal lock over the trial (Markdown table instead of the CSV)
@@ -434,7 +441,7 @@ fn load_trial(args: &JointAnglesArgs, wanted: &[String]) -> Result<Trial, Failur
 
 /// The stderr summary of the refused frames: how many, and per segment and
 /// reason the count and the first such frame.
-fn refusal_summary(refused: &[Refusal], total: usize) -> String {
+fn refusal_summary(refused: &[Refusal], total: usize, written: &str) -> String {
     // Group by segment and kind of reason (the variant, not its numbers).
     let mut groups: Vec<(String, usize, &Refusal)> = Vec::new();
     for r in refused {
@@ -463,7 +470,7 @@ fn refusal_summary(refused: &[Refusal], total: usize) -> String {
         .collect();
     let more = if groups.len() > 3 { "; ..." } else { "" };
     format!(
-        "{} of {total} frame(s) refused by the segment geometry: written with empty angles and lock `missing` ({}{more})",
+        "{} of {total} frame(s) refused by the segment geometry{written} ({}{more})",
         refused.len(),
         shown.join("; ")
     )
@@ -597,16 +604,23 @@ fn run_inner(args: &JointAnglesArgs) -> Result<(), Failure> {
         .iter()
         .filter(|f| f.is_some_and(|d| d.lock.is_locked()))
         .count();
+    // Nothing is written when no frame yields an angle (the error below).
+    let none = angles.iter().all(Option::is_none);
+    let written = if none {
+        ""
+    } else {
+        ": written with empty angles and lock `missing`"
+    };
     let mut err = io::stderr().lock();
     if missing > 0 {
         let _ = writeln!(
             err,
-            "{missing} of {} frame(s) missing a marker: written with empty angles and lock `missing`",
+            "{missing} of {} frame(s) missing a marker{written}",
             angles.len()
         );
     }
     if !refused.is_empty() {
-        let _ = writeln!(err, "{}", refusal_summary(&refused, angles.len()));
+        let _ = writeln!(err, "{}", refusal_summary(&refused, angles.len(), written));
     }
     if locked > 0 {
         let a3 = if args.continuous {
@@ -622,7 +636,7 @@ fn run_inner(args: &JointAnglesArgs) -> Result<(), Failure> {
     drop(err);
     // A run that computes nothing is not a success a script could mistake
     // for one: nothing is written.
-    if angles.iter().all(Option::is_none) {
+    if none {
         return Err(failed(if angles.is_empty() {
             "the trial has no frames; nothing written".into()
         } else {
@@ -809,7 +823,8 @@ fn write_comparison(
 }
 
 /// `rotseq joint-angles`: 0 on success (and on a closed stdout), 1 for
-/// unreadable input or an I/O error, 2 for a usage error.
+/// unreadable input, an I/O error or a run in which no frame yields an
+/// angle, 2 for a usage error (a marker named twice among them).
 pub fn run(args: &JointAnglesArgs) -> ExitCode {
     match run_inner(args) {
         Ok(()) => ExitCode::SUCCESS,

@@ -154,14 +154,15 @@ fn raw_markers_are_valid_in_the_sample_and_the_unlabelled_ones_missing() {
         })
         .collect();
     assert_ne!(unlabelled, hip);
+    // `*5` missing in every frame: no frame yields an angle, so the run
+    // fails (exit 1, nothing written) after the usual summary line.
     let out = run_no_stdin(&unlabelled);
-    assert!(out.status.success());
-    let (_, rows) = csv(std::str::from_utf8(&out.stdout).unwrap());
-    assert_eq!(rows.len(), 301, "nothing dropped");
-    assert!(rows.iter().all(|r| r[2..] == ["", "", "", "missing"]));
+    assert_eq!(out.status.code(), Some(1));
+    assert!(out.stdout.is_empty());
     assert_eq!(
         String::from_utf8(out.stderr).unwrap(),
-        "301 of 301 frame(s) missing a marker: written with empty angles and lock `missing`\n"
+        "301 of 301 frame(s) missing a marker\n\
+         error: no frame yields an angle: all 301 frame(s) are missing a marker or refused by the segment geometry; nothing written\n"
     );
 }
 

@@ -435,3 +435,44 @@ fn a_run_in_which_no_frame_yields_an_angle_exits_1() {
     assert_eq!(o.status.code(), Some(1));
     assert!(o.stdout.is_empty());
 }
+
+#[test]
+fn a_socket_is_a_one_line_error_and_stays_a_socket() {
+    let dir = tempfile::tempdir().unwrap();
+    let sock = dir.path().join("angles.sock");
+    let _listener = std::os::unix::net::UnixListener::bind(&sock).unwrap();
+    let o = hip(&["--output", s(&sock)]);
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    // open(2) cannot open a socket: ENXIO.
+    assert_eq!(
+        stderr(&o).lines().collect::<Vec<_>>(),
+        [format!(
+            "error: opening --output {}: No such device or address (os error 6)",
+            sock.display()
+        )]
+    );
+    assert!(fs::symlink_metadata(&sock).unwrap().file_type().is_socket());
+}
+
+#[test]
+fn the_other_modes_exit_1_when_no_frame_yields_an_angle() {
+    let file = sample();
+    // Against the lab axes, and the sequence comparison.
+    for extra in [
+        &["--sequence", "ZXY", "--proximal", "lab"][..],
+        &["--compare-sequences", "--proximal", "PELO,PELL,PELA,PELP"],
+    ] {
+        let mut args = vec!["joint-angles", file.as_str()];
+        args.extend_from_slice(extra);
+        args.extend_from_slice(&["--distal", "RFEO,RFEL,RFEA,RFEP"]);
+        let o = run_no_stdin(&args);
+        assert_eq!(o.status.code(), Some(1), "{extra:?}: {}", stderr(&o));
+        assert!(o.stdout.is_empty(), "{extra:?}");
+        let e = stderr(&o);
+        assert!(
+            e.ends_with("error: no frame yields an angle: all 301 frame(s) are missing a marker or refused by the segment geometry; nothing written\n")
+                || e == "error: no frame of the trial has both segments: nothing to compare\n",
+            "{extra:?}: {e}"
+        );
+    }
+}
