@@ -85,11 +85,28 @@ fn stdout_identity() -> Option<Identity> {
         use std::os::unix::fs::MetadataExt;
         let fd = io::stdout().as_fd().try_clone_to_owned().ok()?;
         let m = File::from(fd).metadata().ok()?;
-        Some(Identity::Inode(m.dev(), m.ino()))
+        Some(Identity::Inode(m.dev(), m.ino())).filter(|_| !is_char_device(&m))
     }
     #[cfg(not(unix))]
     {
         None
+    }
+}
+
+/// Whether `m` is a character device (`/dev/null`, a terminal): two
+/// outputs on one are written one after the other and harm nothing, so
+/// they are not refused as the same file (a FIFO or pipe is: its reader
+/// would get both outputs run together).
+fn is_char_device(m: &fs::Metadata) -> bool {
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::FileTypeExt;
+        m.file_type().is_char_device()
+    }
+    #[cfg(not(unix))]
+    {
+        let _ = m;
+        false
     }
 }
 
@@ -231,7 +248,7 @@ impl Outputs {
                 Some(p) => {
                     let shown = p.display().to_string();
                     let (kind, id) = classify(flag, p)?;
-                    (shown, kind, Some(id))
+                    (shown, kind, id)
                 }
             };
             let id = match kind {
@@ -387,12 +404,12 @@ impl Outputs {
 }
 
 /// Classifies an existing or new path `p` of option `flag`.
-fn classify(flag: &str, p: &Path) -> Result<(Kind, Identity), String> {
+fn classify(flag: &str, p: &Path) -> Result<(Kind, Option<Identity>), String> {
     let shown = p.display();
     match fs::metadata(p) {
         Ok(m) if m.is_dir() => Err(format!("{flag} {shown} is a directory; give a file name")),
         Ok(m) => {
-            let id = identity(p)?;
+            let id = Some(identity(p)?).filter(|_| !is_char_device(&m));
             let descriptor = through_a_descriptor(p);
             if m.is_file() && !descriptor {
                 // Through a symbolic link: replace the file it points to,
@@ -426,7 +443,7 @@ fn classify(flag: &str, p: &Path) -> Result<(Kind, Identity), String> {
                     Kind::Regular {
                         target: p.to_path_buf(),
                     },
-                    id,
+                    Some(id),
                 )),
             }
         }

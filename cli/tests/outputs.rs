@@ -8,6 +8,8 @@
 //! Nothing here depends on permissions, so it passes as root (CI) and as a
 //! normal user alike.
 
+#![cfg(unix)]
+
 use std::fs::{self, File, OpenOptions};
 use std::io::Read;
 use std::os::unix::fs::{FileTypeExt, OpenOptionsExt};
@@ -82,9 +84,13 @@ fn dev_null_stays_a_character_device() {
         .filter(|e| e.file_name().to_string_lossy().starts_with(".rotseq-"))
         .collect();
     assert!(leftovers.is_empty(), "{leftovers:?}");
-    // Also as the plot, and for `emit`.
+    // Also as the plot (a character device may take two outputs), and for
+    // `emit`.
     let o = hip(&["--output", "-", "--plot", "/dev/null"]);
     assert!(o.status.success(), "{}", stderr(&o));
+    let o = hip(&["--output", "/dev/null", "--plot", "/dev/null"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(o.stdout.is_empty());
     let o = run_no_stdin(&["emit", "c", "--sequences", "XYZ", "--out", "/dev/null"]);
     assert!(o.status.success(), "{}", stderr(&o));
     assert!(
