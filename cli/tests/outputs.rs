@@ -398,8 +398,9 @@ fn a_run_in_which_no_frame_yields_an_angle_exits_1() {
     let lines: Vec<&str> = e.lines().collect();
     assert_eq!(lines.len(), 2, "{e}");
     assert!(
-        lines[0].starts_with("301 of 301 frame(s) refused by the segment geometry")
-            && lines[0].contains("left-handed"),
+        lines[0].starts_with(
+            "301 of 301 frame(s) refused by the segment geometry (301 proximal, first frame "
+        ) && lines[0].contains("left-handed"),
         "{e}"
     );
     assert_eq!(
@@ -416,7 +417,7 @@ fn a_run_in_which_no_frame_yields_an_angle_exits_1() {
     assert!(o.stdout.is_empty());
     let e = stderr(&o);
     assert!(
-        e.starts_with("5 of 5 frame(s) refused by the segment geometry"),
+        e.starts_with("5 of 5 frame(s) refused by the segment geometry (5 proximal, first frame 1: the segment's markers are collinear"),
         "{e}"
     );
     assert!(e.contains("collinear"), "{e}");
@@ -433,7 +434,7 @@ fn a_run_in_which_no_frame_yields_an_angle_exits_1() {
     assert_eq!(rows[1], "1,,,,,missing");
     assert!(rows[2].ends_with(",none"), "{out}");
     assert!(
-        stderr(&o).starts_with("2 of 3 frame(s) refused by the segment geometry"),
+        stderr(&o).starts_with("2 of 3 frame(s) refused by the segment geometry: written with empty angles and lock `missing` (2 proximal, first frame 1: "),
         "{}",
         stderr(&o)
     );
