@@ -6,7 +6,7 @@
 //! reports on stderr.
 
 use crate::joint_trials::{self, Proximal};
-use crate::output::{Staged, check_distinct};
+use crate::output::Outputs;
 use crate::plot;
 use clap::Args;
 use rotseq::{Axis, SequenceKind};
@@ -15,8 +15,8 @@ use rotseq_mocap::markers::{self, MarkerError, Trial};
 use rotseq_mocap::trial::{Refusal, Segment, TrialAngles, trial_angles_lenient};
 use rotseq_mocap::{Construction, Preset};
 use std::fmt::Write as _;
-use std::io::{self, BufWriter, ErrorKind, IsTerminal, Write};
-use std::path::PathBuf;
+use std::io::{self, IsTerminal, Write};
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 /// `joint-angles --help`.
@@ -38,10 +38,17 @@ segment frame (coincident, collinear), keeps its row with empty angles and
 lock `missing`; the numbers of such frames are reported on stderr (with
 --strict a refused frame is an error). Nothing is interpolated, nothing
 dropped. A C3D file with fewer frames than its header says, or a CSV cut
-inside its last row, is an error unless --allow-partial. Every output
-(--output, --plot, --plot-velocity) is written to a temporary file and
-renamed into place only when all are complete; an output that is the input
-or another output is refused.
+inside its last row, is an error unless --allow-partial. A run in which
+no frame yields an angle exits 1 and writes nothing; a segment that names
+a marker twice is refused before FILE is read.
+
+Outputs (--output, --plot, --plot-velocity): `-` is stdout. Every output
+is checked before FILE is read (a directory, an output that is the input
+or another output, two outputs on stdout are refused). A regular file is
+written to a temporary file and renamed into place only when all outputs
+are complete; a device, FIFO or /dev/stdout is written directly after the
+regular outputs are complete and before they are renamed, and its write
+errors are errors.
 
 Trials: --continuous gives each frame the solution nearest the previous
 frame (angles run on past +-180 and through gimbal lock, where a3 keeps
@@ -139,10 +146,10 @@ pub struct JointAnglesArgs {
     /// Angles in degrees (default radians)
     #[arg(long)]
     degrees: bool,
-    /// Write the CSV to this file instead of stdout
+    /// Write the CSV to this file instead of stdout (`-`: stdout; a device or FIFO is written directly)
     #[arg(long, short, value_name = "FILE.csv")]
     output: Option<PathBuf>,
-    /// Also draw the three angles against time as an SVG
+    /// Also draw the three angles against time as an SVG (`-`: stdout, with --output FILE)
     #[arg(long, value_name = "FILE.svg")]
     plot: Option<PathBuf>,
     /// Frame rate in Hz for a CSV without a `time` column (C3D files carry theirs)
@@ -154,7 +161,7 @@ pub struct JointAnglesArgs {
     /// Add the joint angular velocity columns w_distal_{x,y,z}, w_proximal_{x,y,z} (rad/s, or deg/s with --degrees)
     #[arg(long)]
     velocity: bool,
-    /// Draw the angular velocity against time as an SVG (with --velocity)
+    /// Draw the angular velocity against time as an SVG (with --velocity; `-`: stdout)
     #[arg(long, value_name = "FILE.svg", requires = "velocity")]
     plot_velocity: Option<PathBuf>,
     /// Rank the 12 sequences by closest approach to gimbal lock over the trial (Markdown table instead of the CSV)
@@ -249,6 +256,9 @@ fn segment_spec(which: &str, markers: &str, axes: Option<&str>) -> Result<Segmen
             ));
         }
     };
+    // A label twice fixes no frame in any row: refused before anything is read.
+    rotseq_mocap::check_definition(construction, &list)
+        .map_err(|e| format!("{which} segment (--{which} {}): {e}", list.join(",")))?;
     Ok(Segment {
         markers: list,
         construction,
@@ -404,23 +414,6 @@ fn write_csv<W: Write>(
     out.flush()
 }
 
-/// Writes the CSV to stdout (streamed; a closed stdout is not an error).
-fn write_stdout(
-    trial: &Trial,
-    angles: &[TrialFrame],
-    conv: &Convention,
-    degrees: bool,
-    velocity: Option<&[Option<joint_trials::JointVelocity>]>,
-) -> Result<(), Failure> {
-    let out = BufWriter::with_capacity(64 * 1024, io::stdout().lock());
-    match write_csv(out, trial, angles, conv, degrees, velocity) {
-        Ok(()) => Ok(()),
-        // A closed stdout (`| head`) is not an error.
-        Err(e) if e.kind() == ErrorKind::BrokenPipe => Ok(()),
-        Err(e) => Err(failed(format!("writing output: {e}"))),
-    }
-}
-
 /// Reads the trial; a truncated C3D is an error, or with --allow-partial
 /// a warning and the frames present.
 fn load_trial(args: &JointAnglesArgs, wanted: &[String]) -> Result<Trial, Failure> {
@@ -448,7 +441,7 @@ fn load_trial(args: &JointAnglesArgs, wanted: &[String]) -> Result<Trial, Failur
 
 /// The stderr summary of the refused frames: how many, and per segment and
 /// reason the count and the first such frame.
-fn refusal_summary(refused: &[Refusal], total: usize) -> String {
+fn refusal_summary(refused: &[Refusal], total: usize, written: &str) -> String {
     // Group by segment and kind of reason (the variant, not its numbers).
     let mut groups: Vec<(String, usize, &Refusal)> = Vec::new();
     for r in refused {
@@ -477,7 +470,7 @@ fn refusal_summary(refused: &[Refusal], total: usize) -> String {
         .collect();
     let more = if groups.len() > 3 { "; ..." } else { "" };
     format!(
-        "{} of {total} frame(s) refused by the segment geometry: written with empty angles and lock `missing` ({}{more})",
+        "{} of {total} frame(s) refused by the segment geometry{written} ({}{more})",
         refused.len(),
         shown.join("; ")
     )
@@ -550,20 +543,22 @@ fn run_inner(args: &JointAnglesArgs) -> Result<(), Failure> {
         .chain(&distal.markers)
         .cloned()
         .collect();
-    // Before anything is read or written: no output may be the input or
-    // another output.
-    let outputs: Vec<(&str, &std::path::Path)> = [
-        ("--output", &args.output),
+    // Before anything is read or written: every output checked (not the
+    // input, not each other, not a directory, its directory writable) and
+    // opened; the CSV (or the comparison) goes to stdout without --output.
+    let mut requests: Vec<(&str, Option<&Path>)> = vec![("--output", args.output.as_deref())];
+    for (flag, p) in [
         ("--plot", &args.plot),
         ("--plot-velocity", &args.plot_velocity),
-    ]
-    .into_iter()
-    .filter_map(|(flag, p)| p.as_deref().map(|p| (flag, p)))
-    .collect();
-    check_distinct(&args.file, &outputs).map_err(failed)?;
+    ] {
+        if let Some(p) = p {
+            requests.push((flag, Some(p.as_path())));
+        }
+    }
+    let outputs = Outputs::prepare(Some(&args.file), &requests).map_err(failed)?;
     let trial = load_trial(args, &wanted)?;
     let Some(conv) = conv else {
-        return write_comparison(args, &trial, &proximal, &distal);
+        return write_comparison(args, outputs, &trial, &proximal, &distal);
     };
     let TrialAngles {
         mut angles,
@@ -604,30 +599,28 @@ fn run_inner(args: &JointAnglesArgs) -> Result<(), Failure> {
     } else {
         None
     };
-    let mut staged = Staged::default();
-    match &args.output {
-        Some(path) => staged
-            .stage("--output", path, |w| {
-                write_csv(w, &trial, &angles, &conv, args.degrees, velocity.as_deref())
-            })
-            .map_err(failed)?,
-        None => write_stdout(&trial, &angles, &conv, args.degrees, velocity.as_deref())?,
-    }
     let missing = angles.iter().filter(|f| f.is_none()).count() - refused.len();
     let locked = angles
         .iter()
         .filter(|f| f.is_some_and(|d| d.lock.is_locked()))
         .count();
+    // Nothing is written when no frame yields an angle (the error below).
+    let none = angles.iter().all(Option::is_none);
+    let written = if none {
+        ""
+    } else {
+        ": written with empty angles and lock `missing`"
+    };
     let mut err = io::stderr().lock();
     if missing > 0 {
         let _ = writeln!(
             err,
-            "{missing} of {} frame(s) missing a marker: written with empty angles and lock `missing`",
+            "{missing} of {} frame(s) missing a marker{written}",
             angles.len()
         );
     }
     if !refused.is_empty() {
-        let _ = writeln!(err, "{}", refusal_summary(&refused, angles.len()));
+        let _ = writeln!(err, "{}", refusal_summary(&refused, angles.len(), written));
     }
     if locked > 0 {
         let a3 = if args.continuous {
@@ -640,6 +633,20 @@ fn run_inner(args: &JointAnglesArgs) -> Result<(), Failure> {
             "{locked} frame(s) at gimbal lock: {a3}, a1 holds the combination in the lock column"
         );
     }
+    drop(err);
+    // A run that computes nothing is not a success a script could mistake
+    // for one: nothing is written.
+    if none {
+        return Err(failed(if angles.is_empty() {
+            "the trial has no frames; nothing written".into()
+        } else {
+            format!(
+                "no frame yields an angle: all {} frame(s) are missing a marker or refused by the segment geometry; nothing written",
+                angles.len()
+            )
+        }));
+    }
+    let mut plot_svg = None;
     if let Some(path) = &args.plot {
         let x_is_time = trial.times.iter().all(Option::is_some);
         let svg = plot::svg(&plot::Series {
@@ -668,19 +675,32 @@ fn run_inner(args: &JointAnglesArgs) -> Result<(), Failure> {
             velocity: false,
         })
         .map_err(|e| failed(format!("drawing {}: {e}", path.display())))?;
-        staged
-            .stage("--plot", path, |w| w.write_all(svg.as_bytes()))
-            .map_err(failed)?;
+        plot_svg = Some(svg);
     }
+    let mut velocity_svg = None;
     if let (Some(path), Some(w)) = (&args.plot_velocity, &velocity) {
         let svg = velocity_plot(args, &trial, &conv, &proximal, &distal, w)
             .map_err(|e| failed(format!("drawing {}: {e}", path.display())))?;
-        staged
-            .stage("--plot-velocity", path, |w| w.write_all(svg.as_bytes()))
-            .map_err(failed)?;
+        velocity_svg = Some(svg);
     }
-    // Every output is complete: only now replace the old files.
-    staged.commit().map_err(failed)
+    // Everything is computed: write the outputs, and only then replace the
+    // old files.
+    outputs
+        .commit(|_, flag, w| match flag {
+            "--output" => write_csv(w, &trial, &angles, &conv, args.degrees, velocity.as_deref()),
+            "--plot" => svg_bytes(w, &plot_svg),
+            "--plot-velocity" => svg_bytes(w, &velocity_svg),
+            other => Err(io::Error::other(format!("no content for {other}"))),
+        })
+        .map_err(failed)
+}
+
+/// Writes an SVG drawn before the commit.
+fn svg_bytes(w: &mut dyn Write, svg: &Option<String>) -> io::Result<()> {
+    match svg {
+        Some(s) => w.write_all(s.as_bytes()),
+        None => Err(io::Error::other("the plot was not drawn")),
+    }
 }
 
 /// `--proximal`: `lab`, `progression`, or a segment's markers.
@@ -769,26 +789,14 @@ fn velocity_title(
 /// --output), and with --plot the summary figure.
 fn write_comparison(
     args: &JointAnglesArgs,
+    outputs: Outputs,
     trial: &Trial,
     proximal: &Proximal,
     distal: &Segment,
 ) -> Result<(), Failure> {
     let reports = joint_trials::compare(trial, proximal, distal).map_err(failed)?;
     let table = rotseq_mocap::compare::markdown(&reports);
-    let mut staged = Staged::default();
-    match &args.output {
-        Some(path) => staged
-            .stage("--output", path, |w| w.write_all(table.as_bytes()))
-            .map_err(failed)?,
-        None => {
-            let mut out = io::stdout().lock();
-            match out.write_all(table.as_bytes()).and_then(|()| out.flush()) {
-                Ok(()) => {}
-                Err(e) if e.kind() == ErrorKind::BrokenPipe => {}
-                Err(e) => return Err(failed(format!("writing output: {e}"))),
-            }
-        }
-    }
+    let mut plot_svg = None;
     if let Some(path) = &args.plot {
         let file = file_label(args);
         let prox = match proximal {
@@ -803,15 +811,20 @@ fn write_comparison(
             &reports,
         )
         .map_err(|e| failed(format!("drawing {}: {e}", path.display())))?;
-        staged
-            .stage("--plot", path, |w| w.write_all(svg.as_bytes()))
-            .map_err(failed)?;
+        plot_svg = Some(svg);
     }
-    staged.commit().map_err(failed)
+    outputs
+        .commit(|_, flag, w| match flag {
+            "--output" => w.write_all(table.as_bytes()),
+            "--plot" => svg_bytes(w, &plot_svg),
+            other => Err(io::Error::other(format!("no content for {other}"))),
+        })
+        .map_err(failed)
 }
 
 /// `rotseq joint-angles`: 0 on success (and on a closed stdout), 1 for
-/// unreadable input or an I/O error, 2 for a usage error.
+/// unreadable input, an I/O error or a run in which no frame yields an
+/// angle, 2 for a usage error (a marker named twice among them).
 pub fn run(args: &JointAnglesArgs) -> ExitCode {
     match run_inner(args) {
         Ok(()) => ExitCode::SUCCESS,
@@ -847,9 +860,20 @@ mod tests {
             ("A,B,C", Some("x,x")),
             ("A,B,C", Some("x")),
             ("A,B,C", Some("w,x")),
+            ("A,B,A,D", None),
+            ("A,B,B", Some("z,x")),
         ] {
             assert!(segment_spec("distal", m, a).is_err(), "{m} {a:?}");
         }
+    }
+
+    #[test]
+    fn a_marker_named_twice_is_one_line_naming_the_segment_and_the_marker() {
+        let e = segment_spec("proximal", "PELO,PELO, PELL,PELP", None).unwrap_err();
+        assert_eq!(
+            e,
+            "proximal segment (--proximal PELO,PELO,PELL,PELP): marker `PELO` is named twice (markers 1 and 2); the segment's frame needs different markers"
+        );
     }
 
     #[test]
