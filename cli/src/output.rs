@@ -347,7 +347,7 @@ impl Outputs {
                         }
                         tmp.as_file().sync_all()
                     })();
-                    written.map_err(|e| format!("writing {} {}: {e}", slot.flag, slot.shown))?;
+                    written.map_err(|e| format!("writing {}: {e}", slot.shown))?;
                     staged.push((
                         format!("{} {}", slot.flag, slot.shown),
                         tmp.into_temp_path(),
@@ -369,10 +369,12 @@ impl Outputs {
                 // The reader stopped reading (`| head`): not an error.
                 Err(e) if e.kind() == ErrorKind::BrokenPipe => {}
                 Err(e) => {
+                    // The path alone, as the OS error names it: the option
+                    // is the one the user gave with that path.
                     let what = if shown.starts_with('(') {
-                        "standard output".to_string()
+                        format!("standard output ({flag})")
                     } else {
-                        format!("{flag} {shown}")
+                        shown.clone()
                     };
                     return Err(format!("writing {what}: {e}"));
                 }
@@ -627,7 +629,7 @@ mod tests {
             })
             .unwrap_err();
         assert!(
-            e.contains("writing --plot") && e.contains("disk full"),
+            e.contains(&format!("writing {}", plot.display())) && e.contains("disk full"),
             "{e}"
         );
         assert_eq!(fs::read(&out).unwrap(), b"old");

@@ -115,7 +115,7 @@ fn dev_full_is_an_error_with_the_path_and_the_os_message() {
     assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
     let e = stderr(&o);
     assert!(
-        e.starts_with("error: writing --output /dev/full: No space left on device"),
+        e.starts_with("error: writing /dev/full: No space left on device"),
         "{e}"
     );
     assert_eq!(e.lines().count(), 1, "{e}");
@@ -132,7 +132,7 @@ fn dev_full_is_an_error_with_the_path_and_the_os_message() {
     let o = hip(&["--output", s(&csv), "--plot", "/dev/full"]);
     assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
     assert!(
-        stderr(&o).starts_with("error: writing --plot /dev/full: No space left on device"),
+        stderr(&o).starts_with("error: writing /dev/full: No space left on device"),
         "{}",
         stderr(&o)
     );
@@ -140,7 +140,7 @@ fn dev_full_is_an_error_with_the_path_and_the_os_message() {
     let o = run_no_stdin(&["emit", "numpy", "--sequences", "XYZ", "--out", "/dev/full"]);
     assert_eq!(o.status.code(), Some(1));
     assert!(
-        stderr(&o).starts_with("error: writing --out /dev/full: No space left on device"),
+        stderr(&o).starts_with("error: writing /dev/full: No space left on device"),
         "{}",
         stderr(&o)
     );
