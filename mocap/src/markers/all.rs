@@ -61,6 +61,11 @@ pub fn read_all(path: &Path) -> Result<AllPoints, MarkerError> {
                 "its first bytes are text (a CSV?); read_all reads C3D files only",
             ));
         }
+        FileKind::Trc => {
+            return Err(not_c3d(
+                "it is a TRC file (it starts with `PathFileType`); read_all reads C3D files only",
+            ));
+        }
     }
     // Read from the start again: `read_points` seeks by offset.
     let file = File::open(path).map_err(io_err)?;

@@ -1,16 +1,20 @@
-//! Marker trajectories in: C3D files and CSV files of `LABEL_x,LABEL_y,LABEL_z` columns.
+//! Marker trajectories in: C3D files, OpenSim TRC files and CSV files of `LABEL_x,LABEL_y,LABEL_z` columns.
 //!
 //! [`load`] reads only the markers asked for, in the order asked; a position
 //! is `None` in a frame where the marker is missing (C3D: residual word
-//! negative, or a non-finite coordinate; CSV: an empty or NaN cell).
-//! Positions are in the file's units and lab (global) coordinates, as the
-//! segment frames of [`crate::segment`] expect them.
+//! negative, or a non-finite coordinate; CSV and TRC: an empty or NaN
+//! cell). Positions are in lab (global) coordinates, as the segment frames
+//! of [`crate::segment`] expect them; C3D and CSV positions are in the
+//! file's units (C3D files from motion-capture systems hold millimetres),
+//! TRC positions are converted from the header's `Units` (mm, cm, m) to
+//! millimetres.
 //!
-//! Both readers are bounded: every size a C3D header or parameter section
+//! The readers are bounded: every size a C3D header or parameter section
 //! implies is checked against the file's length before anything is
-//! allocated from it, and a CSV is read one record at a time with a limit
-//! on the length of a line ([`MAX_LINE_BYTES`]), of a cell
-//! ([`MAX_FIELD_BYTES`]) and on the number of columns ([`MAX_COLUMNS`]).
+//! allocated from it, and a CSV or TRC is read one record (line) at a time
+//! with a limit on the length of a line ([`MAX_LINE_BYTES`]), of a cell
+//! ([`MAX_FIELD_BYTES`]) and on the number of columns ([`MAX_COLUMNS`]);
+//! a TRC header's `NumFrames` reserves at most [`trc::CAPACITY_HINT`] rows.
 //! Memory is the trajectories of the markers asked for plus one frame.
 //!
 //! Which reader a file goes to is [`detect`]ed from its extension and its
@@ -19,6 +23,7 @@
 mod all;
 mod c3d;
 mod csv;
+pub mod trc;
 
 pub use all::{AllPoints, read_all};
 pub use c3d::C3dError;
@@ -47,10 +52,11 @@ pub struct Trial {
     /// may differ in case or padding): `labels[m]` names `points[m]`.
     pub labels: Vec<String>,
     /// Frame number of each row (C3D: from the file's first frame; CSV: the
-    /// `frame` column, or the row number from 1).
+    /// `frame` column, or the row number from 1; TRC: the `Frame#` column).
     pub frames: Vec<i64>,
     /// Time of each row in seconds, when known (C3D: (frame - 1) / rate;
-    /// CSV: the `time` column, or (frame - 1) / the rate given to [`load`]).
+    /// CSV: the `time` column, or (frame - 1) / the rate given to [`load`];
+    /// TRC: the `Time` column).
     pub times: Vec<Option<f64>>,
     /// `points[m][row]`: marker m (in the order asked) in that row, or
     /// `None` where it is missing.
@@ -87,6 +93,8 @@ pub enum FileKind {
     C3d,
     /// A CSV of trajectories.
     Csv,
+    /// A TRC file (OpenSim's marker trajectories).
+    Trc,
 }
 
 /// Why the markers could not be read. Each message is one line of at most
@@ -101,7 +109,7 @@ pub enum MarkerError {
         /// What the operating system said.
         error: io::Error,
     },
-    /// The file is neither a C3D nor a CSV of trajectories (by [`detect`]),
+    /// The file is neither a C3D, a TRC nor a CSV of trajectories (by [`detect`]),
     /// or not the one its extension says.
     NotTrajectory {
         /// The file.
@@ -136,7 +144,7 @@ pub enum MarkerError {
         /// The trajectories of the frames present.
         partial: Box<Trial>,
     },
-    /// The CSV file ends inside its last row (fewer cells than the header:
+    /// The CSV or TRC file ends inside its last row (fewer cells than the header:
     /// a cut file). The rows before it are in `partial`.
     CsvCut {
         /// The file.
@@ -177,7 +185,18 @@ pub enum MarkerError {
         /// The cell's text.
         text: String,
     },
-    /// A CSV `frame` cell that is not a whole number.
+    /// A TRC file whose header or a row is malformed: a missing or
+    /// unknown header key or unit, a `NumMarkers` that disagrees with the
+    /// labels, a row with the wrong number of cells.
+    Trc {
+        /// The file.
+        path: PathBuf,
+        /// 1-based line.
+        line: u64,
+        /// What is wrong, quoting file content through [`quote`].
+        why: String,
+    },
+    /// A CSV `frame` cell (TRC: `Frame#` cell) that is not a whole number.
     FrameNotWhole {
         /// The file.
         path: PathBuf,
@@ -272,6 +291,11 @@ impl fmt::Display for MarkerError {
                 path.display(),
                 quote(column, QUOTE_CHARS),
                 quote(text, QUOTE_CHARS)
+            ),
+            MarkerError::Trc { path, line, why } => write!(
+                f,
+                "{}: not a readable TRC file: line {line}: {why}",
+                path.display()
             ),
             MarkerError::FrameNotWhole { path, line, text } => write!(
                 f,
@@ -469,6 +493,10 @@ pub const SNIFF_BYTES: usize = 512;
 ///
 /// - name ending `.c3d` (any case): C3D, if the second byte is the C3D
 ///   signature 0x50; else an error;
+/// - name ending `.trc`: TRC, if the first bytes are text starting with
+///   the word `PathFileType`; else an error;
+/// - any other name whose first bytes are text starting with the word
+///   `PathFileType`: TRC;
 /// - name ending `.csv` or `.txt`: CSV, if the first bytes are text; else
 ///   an error;
 /// - any other name: CSV if the first bytes are text (no control bytes
@@ -484,6 +512,7 @@ pub fn detect(path: &Path, prefix: &[u8]) -> Result<FileKind, MarkerError> {
         .map(|e| e.to_string_lossy().to_ascii_lowercase());
     let text = is_text(prefix);
     let c3d_signature = prefix.len() >= 2 && prefix[1] == 0x50;
+    let trc = trc::has_signature(prefix);
     let not = |why: String| MarkerError::NotTrajectory {
         path: path.to_path_buf(),
         why,
@@ -503,6 +532,14 @@ pub fn detect(path: &Path, prefix: &[u8]) -> Result<FileKind, MarkerError> {
             "named `.c3d` but its second byte is 0x{:02x}, not the C3D signature 0x50",
             prefix.get(1).copied().unwrap_or(0)
         ))),
+        Some("trc") if text && trc => Ok(FileKind::Trc),
+        Some("trc") if prefix.is_empty() => Err(not("the `.trc` file is empty".into())),
+        Some("trc") if text => Err(not(format!(
+            "named `.trc` but it does not start with `{}`",
+            trc::SIGNATURE
+        ))),
+        Some("trc") => Err(not(format!("named `.trc` but it holds {}", binary()))),
+        _ if text && trc => Ok(FileKind::Trc),
         Some("csv" | "txt") if text => Ok(FileKind::Csv),
         Some("csv" | "txt") => Err(not(format!("named as a CSV but it holds {}", binary()))),
         _ if text => Ok(FileKind::Csv),
@@ -514,12 +551,12 @@ pub fn detect(path: &Path, prefix: &[u8]) -> Result<FileKind, MarkerError> {
     }
 }
 
-/// Reads `wanted` from `path`: a C3D or a CSV by [`detect`]. `rate` (Hz)
+/// Reads `wanted` from `path`: a C3D, a TRC or a CSV by [`detect`]. `rate` (Hz)
 /// gives CSV rows a time when the file has no `time` column. A C3D file
 /// with fewer frames than its header says is a
-/// [`MarkerError::Truncated`] holding the frames that are there; a CSV
-/// that ends inside its last row a [`MarkerError::CsvCut`] holding the
-/// whole rows.
+/// [`MarkerError::Truncated`] holding the frames that are there (so is a
+/// TRC file with fewer rows than its `NumFrames`); a CSV or TRC that ends
+/// inside its last row a [`MarkerError::CsvCut`] holding the whole rows.
 ///
 /// ```
 /// use rotseq_mocap::markers::load;
@@ -554,6 +591,11 @@ pub fn load(path: &Path, wanted: &[String], rate: Option<f64>) -> Result<Trial, 
             c3d::read(path, io::BufReader::new(file), meta.len(), wanted)
         }
         FileKind::Csv => csv::read(path, Cursor::new(prefix).chain(file), wanted, rate),
+        FileKind::Trc => trc::read(
+            path,
+            io::BufReader::new(Cursor::new(prefix).chain(file)),
+            wanted,
+        ),
     }
 }
 
@@ -569,6 +611,7 @@ pub fn load_bytes(
     match detect(path, prefix)? {
         FileKind::C3d => c3d::read(path, Cursor::new(bytes), bytes.len() as u64, wanted),
         FileKind::Csv => csv::read(path, bytes, wanted, rate),
+        FileKind::Trc => trc::read(path, bytes, wanted),
     }
 }
 
@@ -624,6 +667,25 @@ mod tests {
         assert!(is_text(b"Gen\xe8ve_x,Gen\xe8ve_y\r\n"));
         assert!(is_text("ab\u{e9}".as_bytes().split_last().unwrap().1));
         assert!(!is_text(b"a,b\x1b[0m"));
+        // TRC: by extension, or by its first word whatever the name.
+        let trc = b"PathFileType\t4\t(X/Y/Z)\tt.trc\n";
+        for name in ["t.trc", "t.TRC", "t", "t.txt", "t.csv", "t.data"] {
+            assert_eq!(detect(p(name), trc).unwrap(), FileKind::Trc, "{name}");
+        }
+        assert!(detect(p("t.c3d"), trc).is_err());
+        let e = detect(p("t.trc"), b"frame,A_x\n").unwrap_err();
+        assert!(
+            e.to_string()
+                .contains("named `.trc` but it does not start with `PathFileType`"),
+            "{e}"
+        );
+        let e = detect(p("t.trc"), &c3d_header).unwrap_err();
+        assert!(
+            e.to_string()
+                .contains("named `.trc` but it holds binary content"),
+            "{e}"
+        );
+        assert!(detect(p("t.trc"), b"").is_err());
     }
 
     #[test]
