@@ -3,8 +3,8 @@
 //! The path from a motion-capture file to joint angles (eqs. 1.10-1.15 of
 //! the reference notes (docs/CONVENTIONS.md) that `rotseq` follows):
 //!
-//! 1. [`markers`]: marker trajectories from C3D or CSV files, with missing
-//!    markers as `None`.
+//! 1. [`markers`]: marker trajectories from C3D, TRC (OpenSim) or CSV
+//!    files, with missing markers as `None`.
 //! 2. [`segment`]: a segment frame R (the segment's unit axes i, j, k as
 //!    columns, lab coordinates; eqs. 1.10, 1.11) from three or four of its
 //!    markers.
@@ -15,6 +15,8 @@
 //!    the ISB recommendations (Wu et al. 2002, 2005) and of Vicon's Plug-in
 //!    Gait.
 //! 5. [`trial`]: steps 2 and 3 for every row of a trial read in step 1.
+//! 6. [`opensim`]: the angles out as OpenSim motion (`.mot`) and storage
+//!    (`.sto`) files.
 //!
 //! Conventions are `rotseq`'s (stated in the repository's
 //! `docs/CONVENTIONS.md`): frame (passive) rotations, angles in radians and
@@ -23,7 +25,8 @@
 //! lock reported in [`rotseq::Decomposition::lock`]. Every function here
 //! returns a typed error ([`SegmentError`], [`MarkerError`],
 //! [`joint::TrialError`], [`trial::TrialAnglesError`],
-//! [`rotseq::RotationError`]) rather than panicking on bad input.
+//! [`opensim::OpenSimError`], [`rotseq::RotationError`]) rather than
+//! panicking on bad input.
 //!
 //! # Example
 //!
@@ -71,6 +74,7 @@ pub mod compare;
 pub mod frames;
 pub mod joint;
 pub mod markers;
+pub mod opensim;
 pub mod presets;
 pub mod segment;
 pub mod trial;
