@@ -1,10 +1,10 @@
-//! Fuzzes the C3D and CSV trajectory readers (`rotseq_mocap::markers`) on
-//! arbitrary bytes, named `.c3d`, `.csv` or without an extension (so the
-//! content detection is fuzzed too): nothing panics; a read trial has one
-//! entry per row in every column and only finite positions; a refusal is
-//! one line of at most 400 characters with no control characters. Run
-//! with `-malloc_limit_mb` (fuzz/run.sh does) so an allocation sized from
-//! a lying header is a crash.
+//! Fuzzes the C3D, CSV and TRC trajectory readers (`rotseq_mocap::markers`)
+//! on arbitrary bytes, named `.c3d`, `.csv`, `.trc` or without an extension
+//! (so the content detection is fuzzed too): nothing panics; a read trial
+//! has one entry per row in every column and only finite positions; a
+//! refusal is one line of at most 400 characters with no control
+//! characters. Run with `-malloc_limit_mb` (fuzz/run.sh does) so an
+//! allocation sized from a lying header is a crash.
 #![no_main]
 
 use libfuzzer_sys::fuzz_target;
@@ -15,7 +15,13 @@ fuzz_target!(|data: &[u8]| {
     let Some((&selector, bytes)) = data.split_first() else {
         return;
     };
-    let name = ["f.c3d", "f.csv", "f"][usize::from(selector % 3)];
+    // Bit 3 names the bytes `.trc`; the other selectors keep the names
+    // fuzz/run.sh's seeds were made for.
+    let name = if selector & 8 != 0 {
+        "f.trc"
+    } else {
+        ["f.c3d", "f.csv", "f"][usize::from(selector % 3)]
+    };
     // Labels of the c3d.org sample and of tests/data/arm-at-rest.csv.
     let wanted: Vec<String> = if selector & 4 == 0 {
         ["RFEO", "RFEA", "LASI"].map(String::from).to_vec()
