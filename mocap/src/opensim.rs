@@ -246,7 +246,7 @@ fn check<S: AsRef<str>, R: AsRef<[f64]>>(
             });
         }
         if let Some(p) = previous
-            && !(time > p)
+            && time <= p
         {
             return Err(OpenSimError::Time {
                 row: n,

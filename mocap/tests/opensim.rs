@@ -121,10 +121,13 @@ fn values_read_back_exactly() {
     assert_eq!(format_number(f64::NAN), "NaN");
 }
 
+/// Name, columns, rows, the error message.
+type Case = (&'static str, Vec<&'static str>, Vec<Vec<f64>>, &'static str);
+
 #[test]
 fn refusals_write_nothing() {
     let ok = vec![vec![0.0, 1.0]];
-    let cases: Vec<(&str, Vec<&str>, Vec<Vec<f64>>, &str)> = vec![
+    let cases: Vec<Case> = vec![
         (
             "",
             vec!["a"],
