@@ -8,9 +8,9 @@
 # right columns, values and inDegrees. See scripts/ci/check_opensim.py.
 #
 # Run from the repository root: bash scripts/ci/opensim.sh
-# Installs opensim into its own venv, target/ci/venv-opensim (about 30 s
-# with the download); the check itself takes about 6 s. A failed install
-# is an error (the check cannot run), never a skip.
+# Installs opensim into its own venv, target/ci/venv-opensim (27-41 s with
+# the download, no pip cache); the check itself takes 6-8 s. A failed
+# install is an error (the check cannot run), never a skip.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 mkdir -p target/ci
