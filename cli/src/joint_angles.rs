@@ -1,19 +1,21 @@
-//! `rotseq joint-angles`: the command line over `rotseq_mocap` (arguments in, CSV and SVG out).
+//! `rotseq joint-angles`: the command line over `rotseq_mocap` (arguments in, CSV, MOT, STO, JSON and SVG out).
 //!
-//! Reading the trajectories, the segment frames and the joint angles
-//! T_c = R_dist^T R_prox (eq. 1.15) of every frame are `rotseq_mocap`'s;
-//! this module parses the arguments, writes the CSV, draws the plot and
-//! reports on stderr.
+//! The way of the data is one trip: the arguments become a
+//! [`JointRequest`] (parsed by `rotseq_mocap::request`), the trial is read,
+//! `rotseq_mocap::pipeline::run` computes the [`JointResult`], and the
+//! result's own writers write it. This module only turns arguments into the
+//! request, names the outputs, draws the plots and reports on stderr;
+//! `joint_trials.rs` runs it over several files.
 
-use crate::joint_trials::{self, Proximal};
 use crate::output::Outputs;
 use crate::plot;
-use clap::Args;
-use rotseq::{Axis, SequenceKind};
-use rotseq_mocap::joint::TrialFrame;
+use clap::{Args, ValueEnum};
 use rotseq_mocap::markers::{self, MarkerError, Trial};
-use rotseq_mocap::trial::{Refusal, Segment, TrialAngles, trial_angles_lenient};
-use rotseq_mocap::{Construction, Preset};
+use rotseq_mocap::opensim::OpenSimKind;
+use rotseq_mocap::pipeline::{self, JointError, JointResult};
+use rotseq_mocap::request::{ArgNames, Convention, JointRequest, Proximal, parse_segment};
+use rotseq_mocap::trial::{Segment, Side};
+use rotseq_mocap::{Preset, frames::Reference};
 use std::fmt::Write as _;
 use std::io::{self, IsTerminal, Write};
 use std::path::{Path, PathBuf};
@@ -26,7 +28,19 @@ segment frames in every frame of FILE, forms the joint's frame rotation
 T_c = R_dist^T R_prox (eq. 1.15) and decomposes it, frame/intrinsic, in
 --sequence or in the sequence of --preset. Writes CSV: a header, then
 `frame,time,a1,a2,a3,lock` per frame (the angle columns are named after the
-preset when one is used).
+preset when one is used). --format mot|sto writes an OpenSim motion or
+storage file (time and the angle columns, NaN for a missing frame), json
+one JSON document (the angles, raw a1..a3, lock and T_c of every frame);
+the default is chosen by --output's extension (.mot, .sto, .json, else
+CSV).
+
+Several FILEs: with --output-dir DIR each is written to DIR/<stem>.<ext>
+(ext from --format, csv by default), in parallel, each exactly as a run on
+that FILE alone would write it; a file that fails is named on stderr,
+leaves nothing in DIR and makes the exit status 1, the others are still
+written. Two FILEs with the same stem are refused before anything runs;
+--plot and --plot-velocity draw one trial and are refused with
+--output-dir.
 
 FILE is a C3D file or a CSV of trajectories with columns
 LABEL_x,LABEL_y,LABEL_z (and optionally `frame` and `time`): a name ending
@@ -117,9 +131,9 @@ pub fn after_help() -> String {
 /// Arguments of `joint-angles`.
 #[derive(Debug, Args)]
 pub struct JointAnglesArgs {
-    /// Marker trajectories: a C3D file, or a CSV with LABEL_x,LABEL_y,LABEL_z columns
-    #[arg(value_name = "FILE")]
-    file: PathBuf,
+    /// Marker trajectories: a C3D or TRC file, or a CSV with LABEL_x,LABEL_y,LABEL_z columns (several with --output-dir)
+    #[arg(value_name = "FILE", required = true, num_args = 1..)]
+    pub(crate) files: Vec<PathBuf>,
     /// Sequence: three axis letters in order of application (ZXY, yxy, ...)
     #[arg(
         long,
@@ -146,12 +160,18 @@ pub struct JointAnglesArgs {
     /// Angles in degrees (default radians)
     #[arg(long)]
     degrees: bool,
-    /// Write the CSV to this file instead of stdout (`-`: stdout; a device or FIFO is written directly)
+    /// Write the angles to this file instead of stdout (`-`: stdout; a device or FIFO is written directly); its extension chooses the format
     #[arg(long, short, value_name = "FILE.csv")]
     output: Option<PathBuf>,
+    /// Write each FILE's angles to DIR/<stem>.<ext> (several FILEs, in parallel)
+    #[arg(long, value_name = "DIR", conflicts_with = "output")]
+    pub(crate) output_dir: Option<PathBuf>,
+    /// Output format (default: from --output's extension, .mot, .sto, .json, else csv)
+    #[arg(long, value_enum, value_name = "FORMAT")]
+    pub(crate) format: Option<Format>,
     /// Also draw the three angles against time as an SVG (`-`: stdout, with --output FILE)
     #[arg(long, value_name = "FILE.svg")]
-    plot: Option<PathBuf>,
+    pub(crate) plot: Option<PathBuf>,
     /// Frame rate in Hz for a CSV without a `time` column (C3D files carry theirs)
     #[arg(long, value_name = "HZ", value_parser = parse_rate)]
     rate: Option<f64>,
@@ -163,16 +183,56 @@ pub struct JointAnglesArgs {
     velocity: bool,
     /// Draw the angular velocity against time as an SVG (with --velocity; `-`: stdout)
     #[arg(long, value_name = "FILE.svg", requires = "velocity")]
-    plot_velocity: Option<PathBuf>,
-    /// Rank the 12 sequences by closest approach to gimbal lock over the trial (Markdown table instead of the CSV)
-    #[arg(long, conflicts_with_all = ["velocity", "continuous"])]
-    compare_sequences: bool,
+    pub(crate) plot_velocity: Option<PathBuf>,
+    /// Rank the 12 sequences by closest approach to gimbal lock over the trial (Markdown table instead of the angles)
+    #[arg(long, conflicts_with_all = ["velocity", "continuous", "format"])]
+    pub(crate) compare_sequences: bool,
     /// Read a truncated file (a C3D with fewer frames than its header says, a CSV cut inside its last row): write the whole frames present, with a warning, and exit 0
     #[arg(long)]
     allow_partial: bool,
     /// A frame whose markers fix no segment frame is an error (exit 1), not a `missing` row
     #[arg(long)]
     strict: bool,
+}
+
+/// What the angles are written as.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum Format {
+    /// `frame,time,<angles>,lock[,velocity]`
+    Csv,
+    /// OpenSim motion file
+    Mot,
+    /// OpenSim storage file
+    Sto,
+    /// One JSON document
+    Json,
+}
+
+impl Format {
+    /// The format an output name asks for: `.mot`, `.sto`, `.json` (any
+    /// case), else CSV.
+    pub fn of_path(path: Option<&Path>) -> Format {
+        let ext = path
+            .and_then(Path::extension)
+            .and_then(|e| e.to_str())
+            .map(str::to_ascii_lowercase);
+        match ext.as_deref() {
+            Some("mot") => Format::Mot,
+            Some("sto") => Format::Sto,
+            Some("json") => Format::Json,
+            _ => Format::Csv,
+        }
+    }
+
+    /// The file extension of an output in `--output-dir`.
+    pub fn extension(self) -> &'static str {
+        match self {
+            Format::Csv => "csv",
+            Format::Mot => "mot",
+            Format::Sto => "sto",
+            Format::Json => "json",
+        }
+    }
 }
 
 /// A finite, positive rate.
@@ -184,13 +244,24 @@ fn parse_rate(s: &str) -> Result<f64, String> {
     }
 }
 
+/// How the pipeline's messages name this command's options.
+const CLI_NAMES: ArgNames = ArgNames {
+    proximal: "--proximal",
+    proximal_axes: "--proximal-axes",
+    distal: "--distal",
+    distal_axes: "--distal-axes",
+    strict: "--strict",
+    velocity: "--velocity",
+    rate: "--rate HZ",
+};
+
 /// Exit status of a usage error.
 const USAGE_ERROR: u8 = 2;
 
 /// A failure: the message (without `error: `) and the exit status.
-struct Failure(String, u8);
+pub(crate) struct Failure(pub String, pub u8);
 
-fn usage(msg: String) -> Failure {
+pub(crate) fn usage(msg: String) -> Failure {
     Failure(msg, USAGE_ERROR)
 }
 
@@ -198,112 +269,75 @@ fn failed(msg: String) -> Failure {
     Failure(msg, 1)
 }
 
-fn axis(s: &str) -> Option<Axis> {
-    match s.trim() {
-        "x" | "X" => Some(Axis::X),
-        "y" | "Y" => Some(Axis::Y),
-        "z" | "Z" => Some(Axis::Z),
-        _ => None,
+fn joint_failure(e: JointError) -> Failure {
+    failed(e.message(&CLI_NAMES))
+}
+
+/// What a run computes, parsed from the arguments before any file is read.
+pub(crate) enum Job {
+    /// The joint angles of the request.
+    Angles(JointRequest),
+    /// `--compare-sequences`.
+    Compare {
+        /// The proximal side.
+        proximal: Proximal,
+        /// The distal segment.
+        distal: Segment,
+    },
+}
+
+impl Job {
+    /// The markers the trial is read with.
+    fn markers(&self) -> Vec<String> {
+        match self {
+            Job::Angles(r) => r.markers(),
+            Job::Compare { proximal, distal } => proximal
+                .markers()
+                .iter()
+                .chain(&distal.markers)
+                .cloned()
+                .collect(),
+        }
     }
 }
 
-/// Parses `--proximal`/`--distal` with its `--...-axes`.
-fn segment_spec(which: &str, markers: &str, axes: Option<&str>) -> Result<Segment, String> {
-    let list: Vec<String> = markers.split(',').map(|m| m.trim().to_string()).collect();
-    if list.iter().any(String::is_empty) {
-        return Err(format!(
-            "--{which} `{markers}`: an empty marker name; give O,X,Y,Z or O,A,P"
-        ));
-    }
-    let construction = match (list.len(), axes) {
-        (4, None) => Construction::AxisPoints,
-        (4, Some(_)) => {
-            return Err(format!(
-                "--{which}-axes is for three-marker segments; --{which} names four markers (O,X,Y,Z)"
-            ));
-        }
-        (3, None) => {
-            return Err(format!(
-                "--{which} names three markers (O,A,P): say which axis A lies on and which plane P lies in with --{which}-axes AXIS,PLANE, e.g. `z,x`"
-            ));
-        }
-        (3, Some(a)) => {
-            let parts: Vec<&str> = a.split(',').collect();
-            match parts.as_slice() {
-                [p, q] => match (axis(p), axis(q)) {
-                    (Some(axis), Some(plane)) if axis != plane => {
-                        Construction::ThreePoints { axis, plane }
-                    }
-                    (Some(_), Some(_)) => {
-                        return Err(format!("--{which}-axes `{a}`: the two axes must differ"));
-                    }
-                    _ => {
-                        return Err(format!(
-                            "--{which}-axes `{a}`: expected two of x, y, z, like `z,x`"
-                        ));
-                    }
-                },
-                _ => {
-                    return Err(format!(
-                        "--{which}-axes `{a}`: expected two of x, y, z, like `z,x`"
-                    ));
-                }
-            }
-        }
-        (n, _) => {
-            return Err(format!(
-                "--{which} names {n} marker(s); give four (O,X,Y,Z) or three (O,A,P with --{which}-axes)"
-            ));
-        }
+/// The arguments as a [`Job`]: the convention (unknown presets and bad
+/// sequences first), then the proximal side, then the distal segment.
+pub(crate) fn job(args: &JointAnglesArgs) -> Result<Job, Failure> {
+    let convention = match (args.compare_sequences, &args.preset, &args.sequence) {
+        // The comparison needs no sequence; one given is checked all the same.
+        (true, None, None) => None,
+        _ => Some(
+            Convention::parse(args.preset.as_deref(), args.sequence.as_deref())
+                .map_err(|e| usage(e.to_string()))?,
+        ),
     };
-    // A label twice fixes no frame in any row: refused before anything is read.
-    rotseq_mocap::check_definition(construction, &list)
-        .map_err(|e| format!("{which} segment (--{which} {}): {e}", list.join(",")))?;
-    Ok(Segment {
-        markers: list,
-        construction,
+    let spec = |e: rotseq_mocap::request::SpecError| usage(e.message(&CLI_NAMES));
+    let proximal = Proximal::parse(&args.proximal, args.proximal_axes.as_deref()).map_err(spec)?;
+    let distal =
+        parse_segment(Side::Distal, &args.distal, args.distal_axes.as_deref()).map_err(spec)?;
+    Ok(match convention {
+        Some(convention) if !args.compare_sequences => Job::Angles(JointRequest {
+            degrees: args.degrees,
+            continuous: args.continuous,
+            velocity: args.velocity,
+            strict: args.strict,
+            ..JointRequest::new(convention, proximal, distal)
+        }),
+        _ => Job::Compare { proximal, distal },
     })
 }
 
-/// What the angles are called and how they are signed.
-#[derive(Clone, Debug)]
-struct Convention {
-    /// The sequence.
-    pub kind: SequenceKind,
-    /// Column names of a1, a2, a3.
-    pub names: [String; 3],
-    /// Signs applied to a1, a2, a3.
-    pub signs: [f64; 3],
-    /// The preset's name, if any.
-    pub preset: Option<&'static str>,
-}
-
-fn convention(args: &JointAnglesArgs) -> Result<Convention, Failure> {
-    if let Some(name) = &args.preset {
-        let p = Preset::find(name).ok_or_else(|| {
-            let names: Vec<&str> = Preset::ALL.iter().map(|p| p.name).collect();
-            usage(format!(
-                "unknown preset `{name}`; presets: {}",
-                names.join(", ")
-            ))
-        })?;
-        return Ok(Convention {
-            kind: p.kind,
-            names: p.angle_names.map(str::to_string),
-            signs: p.signs,
-            preset: Some(p.name),
-        });
-    }
-    let seq = args.sequence.as_deref().unwrap_or_default();
-    let kind = seq
-        .parse::<SequenceKind>()
-        .map_err(|e| usage(e.to_string()))?;
-    Ok(Convention {
-        kind,
-        names: ["a1", "a2", "a3"].map(str::to_string),
-        signs: [1.0; 3],
-        preset: None,
-    })
+/// Where one run writes: the angles (or the comparison) and the plots.
+pub(crate) struct Destinations<'a> {
+    /// `None`: standard output.
+    pub output: Option<&'a Path>,
+    /// The angles' format.
+    pub format: Format,
+    pub plot: Option<&'a Path>,
+    pub plot_velocity: Option<&'a Path>,
+    /// A progress line on a terminal for long trials.
+    pub progress: bool,
 }
 
 /// Progress on stderr, only when it is a terminal and the trial is long.
@@ -317,11 +351,11 @@ impl Progress {
     /// Trials shorter than this finish too fast to need a progress line.
     const MIN_ROWS: usize = 5_000;
 
-    fn new(total: usize) -> Progress {
+    fn new(total: usize, wanted: bool) -> Progress {
         Progress {
             total,
             step: (total / 100).max(1),
-            on: total >= Self::MIN_ROWS && io::stderr().is_terminal(),
+            on: wanted && total >= Self::MIN_ROWS && io::stderr().is_terminal(),
         }
     }
 
@@ -342,82 +376,15 @@ impl Progress {
     }
 }
 
-/// The joint angles of every row, with progress on a terminal.
-fn compute(
-    trial: &Trial,
-    kind: SequenceKind,
-    proximal: &Segment,
-    distal: &Segment,
-) -> Result<TrialAngles, Failure> {
-    let progress = Progress::new(trial.frames.len());
-    let result = trial_angles_lenient(trial, kind, proximal, distal, |row| {
-        progress.tick(row);
-    });
-    progress.finish();
-    result.map_err(|e| failed(e.to_string()))
-}
-
-/// The reported angles of one row: signs applied, in the chosen unit.
-fn reported(frame: &TrialFrame, conv: &Convention, degrees: bool) -> Option<[f64; 3]> {
-    frame.as_ref().map(|d| {
-        let raw = if degrees {
-            d.angles.to_degrees()
-        } else {
-            d.angles.to_array()
-        };
-        [0, 1, 2].map(|i| conv.signs[i] * raw[i])
-    })
-}
-
-/// The lock column of one row.
-fn lock_label(frame: &TrialFrame) -> String {
-    match frame {
-        Some(d) => d.lock.label(),
-        None => "missing".into(),
-    }
-}
-
-/// Writes the CSV: header, then one row per frame.
-fn write_csv<W: Write>(
-    mut out: W,
-    trial: &Trial,
-    angles: &[TrialFrame],
-    conv: &Convention,
-    degrees: bool,
-    velocity: Option<&[Option<joint_trials::JointVelocity>]>,
-) -> io::Result<()> {
-    write!(
-        out,
-        "frame,time,{},{},{},lock",
-        conv.names[0], conv.names[1], conv.names[2]
-    )?;
-    if velocity.is_some() {
-        write!(out, ",{}", joint_trials::VELOCITY_COLUMNS.join(","))?;
-    }
-    writeln!(out)?;
-    for (row, frame) in angles.iter().enumerate() {
-        write!(out, "{},", trial.frames[row])?;
-        if let Some(t) = trial.times[row] {
-            write!(out, "{t}")?;
-        }
-        match reported(frame, conv, degrees) {
-            // + 0.0: no -0 in the output.
-            Some([a1, a2, a3]) => write!(out, ",{},{},{},", a1 + 0.0, a2 + 0.0, a3 + 0.0)?,
-            None => write!(out, ",,,,")?,
-        }
-        write!(out, "{}", lock_label(frame))?;
-        if let Some(w) = velocity {
-            write!(out, "{}", joint_trials::velocity_cells(&w[row], degrees))?;
-        }
-        writeln!(out)?;
-    }
-    out.flush()
-}
-
-/// Reads the trial; a truncated C3D is an error, or with --allow-partial
-/// a warning and the frames present.
-fn load_trial(args: &JointAnglesArgs, wanted: &[String]) -> Result<Trial, Failure> {
-    let e = match markers::load(&args.file, wanted, args.rate) {
+/// Reads the trial; a truncated file is an error, or with --allow-partial
+/// a warning (pushed to `log`) and the frames present.
+fn load_trial(
+    args: &JointAnglesArgs,
+    file: &Path,
+    wanted: &[String],
+    log: &mut dyn FnMut(String),
+) -> Result<Trial, Failure> {
+    let e = match markers::load(file, wanted, args.rate) {
         Ok(t) => return Ok(t),
         Err(e) => e,
     };
@@ -426,10 +393,9 @@ fn load_trial(args: &JointAnglesArgs, wanted: &[String]) -> Result<Trial, Failur
         MarkerError::Truncated { partial, .. } | MarkerError::CsvCut { partial, .. }
             if args.allow_partial =>
         {
-            let _ = writeln!(
-                io::stderr(),
+            log(format!(
                 "warning: {msg}; --allow-partial: writing the frames present"
-            );
+            ));
             Ok(*partial)
         }
         MarkerError::Truncated { .. } | MarkerError::CsvCut { .. } => Err(failed(format!(
@@ -439,41 +405,114 @@ fn load_trial(args: &JointAnglesArgs, wanted: &[String]) -> Result<Trial, Failur
     }
 }
 
-/// The stderr summary of the refused frames: how many, and per segment and
-/// reason the count and the first such frame.
-fn refusal_summary(refused: &[Refusal], total: usize, written: &str) -> String {
-    // Group by segment and kind of reason (the variant, not its numbers).
-    let mut groups: Vec<(String, usize, &Refusal)> = Vec::new();
-    for r in refused {
-        let debug = format!("{:?}", r.error);
-        let variant = debug
-            .split(|c: char| !c.is_alphanumeric())
-            .next()
-            .unwrap_or("");
-        let key = format!("{} {variant}", r.side);
-        match groups.iter_mut().find(|g| g.0 == key) {
-            Some(g) => g.1 += 1,
-            None => groups.push((key, 1, r)),
+/// The OpenSim table's name (its first line): the input's stem where the
+/// format allows it, else `joint-angles`.
+fn table_name(file: &Path) -> String {
+    let stem = file
+        .file_stem()
+        .map(|s| s.to_string_lossy().into_owned())
+        .unwrap_or_default();
+    let fits = !stem.is_empty()
+        && !stem.chars().any(char::is_control)
+        && !stem.contains('=')
+        && !stem.contains("endheader");
+    if fits { stem } else { "joint-angles".into() }
+}
+
+/// The angles in `format`, rendered before anything is committed (so a
+/// table the OpenSim writer refuses writes nothing); `None` for CSV,
+/// which is streamed into the output.
+fn render(result: &JointResult, format: Format, file: &Path) -> Result<Option<Vec<u8>>, Failure> {
+    let mut bytes = Vec::new();
+    match format {
+        Format::Csv => return Ok(None),
+        Format::Json => result
+            .write_json(&mut bytes)
+            .map_err(|e| failed(e.to_string()))?,
+        Format::Mot | Format::Sto => {
+            let kind = if format == Format::Mot {
+                OpenSimKind::Mot
+            } else {
+                OpenSimKind::Sto
+            };
+            result
+                .write_opensim(&mut bytes, kind, &table_name(file))
+                .map_err(joint_failure)?;
         }
     }
-    let shown: Vec<String> = groups
-        .iter()
-        .take(3)
-        .map(|(_, n, r)| {
-            format!(
-                "{n} {}, first frame {}: {}",
-                r.side,
-                r.frame,
-                markers::quote(&r.error.to_string(), 120)
-            )
+    Ok(Some(bytes))
+}
+
+/// One FILE, start to end: outputs checked, trial read, the job run, the
+/// outputs written. Lines for stderr (warnings and the summary) go to
+/// `log` in order, before the outputs are written; the failure, if any,
+/// comes after them.
+pub(crate) fn run_file(
+    args: &JointAnglesArgs,
+    job: &Job,
+    file: &Path,
+    to: &Destinations<'_>,
+    log: &mut dyn FnMut(String),
+) -> Result<(), Failure> {
+    // Before anything is read or written: every output checked (not the
+    // input, not each other, not a directory, its directory writable) and
+    // opened; the angles (or the comparison) go to stdout without --output.
+    let mut requests: Vec<(&str, Option<&Path>)> = vec![("--output", to.output)];
+    for (flag, p) in [("--plot", to.plot), ("--plot-velocity", to.plot_velocity)] {
+        if let Some(p) = p {
+            requests.push((flag, Some(p)));
+        }
+    }
+    let outputs = Outputs::prepare(Some(file), &requests).map_err(failed)?;
+    let trial = load_trial(args, file, &job.markers(), log)?;
+    let request = match job {
+        Job::Angles(r) => r,
+        Job::Compare { proximal, distal } => {
+            return write_comparison(file, to, outputs, &trial, proximal, distal);
+        }
+    };
+    let progress = Progress::new(trial.frames.len(), to.progress);
+    let result = pipeline::run_with_progress(&trial, request, |row| progress.tick(row));
+    progress.finish();
+    let result = result.map_err(joint_failure)?;
+    for line in result.summary() {
+        log(line);
+    }
+    result.check_yield().map_err(joint_failure)?;
+    let table = render(&result, to.format, file)?;
+    let mut plot_svg = None;
+    if let Some(path) = to.plot {
+        let svg = angle_plot(file, request, &result)
+            .map_err(|e| failed(format!("drawing {}: {e}", path.display())))?;
+        plot_svg = Some(svg);
+    }
+    let mut velocity_svg = None;
+    if let Some(path) = to.plot_velocity {
+        let svg = velocity_plot(file, request, &result)
+            .map_err(|e| failed(format!("drawing {}: {e}", path.display())))?;
+        velocity_svg = Some(svg);
+    }
+    // Everything is computed: write the outputs, and only then replace the
+    // old files.
+    outputs
+        .commit(|_, flag, w| match flag {
+            "--output" => match &table {
+                Some(bytes) => w.write_all(bytes),
+                None => result.write_csv(w),
+            },
+            "--plot" => svg_bytes(w, &plot_svg),
+            "--plot-velocity" => svg_bytes(w, &velocity_svg),
+            other => Err(io::Error::other(format!("no content for {other}"))),
         })
-        .collect();
-    let more = if groups.len() > 3 { "; ..." } else { "" };
-    format!(
-        "{} of {total} frame(s) refused by the segment geometry{written} ({}{more})",
-        refused.len(),
-        shown.join("; ")
-    )
+        .map_err(failed)
+}
+
+/// Writes an SVG drawn before the commit.
+fn svg_bytes(w: &mut dyn Write, svg: &Option<String>) -> io::Result<()> {
+    match svg {
+        Some(s) => w.write_all(s.as_bytes()),
+        None => Err(io::Error::other("the plot was not drawn")),
+    }
 }
 
 /// A segment's name for the plot: its markers' common prefix (`PEL` for
@@ -498,232 +537,30 @@ fn segment_name(spec: &Segment) -> String {
     }
 }
 
+/// The proximal side's name in a plot title.
+fn proximal_name(proximal: &Proximal) -> String {
+    match proximal {
+        Proximal::Segment(p) => segment_name(p),
+        Proximal::Reference(Reference::Lab) => "the lab axes".into(),
+        Proximal::Reference(Reference::Progression) => "the walking direction".into(),
+    }
+}
+
 /// The input file's name as the plots' captions show it.
-fn file_label(args: &JointAnglesArgs) -> String {
-    args.file.file_name().map_or_else(
-        || args.file.display().to_string(),
+fn file_label(file: &Path) -> String {
+    file.file_name().map_or_else(
+        || file.display().to_string(),
         |f| f.to_string_lossy().into_owned(),
     )
 }
 
-fn title(
-    args: &JointAnglesArgs,
-    conv: &Convention,
-    proximal: &Proximal,
-    distal: &Segment,
-) -> String {
-    let file = file_label(args);
-    let what = match conv.preset.and_then(Preset::find) {
-        Some(p) => format!("{} ({}), {}", p.name, conv.kind, p.joint),
-        None => format!("{} sequence", conv.kind),
-    };
-    let proximal = match proximal {
-        Proximal::Segment(p) => segment_name(p),
-        Proximal::Reference(_) => proximal.name().unwrap_or_default().to_string(),
-    };
-    let continuous = if args.continuous { " (continuous)" } else { "" };
-    format!(
-        "{what}: {} relative to {proximal}, {file}{continuous}",
-        segment_name(distal),
-    )
-}
-
-fn run_inner(args: &JointAnglesArgs) -> Result<(), Failure> {
-    let conv = match (args.compare_sequences, &args.preset, &args.sequence) {
-        // The comparison needs no sequence; one given is checked all the same.
-        (true, None, None) => None,
-        _ => Some(convention(args)?),
-    };
-    let proximal = proximal_spec(args)?;
-    let distal =
-        segment_spec("distal", &args.distal, args.distal_axes.as_deref()).map_err(usage)?;
-    let wanted: Vec<String> = proximal
-        .markers()
-        .iter()
-        .chain(&distal.markers)
-        .cloned()
-        .collect();
-    // Before anything is read or written: every output checked (not the
-    // input, not each other, not a directory, its directory writable) and
-    // opened; the CSV (or the comparison) goes to stdout without --output.
-    let mut requests: Vec<(&str, Option<&Path>)> = vec![("--output", args.output.as_deref())];
-    for (flag, p) in [
-        ("--plot", &args.plot),
-        ("--plot-velocity", &args.plot_velocity),
-    ] {
-        if let Some(p) = p {
-            requests.push((flag, Some(p.as_path())));
-        }
-    }
-    let outputs = Outputs::prepare(Some(&args.file), &requests).map_err(failed)?;
-    let trial = load_trial(args, &wanted)?;
-    let Some(conv) = conv else {
-        return write_comparison(args, outputs, &trial, &proximal, &distal);
-    };
-    let TrialAngles {
-        mut angles,
-        refused,
-    } = match &proximal {
-        Proximal::Segment(p) => compute(&trial, conv.kind, p, &distal)?,
-        Proximal::Reference(r) => rotseq_mocap::frames::trial_angles_in_lenient(
-            &trial,
-            conv.kind,
-            *r,
-            rotseq_mocap::frames::Up::default(),
-            &distal,
-        )
-        .map_err(|e| failed(e.to_string()))?,
-    };
-    if args.strict
-        && let Some(r) = refused.first()
-    {
-        let markers = match r.side {
-            rotseq_mocap::trial::Side::Proximal => proximal.markers(),
-            rotseq_mocap::trial::Side::Distal => &distal.markers,
-        };
-        return Err(failed(format!(
-            "frame {}: {} segment ({}): {} (--strict; {} of {} frame(s) refused, nothing written)",
-            r.frame,
-            r.side,
-            markers.join(","),
-            r.error,
-            refused.len(),
-            angles.len()
-        )));
-    }
-    if args.continuous {
-        rotseq::continuity::make_continuous_trial(&mut angles);
-    }
-    let velocity = if args.velocity {
-        Some(joint_trials::velocity(&trial, &proximal, &distal).map_err(failed)?)
-    } else {
-        None
-    };
-    let missing = angles.iter().filter(|f| f.is_none()).count() - refused.len();
-    let locked = angles
-        .iter()
-        .filter(|f| f.is_some_and(|d| d.lock.is_locked()))
-        .count();
-    // Nothing is written when no frame yields an angle (the error below).
-    let none = angles.iter().all(Option::is_none);
-    let written = if none {
-        ""
-    } else {
-        ": written with empty angles and lock `missing`"
-    };
-    let mut err = io::stderr().lock();
-    if missing > 0 {
-        let _ = writeln!(
-            err,
-            "{missing} of {} frame(s) missing a marker{written}",
-            angles.len()
-        );
-    }
-    if !refused.is_empty() {
-        let _ = writeln!(err, "{}", refusal_summary(&refused, angles.len(), written));
-    }
-    if locked > 0 {
-        let a3 = if args.continuous {
-            "a3 kept from the previous frame"
-        } else {
-            "a3 set to 0"
-        };
-        let _ = writeln!(
-            err,
-            "{locked} frame(s) at gimbal lock: {a3}, a1 holds the combination in the lock column"
-        );
-    }
-    drop(err);
-    // A run that computes nothing is not a success a script could mistake
-    // for one: nothing is written.
-    if none {
-        return Err(failed(if angles.is_empty() {
-            "the trial has no frames; nothing written".into()
-        } else {
-            format!(
-                "no frame yields an angle: all {} frame(s) are missing a marker or refused by the segment geometry; nothing written",
-                angles.len()
-            )
-        }));
-    }
-    let mut plot_svg = None;
-    if let Some(path) = &args.plot {
-        let x_is_time = trial.times.iter().all(Option::is_some);
-        let svg = plot::svg(&plot::Series {
-            title: title(args, &conv, &proximal, &distal),
-            names: conv.names.clone(),
-            unit: if args.degrees { "degrees" } else { "radians" },
-            x: trial
-                .times
-                .iter()
-                .zip(&trial.frames)
-                .map(|(t, &f)| match t {
-                    Some(t) if x_is_time => *t,
-                    _ => f as f64,
-                })
-                .collect(),
-            x_is_time,
-            angles: angles
-                .iter()
-                .map(|f| reported(f, &conv, args.degrees))
-                .collect(),
-            locked: angles
-                .iter()
-                .map(|f| f.is_some_and(|d| d.lock.is_locked()))
-                .collect(),
-            continuous: args.continuous,
-            velocity: false,
-        })
-        .map_err(|e| failed(format!("drawing {}: {e}", path.display())))?;
-        plot_svg = Some(svg);
-    }
-    let mut velocity_svg = None;
-    if let (Some(path), Some(w)) = (&args.plot_velocity, &velocity) {
-        let svg = velocity_plot(args, &trial, &conv, &proximal, &distal, w)
-            .map_err(|e| failed(format!("drawing {}: {e}", path.display())))?;
-        velocity_svg = Some(svg);
-    }
-    // Everything is computed: write the outputs, and only then replace the
-    // old files.
-    outputs
-        .commit(|_, flag, w| match flag {
-            "--output" => write_csv(w, &trial, &angles, &conv, args.degrees, velocity.as_deref()),
-            "--plot" => svg_bytes(w, &plot_svg),
-            "--plot-velocity" => svg_bytes(w, &velocity_svg),
-            other => Err(io::Error::other(format!("no content for {other}"))),
-        })
-        .map_err(failed)
-}
-
-/// Writes an SVG drawn before the commit.
-fn svg_bytes(w: &mut dyn Write, svg: &Option<String>) -> io::Result<()> {
-    match svg {
-        Some(s) => w.write_all(s.as_bytes()),
-        None => Err(io::Error::other("the plot was not drawn")),
-    }
-}
-
-/// `--proximal`: `lab`, `progression`, or a segment's markers.
-fn proximal_spec(args: &JointAnglesArgs) -> Result<Proximal, Failure> {
-    match Proximal::reference(&args.proximal) {
-        Some(_) if args.proximal_axes.is_some() => Err(usage(format!(
-            "--proximal-axes is for a three-marker segment; --proximal {} is a reference frame",
-            args.proximal.trim()
-        ))),
-        Some(r) => Ok(Proximal::Reference(r)),
-        None => segment_spec("proximal", &args.proximal, args.proximal_axes.as_deref())
-            .map(Proximal::Segment)
-            .map_err(usage),
-    }
-}
-
 /// The rows' x values for a plot: times when every row has one.
-fn plot_x(trial: &Trial) -> (Vec<f64>, bool) {
-    let x_is_time = trial.times.iter().all(Option::is_some);
-    let x = trial
+fn plot_x(result: &JointResult) -> (Vec<f64>, bool) {
+    let x_is_time = result.times.iter().all(Option::is_some);
+    let x = result
         .times
         .iter()
-        .zip(&trial.frames)
+        .zip(&result.frames)
         .map(|(t, &f)| match t {
             Some(t) if x_is_time => *t,
             _ => f as f64,
@@ -732,81 +569,91 @@ fn plot_x(trial: &Trial) -> (Vec<f64>, bool) {
     (x, x_is_time)
 }
 
-/// `--plot-velocity`: the three components in distal coordinates.
-fn velocity_plot(
-    args: &JointAnglesArgs,
-    trial: &Trial,
-    conv: &Convention,
-    proximal: &Proximal,
-    distal: &Segment,
-    w: &[Option<joint_trials::JointVelocity>],
-) -> Result<String, String> {
-    let (x, x_is_time) = plot_x(trial);
-    let k = if args.degrees {
-        180.0 / std::f64::consts::PI
-    } else {
-        1.0
+/// `--plot`: the three reported angles against time.
+fn angle_plot(file: &Path, request: &JointRequest, result: &JointResult) -> Result<String, String> {
+    let conv = &request.convention;
+    let what = match &conv.preset {
+        Some(p) => format!("{} ({}), {}", p.name, conv.kind, p.joint),
+        None => format!("{} sequence", conv.kind),
     };
+    let continuous = if request.continuous {
+        " (continuous)"
+    } else {
+        ""
+    };
+    let title = format!(
+        "{what}: {} relative to {}, {}{continuous}",
+        segment_name(&request.distal),
+        proximal_name(&request.proximal),
+        file_label(file)
+    );
+    let (x, x_is_time) = plot_x(result);
     plot::svg(&plot::Series {
-        title: velocity_title(args, conv, proximal, distal),
-        names: ["w_distal_x", "w_distal_y", "w_distal_z"].map(String::from),
-        unit: if args.degrees { "deg/s" } else { "rad/s" },
+        title,
+        names: conv.names.clone(),
+        unit: result.unit(),
         x,
         x_is_time,
-        angles: w
-            .iter()
-            .map(|w| w.map(|w| [0, 1, 2].map(|i| k * w.distal[i])))
+        angles: (0..result.len()).map(|r| result.angles(r)).collect(),
+        locked: (0..result.len()).map(|r| result.is_locked(r)).collect(),
+        continuous: request.continuous,
+        velocity: false,
+    })
+}
+
+/// `--plot-velocity`: the three components in distal coordinates.
+fn velocity_plot(
+    file: &Path,
+    request: &JointRequest,
+    result: &JointResult,
+) -> Result<String, String> {
+    let what = match &request.convention.preset {
+        Some(p) => p.joint.to_string(),
+        None => format!(
+            "{} relative to {}",
+            segment_name(&request.distal),
+            proximal_name(&request.proximal)
+        ),
+    };
+    let (x, x_is_time) = plot_x(result);
+    plot::svg(&plot::Series {
+        title: format!(
+            "angular velocity, distal coordinates: {what}, {}",
+            file_label(file)
+        ),
+        names: ["w_distal_x", "w_distal_y", "w_distal_z"].map(String::from),
+        unit: if request.degrees { "deg/s" } else { "rad/s" },
+        x,
+        x_is_time,
+        angles: (0..result.len())
+            .map(|r| result.velocity(r).map(|w| [w[0], w[1], w[2]]))
             .collect(),
-        locked: vec![false; w.len()],
+        locked: vec![false; result.len()],
         continuous: false,
         velocity: true,
     })
 }
 
-/// The velocity plot's caption: what moves relative to what, in whose
-/// coordinates.
-fn velocity_title(
-    args: &JointAnglesArgs,
-    conv: &Convention,
-    proximal: &Proximal,
-    distal: &Segment,
-) -> String {
-    let file = file_label(args);
-    let what = match conv.preset.and_then(Preset::find) {
-        Some(p) => p.joint.to_string(),
-        None => {
-            let prox = match proximal {
-                Proximal::Segment(p) => segment_name(p),
-                Proximal::Reference(_) => proximal.name().unwrap_or_default().to_string(),
-            };
-            format!("{} relative to {prox}", segment_name(distal))
-        }
-    };
-    format!("angular velocity, distal coordinates: {what}, {file}")
-}
-
 /// `--compare-sequences`: the ranking as a Markdown table (stdout or
 /// --output), and with --plot the summary figure.
 fn write_comparison(
-    args: &JointAnglesArgs,
+    file: &Path,
+    to: &Destinations<'_>,
     outputs: Outputs,
     trial: &Trial,
     proximal: &Proximal,
     distal: &Segment,
 ) -> Result<(), Failure> {
-    let reports = joint_trials::compare(trial, proximal, distal).map_err(failed)?;
+    let reports = pipeline::compare(trial, proximal, distal).map_err(joint_failure)?;
     let table = rotseq_mocap::compare::markdown(&reports);
     let mut plot_svg = None;
-    if let Some(path) = &args.plot {
-        let file = file_label(args);
-        let prox = match proximal {
-            Proximal::Segment(p) => segment_name(p),
-            Proximal::Reference(_) => proximal.name().unwrap_or_default().to_string(),
-        };
+    if let Some(path) = to.plot {
         let svg = plot::compare_svg(
             &format!(
-                "sequences compared: {} relative to {prox}, {file}",
-                segment_name(distal)
+                "sequences compared: {} relative to {}, {}",
+                segment_name(distal),
+                proximal_name(proximal),
+                file_label(file)
             ),
             &reports,
         )
@@ -822,14 +669,45 @@ fn write_comparison(
         .map_err(failed)
 }
 
+/// One FILE without --output-dir: today's single run.
+fn run_single(args: &JointAnglesArgs) -> Result<(), Failure> {
+    if args.files.len() > 1 {
+        return Err(usage(format!(
+            "{} FILEs given: several FILEs need --output-dir DIR (one output per trial)",
+            args.files.len()
+        )));
+    }
+    let job = job(args)?;
+    let to = Destinations {
+        output: args.output.as_deref(),
+        format: args
+            .format
+            .unwrap_or_else(|| Format::of_path(args.output.as_deref())),
+        plot: args.plot.as_deref(),
+        plot_velocity: args.plot_velocity.as_deref(),
+        progress: true,
+    };
+    run_file(args, &job, &args.files[0], &to, &mut |line| {
+        let _ = writeln!(io::stderr(), "{line}");
+    })
+}
+
 /// `rotseq joint-angles`: 0 on success (and on a closed stdout), 1 for
 /// unreadable input, an I/O error or a run in which no frame yields an
-/// angle, 2 for a usage error (a marker named twice among them).
+/// angle (with --output-dir: for any file that failed), 2 for a usage
+/// error (a marker named twice among them).
 pub fn run(args: &JointAnglesArgs) -> ExitCode {
-    match run_inner(args) {
+    let result = if args.output_dir.is_some() {
+        crate::joint_trials::run(args)
+    } else {
+        run_single(args)
+    };
+    match result {
         Ok(()) => ExitCode::SUCCESS,
         Err(Failure(msg, code)) => {
-            let _ = writeln!(io::stderr(), "error: {msg}");
+            if !msg.is_empty() {
+                let _ = writeln!(io::stderr(), "error: {msg}");
+            }
             ExitCode::from(code)
         }
     }
@@ -840,40 +718,41 @@ mod tests {
     use super::*;
 
     #[test]
-    fn segment_specs() {
-        let s = segment_spec("proximal", "A, B,C,D", None).unwrap();
-        assert_eq!(s.markers, ["A", "B", "C", "D"]);
-        assert_eq!(s.construction, Construction::AxisPoints);
-        let s = segment_spec("distal", "A,B,C", Some("z,X")).unwrap();
+    fn segment_errors_name_the_options() {
+        let msg = |m: &str, a: Option<&str>| Proximal::parse(m, a).unwrap_err().message(&CLI_NAMES);
         assert_eq!(
-            s.construction,
-            Construction::ThreePoints {
-                axis: Axis::Z,
-                plane: Axis::X
-            }
+            msg("PELO,PELO, PELL,PELP", None),
+            "proximal segment (--proximal PELO,PELO,PELL,PELP): marker `PELO` is named twice (markers 1 and 2); the segment's frame needs different markers"
         );
-        for (m, a) in [
-            ("A,B,C", None),
-            ("A,B,C,D", Some("x,y")),
-            ("A,B", None),
-            ("A,,C,D", None),
-            ("A,B,C", Some("x,x")),
-            ("A,B,C", Some("x")),
-            ("A,B,C", Some("w,x")),
-            ("A,B,A,D", None),
-            ("A,B,B", Some("z,x")),
-        ] {
-            assert!(segment_spec("distal", m, a).is_err(), "{m} {a:?}");
-        }
+        assert_eq!(
+            msg("A,B,C", Some("x,q")),
+            "--proximal-axes `x,q`: expected two of x, y, z, like `z,x`"
+        );
+        assert_eq!(
+            msg("lab", Some("x,y")),
+            "--proximal-axes is for a three-marker segment; --proximal lab is a reference frame"
+        );
+        assert_eq!(
+            msg("A,B", None),
+            "--proximal names 2 marker(s); give four (O,X,Y,Z) or three (O,A,P with --proximal-axes)"
+        );
     }
 
     #[test]
-    fn a_marker_named_twice_is_one_line_naming_the_segment_and_the_marker() {
-        let e = segment_spec("proximal", "PELO,PELO, PELL,PELP", None).unwrap_err();
-        assert_eq!(
-            e,
-            "proximal segment (--proximal PELO,PELO,PELL,PELP): marker `PELO` is named twice (markers 1 and 2); the segment's frame needs different markers"
-        );
+    fn formats_from_extensions() {
+        for (name, f) in [
+            ("a.mot", Format::Mot),
+            ("a.STO", Format::Sto),
+            ("dir/a.json", Format::Json),
+            ("a.csv", Format::Csv),
+            ("a.txt", Format::Csv),
+            ("-", Format::Csv),
+        ] {
+            assert_eq!(Format::of_path(Some(Path::new(name))), f, "{name}");
+        }
+        assert_eq!(Format::of_path(None), Format::Csv);
+        assert_eq!(table_name(Path::new("x/walk 1.c3d")), "walk 1");
+        assert_eq!(table_name(Path::new("a=b.c3d")), "joint-angles");
     }
 
     #[test]

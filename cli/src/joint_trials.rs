@@ -1,181 +1,152 @@
-//! The trial options of `rotseq joint-angles`: `--proximal lab|progression`, `--continuous`, `--velocity` and `--compare-sequences`.
+//! `rotseq joint-angles A.c3d B.c3d ... --output-dir DIR`: the single-file run of `joint_angles.rs` over many trials, in parallel.
 //!
-//! Kept apart from `joint_angles.rs`, which parses the segments and writes
-//! the CSV and the plot; this module turns those options into calls of
-//! `rotseq_mocap` (frames, continuity, velocity, compare).
+//! Every file gets the same [`Job`] (parsed once, before anything is read)
+//! and its own output DIR/<stem>.<ext>, written by the very function a
+//! single run uses ([`run_file`]), so each output is byte for byte what
+//! `rotseq joint-angles FILE --output DIR/<stem>.<ext>` writes. A file that
+//! fails is one `error: FILE: ...` line on stderr and leaves nothing in DIR
+//! (its output is staged and only renamed into place when complete); the
+//! others go on. Two files with the same stem would write one output, so
+//! they are refused before anything runs.
 
-use nalgebra::Rotation3;
-use rotseq::Form;
-use rotseq_mocap::compare::{SequenceReport, compare_sequences};
-use rotseq_mocap::frames::{Reference, Up, reference_and_segment};
-use rotseq_mocap::joint::joint_rotation;
-use rotseq_mocap::markers::Trial;
-use rotseq_mocap::trial::Segment;
-pub use rotseq_mocap::velocity::JointVelocity;
-use rotseq_mocap::velocity::joint_angular_velocity;
+use crate::joint_angles::{Destinations, Failure, Format, JointAnglesArgs, job, run_file, usage};
+use rayon::prelude::*;
+use std::collections::HashMap;
+use std::ffi::OsStr;
+use std::io::{self, Write};
+use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicUsize, Ordering};
 
-/// `--proximal`: a segment of markers, or a reference frame by name.
-#[derive(Clone, Debug)]
-pub enum Proximal {
-    /// Markers O,X,Y,Z or O,A,P.
-    Segment(Segment),
-    /// `lab` or `progression`.
-    Reference(Reference),
+/// The output of each file in `dir`: DIR/<stem>.<ext>.
+///
+/// # Errors
+/// A file without a name, or two files with the same stem (a usage error,
+/// before anything runs).
+fn targets(files: &[PathBuf], dir: &Path, ext: &str) -> Result<Vec<PathBuf>, Failure> {
+    let mut seen: HashMap<&OsStr, &Path> = HashMap::new();
+    let mut out = Vec::with_capacity(files.len());
+    for file in files {
+        let stem = file.file_stem().ok_or_else(|| {
+            usage(format!(
+                "FILE {} has no file name to name its output after",
+                file.display()
+            ))
+        })?;
+        let mut name = stem.to_os_string();
+        name.push(".");
+        name.push(ext);
+        let target = dir.join(name);
+        if let Some(first) = seen.insert(stem, file) {
+            return Err(usage(format!(
+                "{} and {} have the same stem `{}`: both would be written to {}; rename one or run them separately",
+                first.display(),
+                file.display(),
+                stem.to_string_lossy(),
+                target.display()
+            )));
+        }
+        out.push(target);
+    }
+    Ok(out)
 }
 
-impl Proximal {
-    /// The reference frame named by `--proximal`, if it names one.
-    pub fn reference(name: &str) -> Option<Reference> {
-        match name.trim() {
-            "lab" => Some(Reference::Lab),
-            "progression" => Some(Reference::Progression),
-            _ => None,
+/// `--output-dir`: every FILE to DIR/<stem>.<ext>, in parallel. Failed
+/// files are named on stderr as they finish; the error (exit 1) counts
+/// them.
+pub fn run(args: &JointAnglesArgs) -> Result<(), Failure> {
+    let Some(dir) = args.output_dir.as_deref() else {
+        return Err(usage("--output-dir is not given".into()));
+    };
+    for (flag, given) in [
+        ("--plot", args.plot.is_some()),
+        ("--plot-velocity", args.plot_velocity.is_some()),
+    ] {
+        if given {
+            return Err(usage(format!(
+                "{flag} draws one trial and is not for --output-dir; run that FILE alone with --output to plot it"
+            )));
         }
     }
-
-    /// The markers the proximal side needs read.
-    pub fn markers(&self) -> &[String] {
-        match self {
-            Proximal::Segment(s) => &s.markers,
-            Proximal::Reference(_) => &[],
+    let job = job(args)?;
+    match std::fs::metadata(dir) {
+        Ok(m) if m.is_dir() => {}
+        Ok(_) => {
+            return Err(Failure(
+                format!("--output-dir {} is not a directory", dir.display()),
+                1,
+            ));
+        }
+        Err(e) => {
+            return Err(Failure(format!("--output-dir {}: {e}", dir.display()), 1));
         }
     }
-
-    /// Its name in a plot title.
-    pub fn name(&self) -> Option<&'static str> {
-        match self {
-            Proximal::Segment(_) => None,
-            Proximal::Reference(Reference::Lab) => Some("the lab axes"),
-            Proximal::Reference(Reference::Progression) => Some("the walking direction"),
-        }
-    }
-}
-
-/// The proximal and distal segment frames of every row (the proximal one
-/// repeated when it is a reference frame); rows the geometry refuses are
-/// `None`, like rows with a missing marker (the angles report them).
-#[allow(clippy::type_complexity)]
-pub fn segment_frames(
-    trial: &Trial,
-    proximal: &Proximal,
-    distal: &Segment,
-) -> Result<(Vec<Option<Rotation3<f64>>>, Vec<Option<Rotation3<f64>>>), String> {
-    match proximal {
-        Proximal::Reference(r) => {
-            reference_and_segment(trial, *r, Up::default(), distal, &mut Vec::new())
-                .map_err(|e| e.to_string())
-        }
-        Proximal::Segment(p) => {
-            // The proximal segment's frames, as the distal segment of a
-            // reference: the lab reference leaves them as they are.
-            let (_, p) =
-                reference_and_segment(trial, Reference::Lab, Up::default(), p, &mut Vec::new())
-                    .map_err(|e| e.to_string().replace("distal segment", "proximal segment"))?;
-            let (_, d) = reference_and_segment(
-                trial,
-                Reference::Lab,
-                Up::default(),
-                distal,
-                &mut Vec::new(),
-            )
-            .map_err(|e| e.to_string())?;
-            Ok((p, d))
-        }
-    }
-}
-
-/// The times of the rows, seconds: the trial's own, or the error that
-/// says to give `--rate`.
-pub fn times(trial: &Trial) -> Result<Vec<f64>, String> {
-    trial
-        .times
-        .iter()
-        .map(|t| t.ok_or(()))
-        .collect::<Result<Vec<f64>, ()>>()
-        .map_err(|()| {
-            "--velocity needs the time of every frame: give --rate HZ for a CSV without a `time` column".into()
-        })
-}
-
-/// `--velocity`: the joint angular velocity of every row.
-pub fn velocity(
-    trial: &Trial,
-    proximal: &Proximal,
-    distal: &Segment,
-) -> Result<Vec<Option<JointVelocity>>, String> {
-    let (p, d) = segment_frames(trial, proximal, distal)?;
-    joint_angular_velocity(&p, &d, &times(trial)?).map_err(|e| e.to_string())
-}
-
-/// The names of the `--velocity` columns, after the lock column.
-pub const VELOCITY_COLUMNS: [&str; 6] = [
-    "w_distal_x",
-    "w_distal_y",
-    "w_distal_z",
-    "w_proximal_x",
-    "w_proximal_y",
-    "w_proximal_z",
-];
-
-/// One row's `--velocity` cells (with their leading commas), in degrees
-/// or radians per second; empty where there is no central difference.
-pub fn velocity_cells(w: &Option<JointVelocity>, degrees: bool) -> String {
-    match w {
-        None => ",".repeat(VELOCITY_COLUMNS.len()),
-        Some(w) => {
-            let k = if degrees {
-                180.0 / std::f64::consts::PI
-            } else {
-                1.0
+    let format = args.format.unwrap_or(Format::Csv);
+    let ext = if args.compare_sequences {
+        "md"
+    } else {
+        format.extension()
+    };
+    let targets = targets(&args.files, dir, ext)?;
+    let failures = AtomicUsize::new(0);
+    args.files
+        .par_iter()
+        .zip(&targets)
+        .for_each(|(file, target)| {
+            let to = Destinations {
+                output: Some(target),
+                format,
+                plot: None,
+                plot_velocity: None,
+                progress: false,
             };
-            let v = [w.distal, w.proximal];
-            v.iter()
-                .flat_map(|v| v.iter().map(move |x| format!(",{}", x * k + 0.0)))
-                .collect()
-        }
-    }
-}
-
-/// `--compare-sequences`: the 12 sequences on the trial's joint rotations
-/// (T_c = R_dist^T R_prox, frame intrinsic), ranked.
-pub fn compare(
-    trial: &Trial,
-    proximal: &Proximal,
-    distal: &Segment,
-) -> Result<Vec<SequenceReport>, String> {
-    let (p, d) = segment_frames(trial, proximal, distal)?;
-    let rotations: Vec<Option<[[f64; 3]; 3]>> = p
-        .iter()
-        .zip(&d)
-        .map(|(p, d)| match (p, d) {
-            (Some(p), Some(d)) => {
-                let t = joint_rotation(p.matrix(), d.matrix());
-                Some([0, 1, 2].map(|i| [0, 1, 2].map(|j| t[(i, j)])))
+            let shown = file.display();
+            let mut lines = Vec::new();
+            let result = run_file(args, &job, file, &to, &mut |l| {
+                lines.push(format!("{shown}: {l}"));
+            });
+            if let Err(Failure(msg, _)) = result {
+                failures.fetch_add(1, Ordering::Relaxed);
+                lines.push(format!("error: {shown}: {msg}"));
             }
-            _ => None,
-        })
-        .collect();
-    compare_sequences(Form::FrameIntrinsic, &rotations).map_err(|e| e.to_string())
+            // One file's lines together, whichever thread finishes first.
+            let mut err = io::stderr().lock();
+            for l in lines {
+                let _ = writeln!(err, "{l}");
+            }
+        });
+    match failures.into_inner() {
+        0 => Ok(()),
+        n => Err(Failure(
+            format!(
+                "{n} of {} file(s) failed (named above); the others were written to {}",
+                args.files.len(),
+                dir.display()
+            ),
+            1,
+        )),
+    }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use nalgebra::Vector3;
 
     #[test]
-    fn names_and_cells() {
-        assert_eq!(Proximal::reference("lab"), Some(Reference::Lab));
+    fn targets_are_named_by_stem_and_a_stem_twice_is_refused() {
+        let files: Vec<PathBuf> = ["a/walk.c3d", "b/run.csv"].map(PathBuf::from).to_vec();
+        let t = targets(&files, Path::new("out"), "mot").unwrap_or_else(|_| panic!());
         assert_eq!(
-            Proximal::reference(" progression"),
-            Some(Reference::Progression)
+            t,
+            [PathBuf::from("out/walk.mot"), PathBuf::from("out/run.mot")]
         );
-        assert_eq!(Proximal::reference("PELO,PELA,PELL,PELP"), None);
-        assert_eq!(velocity_cells(&None, true), ",,,,,,");
-        let w = JointVelocity {
-            distal: Vector3::new(1.0, -0.0, 0.5),
-            proximal: Vector3::new(0.0, 1.0, 0.0),
+        let files: Vec<PathBuf> = ["a/walk.c3d", "b/walk.csv"].map(PathBuf::from).to_vec();
+        let Err(Failure(msg, code)) = targets(&files, Path::new("out"), "csv") else {
+            panic!("same stem accepted")
         };
-        assert_eq!(velocity_cells(&Some(w), false), ",1,0,0.5,0,1,0");
+        assert_eq!(code, 2);
+        assert_eq!(
+            msg,
+            "a/walk.c3d and b/walk.csv have the same stem `walk`: both would be written to out/walk.csv; rename one or run them separately"
+        );
     }
 }

@@ -75,11 +75,15 @@ pub mod frames;
 pub mod joint;
 pub mod markers;
 pub mod opensim;
+pub mod pipeline;
 pub mod presets;
+pub mod request;
 pub mod segment;
 pub mod trial;
 pub mod velocity;
 
 pub use markers::{MarkerError, Trial};
+pub use pipeline::{JointError, JointResult, run};
 pub use presets::Preset;
+pub use request::{Convention, JointRequest, Proximal};
 pub use segment::{Construction, DefinitionError, SegmentError, check_definition, segment_frame};

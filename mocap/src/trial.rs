@@ -202,6 +202,60 @@ pub(crate) fn segment_frames(
     Ok(out)
 }
 
+/// Both segments' frames in every row of `trial` (`None` where a marker is
+/// missing or the geometry refuses them) and the refused rows, listed as
+/// [`TrialAngles::refused`] lists them: both definitions checked before any
+/// row; `progress` called with each row's index, for the proximal segment,
+/// then the distal one.
+#[allow(clippy::type_complexity)]
+pub(crate) fn joint_frames(
+    trial: &Trial,
+    proximal: &Segment,
+    distal: &Segment,
+    mut progress: impl FnMut(usize),
+) -> Result<
+    (
+        Vec<Option<Rotation3<f64>>>,
+        Vec<Option<Rotation3<f64>>>,
+        Vec<Refusal>,
+    ),
+    TrialAnglesError,
+> {
+    for (segment, side) in [(proximal, Side::Proximal), (distal, Side::Distal)] {
+        check_definition(segment.construction, &segment.markers).map_err(|error| {
+            TrialAnglesError::Definition {
+                side,
+                markers: segment.markers.clone(),
+                error,
+            }
+        })?;
+    }
+    let rows = 0..trial.frames.len();
+    let mut refused = Vec::new();
+    let p = segment_frames(
+        trial,
+        proximal,
+        Side::Proximal,
+        rows.clone(),
+        &mut progress,
+        &mut refused,
+    )?;
+    let mut distal_refused = Vec::new();
+    let d = segment_frames(
+        trial,
+        distal,
+        Side::Distal,
+        rows,
+        &mut progress,
+        &mut distal_refused,
+    )?;
+    // A row refused for both segments is reported once, for the proximal
+    // one; a row with a proximal marker missing is a missing row.
+    refused.extend(distal_refused.into_iter().filter(|r| p[r.row].is_some()));
+    refused.sort_by_key(|r| r.row);
+    Ok((p, d, refused))
+}
+
 /// The joint angles of every row of `trial`: both segments' frames from
 /// their markers, then T_c = R_dist^T R_prox (eq. 1.15) decomposed in the
 /// frame/intrinsic form of `kind`, with each row's gimbal-lock state in
