@@ -106,7 +106,13 @@ pub fn run(args: &JointAnglesArgs) -> Result<(), Failure> {
             });
             if let Err(Failure(msg, _)) = result {
                 failures.fetch_add(1, Ordering::Relaxed);
-                lines.push(format!("error: {shown}: {msg}"));
+                // The readers' messages start with the path already.
+                let named = format!("{shown}: ");
+                if msg.starts_with(&named) {
+                    lines.push(format!("error: {msg}"));
+                } else {
+                    lines.push(format!("error: {named}{msg}"));
+                }
             }
             // One file's lines together, whichever thread finishes first.
             let mut err = io::stderr().lock();

@@ -650,7 +650,7 @@ fn refusal_summary(refused: &[Refusal], total: usize, written: &str) -> String {
 mod tests {
     use super::*;
     use crate::request::{Convention, parse_segment};
-    use crate::segment::{Construction, SegmentError};
+    use crate::segment::SegmentError;
     use nalgebra::Vector3;
     use rotseq::SequenceKind;
 
@@ -788,7 +788,6 @@ mod tests {
             r.check_yield(),
             Err(JointError::NoAngle { frames: 2 })
         ));
-        let _ = Construction::AxisPoints;
     }
 
     #[test]
