@@ -276,7 +276,7 @@ fn joint_failure(e: JointError) -> Failure {
 /// What a run computes, parsed from the arguments before any file is read.
 pub(crate) enum Job {
     /// The joint angles of the request.
-    Angles(JointRequest),
+    Angles(Box<JointRequest>),
     /// `--compare-sequences`.
     Compare {
         /// The proximal side.
@@ -317,13 +317,13 @@ pub(crate) fn job(args: &JointAnglesArgs) -> Result<Job, Failure> {
     let distal =
         parse_segment(Side::Distal, &args.distal, args.distal_axes.as_deref()).map_err(spec)?;
     Ok(match convention {
-        Some(convention) if !args.compare_sequences => Job::Angles(JointRequest {
+        Some(convention) if !args.compare_sequences => Job::Angles(Box::new(JointRequest {
             degrees: args.degrees,
             continuous: args.continuous,
             velocity: args.velocity,
             strict: args.strict,
             ..JointRequest::new(convention, proximal, distal)
-        }),
+        })),
         _ => Job::Compare { proximal, distal },
     })
 }

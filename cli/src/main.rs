@@ -135,7 +135,7 @@ enum Command {
         long_about = joint_angles::ABOUT,
         after_help = joint_angles::after_help()
     )]
-    JointAngles(joint_angles::JointAnglesArgs),
+    JointAngles(Box<joint_angles::JointAnglesArgs>),
     /// Emit the derived compose and decompose as C, NumPy or MATLAB/Octave code.
     #[command(long_about = emit::ABOUT, after_help = CONVENTIONS)]
     Emit(emit::EmitArgs),
