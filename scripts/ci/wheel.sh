@@ -92,7 +92,7 @@ if ! $test_only; then
   rm -rf "$wheels"
   t0=$SECONDS
   # maturin finds zig as `python -m ziglang` of the first python on PATH.
-  (cd python && PATH="$build_venv/bin:$PATH" maturin build --release --zig --out "$wheels")
+  (cd python && PATH="$build_venv/bin:$PATH" maturin build --release --zig --locked --out "$wheels")
   build_s=$((SECONDS - t0))
 
   shopt -s nullglob
@@ -140,7 +140,7 @@ for tag in tags:
         errors.append(f"platform {tag.platform} needs glibc 2.{minor} > 2.{LIMIT}")
     else:
         claimed.append(minor)
-m = re.search(r'consistent with the\s+following platform tag:\s+"([^"]+)"', show)
+m = re.search(r'consistent\s+with\s+the\s+following\s+platform\s+tag:\s+"([^"]+)"', show)
 if not m:
     errors.append("auditwheel show names no platform tag")
 else:
