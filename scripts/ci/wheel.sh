@@ -28,8 +28,8 @@
 #    (checked), and runs `python -m pytest -q python/tests` from an empty
 #    directory, after checking that `import rotseq` there is the installed
 #    copy in the venv's site-packages, never python/rotseq of the tree, and
-#    that rotseq.simd_level() is the highest level this CPU has (unless
-#    ROTSEQ_SIMD asks for another).
+#    that rotseq.simd_level() is the highest level this CPU has (or, with
+#    ROTSEQ_SIMD=avx512|avx2|scalar, the lower of that and the CPU's).
 #
 # --test-only: step 4's checks and pytest again on the existing
 # target/ci/venv-wheel, without building or installing; e.g. at a capped
@@ -212,10 +212,16 @@ site = os.path.realpath(sysconfig.get_paths()["platlib"])
 where = os.path.realpath(rotseq.__file__)
 if not where.startswith(site + os.sep):
     sys.exit(f"error: import rotseq found {where}, not the installed wheel in {site}")
+# The level the batch path must run: the CPU's highest, or the one
+# ROTSEQ_SIMD asks for if the CPU has it.
+RANK = ["scalar", "avx2-fma", "avx512"]
 level, expect = rotseq.simd_level(), sys.argv[1]
 asked = os.environ.get("ROTSEQ_SIMD")
-if asked is None and level != expect:
-    sys.exit(f"error: rotseq.simd_level() is {level}; this CPU has {expect}")
+cap = {"scalar": "scalar", "avx2": "avx2-fma", "avx2-fma": "avx2-fma", "avx512": "avx512"}.get(asked)
+if cap is not None:
+    expect = RANK[min(RANK.index(cap), RANK.index(expect))]
+if (asked is None or cap is not None) and level != expect:
+    sys.exit(f"error: rotseq.simd_level() is {level}, expected {expect} (CPU {sys.argv[1]}, ROTSEQ_SIMD={asked})")
 print(f"rotseq from {where}; simd_level {level}" + (f" (ROTSEQ_SIMD={asked})" if asked else ""))
 EOF
 )
