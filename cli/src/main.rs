@@ -1,18 +1,13 @@
 //! `rotseq`: the derived formulas of the twelve rotation sequences, and
 //! streaming compose and decompose on the command line.
 
-mod decimal;
 mod emit;
 mod formula;
 mod joint_angles;
 mod joint_trials;
-mod number;
 mod output;
-mod parse;
 mod plot;
 mod stream;
-#[cfg(test)]
-mod test_rng;
 
 use clap::{ArgGroup, Args, Parser, Subcommand, ValueEnum};
 use rotseq::{Form, FormulaFormat, SequenceKind};

@@ -10,10 +10,10 @@
 //! straight out of that buffer ([`parse::fast_line`]) without first being
 //! found with `memchr`; any other goes through [`LineReader::next`].
 
-use crate::number;
-use crate::parse::{self, LineError};
 use rotseq::continuity::Continuous;
 use rotseq::{Angles, Form, Lock, Real, SequenceKind};
+use rotseq_text::number;
+use rotseq_text::parse::{self, LineError};
 use std::fmt::{self, Display};
 use std::fs::File;
 use std::io::{self, BufRead, BufReader, ErrorKind, Write};
@@ -315,7 +315,7 @@ fn stop<W: Write, D: Write>(
 /// Runs one conversion over every line of `input`: each data line must
 /// hold `N` finite numbers, which `convert` turns into one output line
 /// (appended, with its `\n`, to the buffer it is given; a refusal's partial
-/// line is cut off again) or refuses. Blank and comment lines are skipped (see [`crate::parse`]).
+/// line is cut off again) or refuses. Blank and comment lines are skipped (see [`parse`]).
 ///
 /// Invalid lines are reported on `diagnostics` as `error: line N: ...`
 /// (stopping, after flushing the output written so far) or, with

@@ -35,9 +35,16 @@ fn one<T: BatchReal>(m: &[[T; 3]; 3], kind: SequenceKind, form: Form) {
     let mut out = batch::buffer::<T>(ms.len());
     kind.decompose_batch(form, &ms, &mut out).unwrap();
     for d in &out {
-        assert_eq!(d.lock.is_locked(), u.lock.is_locked(), "{m:?}: {d:?} vs {u:?}");
+        assert_eq!(
+            d.lock.is_locked(),
+            u.lock.is_locked(),
+            "{m:?}: {d:?} vs {u:?}"
+        );
         if finite {
-            assert!(d.angles.to_array().iter().all(|a| a.is_finite()), "{m:?} -> batch {d:?}");
+            assert!(
+                d.angles.to_array().iter().all(|a| a.is_finite()),
+                "{m:?} -> batch {d:?}"
+            );
         }
     }
     if finite {
@@ -76,7 +83,10 @@ fn atan2_bounds(m64: Option<[[f64; 3]; 3]>, m32: Option<[[f32; 3]; 3]>) {
         for w in e.windows(4) {
             let got = f64::atan2_poly_pair([w[0], w[2]], [w[1], w[3]]);
             let want = [w[0].atan2_poly(w[1]), w[2].atan2_poly(w[3])];
-            assert!(same64(got[0], want[0]) && same64(got[1], want[1]), "{w:?}: {got:?}");
+            assert!(
+                same64(got[0], want[0]) && same64(got[1], want[1]),
+                "{w:?}: {got:?}"
+            );
         }
     }
     if let Some(m) = m32 {
@@ -84,7 +94,10 @@ fn atan2_bounds(m64: Option<[[f64; 3]; 3]>, m32: Option<[[f32; 3]; 3]>) {
         for w in e.windows(4) {
             let got = f32::atan2_poly_pair([w[0], w[2]], [w[1], w[3]]);
             let want = [w[0].atan2_poly(w[1]), w[2].atan2_poly(w[3])];
-            assert!(same32(got[0], want[0]) && same32(got[1], want[1]), "{w:?}: {got:?}");
+            assert!(
+                same32(got[0], want[0]) && same32(got[1], want[1]),
+                "{w:?}: {got:?}"
+            );
         }
     }
     if let Some(m) = m64 {
@@ -92,7 +105,10 @@ fn atan2_bounds(m64: Option<[[f64; 3]; 3]>, m32: Option<[[f32; 3]; 3]>) {
             let (got, want) = (y.atan2_poly(*x), y.atan2(*x));
             assert_eq!(got.is_nan(), want.is_nan(), "({y:e}, {x:e})");
             if !want.is_nan() {
-                assert!(ulps64(got, want) <= 2, "({y:e}, {x:e}): {got:e} vs libm {want:e}");
+                assert!(
+                    ulps64(got, want) <= 2,
+                    "({y:e}, {x:e}): {got:e} vs libm {want:e}"
+                );
             }
         }
     }
@@ -102,7 +118,10 @@ fn atan2_bounds(m64: Option<[[f64; 3]; 3]>, m32: Option<[[f32; 3]; 3]>) {
             let want = f64::from(*y).atan2(f64::from(*x)) as f32;
             assert_eq!(got.is_nan(), want.is_nan(), "f32 ({y:e}, {x:e})");
             if !want.is_nan() {
-                assert!(ulps32(got, want) <= 1, "f32 ({y:e}, {x:e}): {got:e} vs {want:e}");
+                assert!(
+                    ulps32(got, want) <= 1,
+                    "f32 ({y:e}, {x:e}): {got:e} vs {want:e}"
+                );
             }
         }
     }

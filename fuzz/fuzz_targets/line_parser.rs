@@ -1,5 +1,5 @@
-//! Fuzzes the CLI's line parser and its whole streaming loop on arbitrary
-//! bytes: nothing may panic, every parsed value is finite, the loop's
+//! Fuzzes rotseq-text's line parser and the CLI's whole streaming loop on
+//! arbitrary bytes: nothing may panic, every parsed value is finite, the loop's
 //! output has one line per accepted record, and an invalid line is
 //! reported with its number.
 #![no_main]
@@ -7,17 +7,10 @@
 use libfuzzer_sys::fuzz_target;
 use std::io::Cursor;
 
-// The CLI is a binary crate; its four stream modules are compiled into the
-// fuzz target as they are.
-#[path = "../../cli/src/decimal.rs"]
-#[allow(dead_code)]
-mod decimal;
-#[path = "../../cli/src/number.rs"]
-#[allow(dead_code)]
-mod number;
-#[path = "../../cli/src/parse.rs"]
-#[allow(dead_code)]
-mod parse;
+use rotseq_text::parse;
+
+// The streaming loop is the CLI's (a binary crate, and the loop is about
+// rotations, so not in rotseq-text): compiled into the fuzz target as it is.
 #[path = "../../cli/src/stream.rs"]
 #[allow(dead_code)]
 mod stream;

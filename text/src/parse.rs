@@ -101,6 +101,9 @@ impl std::error::Error for LineError {}
 
 /// Whether a line carries no data: blank after trimming (including a
 /// `\r`), or a comment whose first non-whitespace character is `#`.
+// Inline across the crate boundary: the stream loop asks it of every line
+// the in-place fast path does not read.
+#[inline]
 pub fn is_skippable(line: &[u8]) -> bool {
     match line.iter().position(|b| !b.is_ascii_whitespace()) {
         None => true,

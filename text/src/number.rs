@@ -1,8 +1,8 @@
-//! Numbers out: every `f64` the stream commands write, in the shortest
-//! decimal form that parses back to the same value, in the notation of
-//! Rust's `{}` (`Display`): plain digits, never an exponent (`1e-7` is
-//! written `0.0000001`), no trailing `.0` (`1.0` is `1`), and `-0` written
-//! as `0`.
+//! Numbers out: every `f64` `rotseq compose` and `decompose` write, in the
+//! shortest decimal form that parses back to the same value, in the
+//! notation of Rust's `{}` (`Display`): plain digits, never an exponent
+//! (`1e-7` is written `0.0000001`), no trailing `.0` (`1.0` is `1`), and
+//! `-0` written as `0`.
 //!
 //! Why not `write!(out, "{v}")`: that spent 990 instructions a value (a
 //! third of `rotseq decompose`'s time); zmij's digits cost 220. zmij writes
