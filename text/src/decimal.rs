@@ -19,16 +19,16 @@
 //!   `w` and `10^|q|` are exact `f64`s, so one multiply or divide,
 //!   correctly rounded, is the correctly rounded value;
 //! - otherwise Eisel-Lemire: `w` times a 128-bit truncation of `5^q` from
-//!   [`POW5`] (q in [`MIN_Q`]..=[`MAX_Q`]); when the truncation leaves the
-//!   rounding undecided (all low bits set) it declines.
+//!   a table (q in -64..=64); when the truncation leaves the rounding
+//!   undecided (all low bits set) it declines.
 //!
 //! The tests compare it with `str::parse` on millions of adversarial
-//! strings and recompute [`POW5`] with exact big-integer arithmetic.
+//! strings and recompute the table with exact big-integer arithmetic.
 
 /// The smallest decimal exponent [`POW5`] covers.
-pub const MIN_Q: i32 = -64;
+const MIN_Q: i32 = -64;
 /// The largest decimal exponent [`POW5`] covers.
-pub const MAX_Q: i32 = 64;
+const MAX_Q: i32 = 64;
 
 /// Whether a byte ends a field: the comma and ASCII whitespace (as
 /// `u8::is_ascii_whitespace`), the separators of [`crate::parse`].

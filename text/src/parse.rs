@@ -142,9 +142,9 @@ fn parse_field(word: &str, field: usize) -> Result<f64, LineError> {
 /// Fields are checked in order: the first bad field among the first `N`
 /// is reported; fields past the `N`th are only counted.
 ///
-/// A valid line is read in one pass ([`fast_numbers`]); any line that pass
+/// A valid line is read in one pass (`fast_numbers`); any line that pass
 /// does not accept is read again by the rules in full
-/// ([`checked_numbers`]), which finds the error. The test
+/// (`checked_numbers`), which finds the error. The test
 /// `fast_path_agrees_with_the_rules` compares the two on random lines.
 pub fn parse_numbers<const N: usize>(line: &[u8]) -> Result<[f64; N], LineError> {
     match fast_numbers::<N>(line) {
@@ -169,8 +169,8 @@ fn fast_numbers<const N: usize>(line: &[u8]) -> Option<[f64; N]> {
 }
 
 /// The first line of `buffer` (lines, the last perhaps cut off) read as
-/// [`fast_numbers`] reads a line: its `N` numbers and its length with the
-/// `\n`. `None` when [`fast_numbers`] would not accept it, when its `\n`
+/// `fast_numbers` reads a line: its `N` numbers and its length with the
+/// `\n`. `None` when `fast_numbers` would not accept it, when its `\n`
 /// is not in `buffer`, or when it is longer than `max` bytes without the
 /// `\n`: then it is read as a line ([`parse_numbers`]).
 ///
