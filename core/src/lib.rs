@@ -92,9 +92,9 @@
 //!   their names, `"ZXY"`, `"frame-intrinsic"`), [`Angles`], [`Lock`],
 //!   [`Decomposition`], and the named-angles structs of [`sequence!`].
 //! - `rayon`: `par_decompose_batch`, the batch path on rayon's thread pool.
-//! - `glam`: glam 0.30's `Mat3`, `DMat3`, `Quat`, `DQuat` as input (scalar
-//!   and batch) and output; `interop::glam` maps an `EulerRot` to
-//!   (sequence, form).
+//! - `glam`: glam's `Mat3`, `DMat3`, `Quat`, `DQuat` (glam 0.30 to 0.34)
+//!   as input (scalar and batch) and output; `interop::glam` maps an
+//!   `EulerRot` to (sequence, form).
 //! - `mint`: mint's `RowMatrix3`, `ColumnMatrix3`, `Quaternion` as input
 //!   and output.
 #![cfg_attr(docsrs, feature(doc_cfg))]

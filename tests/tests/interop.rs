@@ -112,8 +112,8 @@ fn nalgebra_euler_angles_is_xyz_vector_extrinsic() {
 }
 
 /// Map row "nalgebra": `euler_angles_ordered(axes, false)` is vector
-/// intrinsic, `true` vector extrinsic (nalgebra 0.34 asserts that the
-/// first axis is perpendicular to the third, so Cardan sequences only).
+/// intrinsic, `true` vector extrinsic (nalgebra 0.34 and 0.35 assert that
+/// the first axis is perpendicular to the third, so Cardan sequences only).
 #[test]
 fn nalgebra_euler_angles_ordered_is_the_vector_form() {
     let unit = |i: usize| Unit::new_unchecked(Vector3::from_fn(|r, _| f64::from(r == i)));
@@ -386,8 +386,8 @@ fn batch_f32_user_types_and_length_mismatch() {
     assert_eq!((e.input, e.output), (3, 2));
 }
 
-/// Why the nalgebra row says "Cardan sequences only": nalgebra 0.34's
-/// `euler_angles_ordered` panics for a proper Euler sequence (it asserts
+/// Why the nalgebra row says "Cardan sequences only": `euler_angles_ordered`
+/// of nalgebra 0.34 and 0.35 panics for a proper Euler sequence (it asserts
 /// that the first and third axes are perpendicular).
 #[test]
 fn nalgebra_euler_angles_ordered_refuses_proper_euler() {
