@@ -5,20 +5,25 @@
 # main `cargo test` and scripts/check_msrv.py use; this script checks the
 # ends of the ranges, one combination (glam, nalgebra) at a time:
 #
-#  1. a scratch copy of the tracked files, target/ci/deps/ws, whose two
-#     workspace lines are pinned to "=GLAM" and "=NALGEBRA" (Cargo.lock
-#     moves only those two and what they need, `cargo update -p`); there
+#  1. a scratch copy of the tracked files, target/ci/deps/ws, whose
+#     Cargo.lock is moved to GLAM and NALGEBRA (and what they need; nothing
+#     else) with the ranges unchanged; there scripts/check_msrv.py (what
+#     these versions declare against rotseq's rust-version),
 #     `cargo test -p rotseq-tests --test interop` (the convention map's glam,
 #     nalgebra and mint rows, scalar and batch) and
 #     `cargo test -p rotseq --doc --features glam,mint`;
 #  2. a new downstream crate, target/ci/deps/downstream, as a user writes
-#     it: rotseq by path (the real core/, its ranges unchanged) with the
-#     feature glam, plus glam = "=GLAM" and nalgebra = "=NALGEBRA"; its main
-#     builds DMat3, DQuat, Mat3, Quat, Matrix3, Rotation3 and UnitQuaternion
-#     with those crates' own constructors from known angles, decomposes them
-#     with rotseq (scalar, by type and by SequenceKind, and batch,
-#     `decompose_batch_of`) and compares with the known angles. It compiles
-#     only if rotseq resolved to the same glam and nalgebra as the user's.
+#     it: rotseq by path (the scratch copy's core/, its ranges as published)
+#     with the feature glam, plus glam = "=GLAM" and nalgebra = "=NALGEBRA";
+#     its main builds DMat3, DQuat, Mat3, Quat, Matrix3, Rotation3 and
+#     UnitQuaternion with those crates' own constructors from known angles,
+#     decomposes them with rotseq (scalar, by type and by SequenceKind, and
+#     batch, `decompose_batch_of`) and compares with the known angles. It
+#     compiles only if rotseq got the same glam and nalgebra as the user's;
+#     it is resolved two ways (all three dependencies at once; glam and
+#     nalgebra locked first, rotseq added later), and where Cargo gives
+#     rotseq other versions the README's `cargo update` fix is applied,
+#     printed, and must work.
 #
 # All builds are debug and share one target dir, target/ci/deps/target (not
 # target/: the main build's artifacts stay as they are), so the second
@@ -258,15 +263,21 @@ for combo in "${COMBOS[@]}"; do
   rm -rf "$ws"
   mkdir -p "$ws"
   git ls-files -z | tar --null -T - -cf - | tar -xf - -C "$ws"
-  sed -i -E -e "s/^glam = \">=[0-9.]+, <[0-9.]+\"$/glam = \"=$g\"/" \
-    -e "s/^nalgebra = \">=[0-9.]+, <[0-9.]+\"$/nalgebra = \"=$n\"/" "$ws/Cargo.toml"
-  grep -q "^glam = \"=$g\"$" "$ws/Cargo.toml"
-  grep -q "^nalgebra = \"=$n\"$" "$ws/Cargo.toml"
+  # Cargo.lock moved to GLAM and NALGEBRA, and only what they need: the two
+  # workspace lines pinned to "=GLAM" and "=NALGEBRA" for `cargo update -p`
+  # (of the glam rotseq's entry names: "glam 0.30.10" where the lock holds
+  # several), then put back, so that the tests build with the ranges users
+  # get and the lock at the ends (a plain `--precise` cannot move rotseq's
+  # glam alone: nalgebra's optional glam dependencies share the entry).
   cd "$ws"
-  # Cargo.lock moves only glam, nalgebra and what they need: the glam that
-  # rotseq's entry names ("glam 0.30.10" where the lock holds several).
+  cp -p Cargo.toml Cargo.toml.ranges
+  sed -i -E -e "s/^glam = \">=[0-9.]+, <[0-9.]+\"$/glam = \"=$g\"/" \
+    -e "s/^nalgebra = \">=[0-9.]+, <[0-9.]+\"$/nalgebra = \"=$n\"/" Cargo.toml
+  grep -q "^glam = \"=$g\"$" Cargo.toml
+  grep -q "^nalgebra = \"=$n\"$" Cargo.toml
   spec=$(awk '/^name = "rotseq"$/ {f = 1} f && /^ "glam/ {gsub(/[", ]/, ""); sub(/glam/, "glam@"); print; exit}' Cargo.lock)
   cargo update -q -p "${spec%@}" -p nalgebra
+  mv Cargo.toml.ranges Cargo.toml
   got=$(tree --features glam)
   echo "   rotseq builds with: $got"
   [ "$got" = "glam v$g nalgebra v$n " ] || { echo "error: expected glam v$g and nalgebra v$n"; exit 1; }
@@ -291,7 +302,7 @@ for combo in "${COMBOS[@]}"; do
       manifest "$g" "$n"
       cargo generate-lockfile -q
     fi
-    manifest "$g" "$n" "rotseq = { path = \"$root/core\", features = [\"glam\"] }"
+    manifest "$g" "$n" "rotseq = { path = \"$ws/core\", features = [\"glam\"] }"
     cargo metadata -q --format-version 1 > /dev/null  # locks what is new, keeps the rest
     # nalgebra first: moving it re-resolves rotseq's glam.
     align nalgebra "$n" "$newest_nalgebra"
