@@ -125,7 +125,7 @@ enum Command {
         mut_arg("degrees", |a| a.help("Output angles in degrees (default radians)"))
     )]
     Decompose(DecomposeArgs),
-    /// Joint angles from marker trajectories (C3D or CSV): CSV out, optional SVG plot.
+    /// Joint angles from marker trajectories (C3D, TRC or CSV): CSV, MOT/STO or JSON out, optional SVG plot; many files with --output-dir.
     #[command(
         long_about = joint_angles::ABOUT,
         after_help = joint_angles::after_help()

@@ -18,6 +18,14 @@
 //! 6. [`opensim`]: the angles out as OpenSim motion (`.mot`) and storage
 //!    (`.sto`) files.
 //!
+//! The front ends call one pipeline over those steps: a
+//! [`request::JointRequest`] (parsed from the strings a user types: preset
+//! or sequence, segment markers or `lab`/`progression`, degrees,
+//! continuity, velocity, strict) run once by [`pipeline::run`], which
+//! returns a [`pipeline::JointResult`] (raw decompositions, T_c, velocity,
+//! refused frames; reported angles with the preset's signs, the summary
+//! lines) with its CSV, JSON and MOT/STO writers.
+//!
 //! Conventions are `rotseq`'s (stated in the repository's
 //! `docs/CONVENTIONS.md`): frame (passive) rotations, angles in radians and
 //! in order of application (a1 about the first axis), Cardan a2 in
