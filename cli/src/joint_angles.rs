@@ -705,9 +705,7 @@ pub fn run(args: &JointAnglesArgs) -> ExitCode {
     match result {
         Ok(()) => ExitCode::SUCCESS,
         Err(Failure(msg, code)) => {
-            if !msg.is_empty() {
-                let _ = writeln!(io::stderr(), "error: {msg}");
-            }
+            let _ = writeln!(io::stderr(), "error: {msg}");
             ExitCode::from(code)
         }
     }

@@ -211,6 +211,12 @@ const fn pig<S: Sequence>(name: &'static str, joint: &'static str, signs: [f64; 
     }
 }
 
+/// The one sign rule of the reported angles: `signs` times `[a1, a2, a3]`
+/// (for a preset's signs, and for the request's convention).
+pub(crate) fn apply_signs(signs: &[f64; 3], angles: [f64; 3]) -> [f64; 3] {
+    [0, 1, 2].map(|i| signs[i] * angles[i])
+}
+
 impl Preset {
     /// Every preset, ISB first.
     pub const ALL: [Preset; 16] = [
@@ -305,7 +311,7 @@ impl Preset {
 
     /// The reported angles: `signs` applied to `[a1, a2, a3]`.
     pub fn apply_signs(&self, angles: [f64; 3]) -> [f64; 3] {
-        [0, 1, 2].map(|i| self.signs[i] * angles[i])
+        apply_signs(&self.signs, angles)
     }
 }
 

@@ -402,7 +402,7 @@ impl Convention {
         } else {
             angles.to_array()
         };
-        [0, 1, 2].map(|i| self.signs[i] * raw[i])
+        crate::presets::apply_signs(&self.signs, raw)
     }
 }
 
