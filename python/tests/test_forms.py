@@ -321,3 +321,15 @@ def test_constants():
     assert rotseq.SEQUENCES == SEQUENCES
     assert rotseq.FORMS == FORMS
     assert rotseq.simd_level() in ("avx512", "avx2-fma", "scalar")
+
+
+def test_simd_level_is_capped_by_rotseq_simd():
+    # scripts/ci/simd_levels.sh reruns these tests under each ROTSEQ_SIMD
+    # below the machine's level: the package must run that level (the CPU
+    # may have less, never more).
+    import os
+
+    order = ["scalar", "avx2-fma", "avx512"]
+    names = {"scalar": "scalar", "avx2": "avx2-fma", "avx2-fma": "avx2-fma", "avx512": "avx512"}
+    cap = names.get(os.environ.get("ROTSEQ_SIMD", "").strip().lower(), "avx512")
+    assert order.index(rotseq.simd_level()) <= order.index(cap), (rotseq.simd_level(), cap)

@@ -175,6 +175,27 @@ pub fn axis_indices(k: rotseq::SequenceKind) -> [usize; 3] {
 /// fuzz targets use too.
 pub use rotseq::ulps::{ulps32, ulps64};
 
+/// The batch path's SIMD levels this test process can run
+/// (`rotseq::batch::levels()`: the CPU's, capped by `ROTSEQ_SIMD`), widest
+/// first; the first call on each thread (each test runs on its own) names
+/// on stderr every level it leaves out, so a test never passes silently
+/// over a level it did not run.
+pub fn simd_levels() -> &'static [rotseq::batch::SimdLevel] {
+    use rotseq::batch::{self, SimdLevel};
+    thread_local!(static TOLD: core::cell::Cell<bool> = const { core::cell::Cell::new(false) });
+    let levels = batch::levels();
+    if !TOLD.with(|t| t.replace(true)) {
+        for l in SimdLevel::ALL.iter().filter(|l| !levels.contains(l)) {
+            eprintln!(
+                "skipped {l:?}: not available (CPU {:?}, batch path {:?})",
+                batch::detected_simd_level(),
+                batch::simd_level()
+            );
+        }
+    }
+    levels
+}
+
 /// `check_rotation`'s contract written out plainly, as the checks were
 /// before any fast path (the reference of the `properties` and
 /// `check_fast` tests): the first non-finite entry (row by row), then the

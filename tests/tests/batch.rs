@@ -7,7 +7,7 @@ use rotseq::batch::{self, BatchSequence, LengthMismatch, SimdLevel};
 use rotseq::{Form, FrameIntrinsic, Lock, Real, SequenceKind};
 use rotseq_tests::plain::{M3, angle_diff, max_diff};
 use rotseq_tests::{
-    Rng, all_forms, compose, near_lock_with_noise, singular_middles, ulps32, ulps64,
+    Rng, all_forms, compose, near_lock_with_noise, simd_levels, singular_middles, ulps32, ulps64,
 };
 use std::f64::consts::PI;
 
@@ -527,17 +527,18 @@ fn huge_finite_input_gives_finite_angles() {
     }
 }
 
-/// Every lane level this CPU has (AVX-512, AVX2, the scalar loop), run on
-/// purpose rather than only the widest: the two lane widths agree bit for
-/// bit (the same operations on more lanes), the scalar loop locks the same
-/// matrices with angles a few eps away, the angles-only layout gives
-/// exactly the angles and lock decisions of the `Decomposition` layout at
-/// each level, and the public functions run the widest level. All tail
-/// lengths of a 16-lane block are covered (33 matrices and prefixes).
+/// Every level this process can run (AVX-512, AVX2, the scalar loop, as
+/// `batch::levels()` lists them), run on purpose rather than only the
+/// widest: the lane widths agree bit for bit (the same operations on more
+/// lanes), the scalar loop locks the same matrices with the same distances
+/// and angles a few eps away, the angles-only layout gives exactly the
+/// angles and lock decisions of the `Decomposition` layout at each level,
+/// and the public functions run the widest level. All tail lengths of a
+/// 16-lane block are covered (33 matrices and prefixes).
 fn levels_agree<S: BatchSequence, F: rotseq::batch::LaneForm, T: batch::BatchReal>(
     ms: &[[[T; 3]; 3]],
 ) {
-    let levels = [SimdLevel::Avx512, SimdLevel::Avx2Fma, SimdLevel::Scalar];
+    let levels = simd_levels();
     let run = |level: SimdLevel, ms: &[[[T; 3]; 3]]| {
         let mut out = batch::buffer::<T>(ms.len());
         T::decompose_slice_at::<S, F>(level, ms, &mut out);
@@ -553,11 +554,9 @@ fn levels_agree<S: BatchSequence, F: rotseq::batch::LaneForm, T: batch::BatchRea
     for len in [ms.len(), 0, 1, 3, 7, 8, 9, 15, 16, 17] {
         let ms = &ms[..len.min(ms.len())];
         let runs: Vec<_> = levels.iter().map(|&l| run(l, ms)).collect();
-        let widest = match batch::simd_level() {
-            SimdLevel::Avx512 => 0,
-            SimdLevel::Avx2Fma => 1,
-            SimdLevel::Scalar => 2,
-        };
+        // `levels` is widest first: the public path's level.
+        let widest = 0;
+        assert_eq!(levels[widest], batch::simd_level());
         // The public entry points: the widest level, both layouts.
         let mut out = batch::buffer::<T>(ms.len());
         S::decompose_batch(F::default(), ms, &mut out).unwrap();
@@ -568,12 +567,25 @@ fn levels_agree<S: BatchSequence, F: rotseq::batch::LaneForm, T: batch::BatchRea
             .decompose_batch_angles(F::default(), ms, &mut angles, &mut locked)
             .unwrap();
         assert_eq!((&angles, &locked), (&runs[widest].1, &runs[widest].2));
-        // Lane widths: bit for bit.
-        assert_eq!(runs[0].0, runs[1].0, "{} AVX-512 vs AVX2", S::NAME);
+        let scalar = levels.len() - 1;
+        assert_eq!(levels[scalar], SimdLevel::Scalar);
+        for lane in 0..scalar {
+            // Lane widths: bit for bit (records, as bits).
+            let bits =
+                |r: &[rotseq::Decomposition<T>]| r.iter().map(record_bits).collect::<Vec<_>>();
+            assert_eq!(
+                bits(&runs[lane].0),
+                bits(&runs[0].0),
+                "{} {:?} vs {:?}",
+                S::NAME,
+                levels[lane],
+                levels[0]
+            );
+        }
         // Lanes vs the scalar loop: the same lock decisions and distances,
         // angles within a few eps (the kernels differ only in FMA use and,
         // for f32, precision).
-        for (a, b) in runs[1].0.iter().zip(&runs[2].0) {
+        for (a, b) in runs.iter().flat_map(|r| r.0.iter().zip(&runs[scalar].0)) {
             assert_eq!(a.lock.is_locked(), b.lock.is_locked(), "{}", S::NAME);
             assert_eq!(a.singularity_distance, b.singularity_distance);
             for (x, y) in a.angles.to_array().into_iter().zip(b.angles.to_array()) {
@@ -687,7 +699,7 @@ fn multiples_in_mixed_blocks<S: BatchSequence, F: rotseq::batch::LaneForm, T: ba
         assert_eq!(d.singularity_distance > T::ONE, *scaled, "{}", S::NAME);
     }
     let tol = 64.0 * T::EPSILON.to_f64();
-    for level in [SimdLevel::Avx512, SimdLevel::Avx2Fma, SimdLevel::Scalar] {
+    for &level in simd_levels() {
         let mut out = batch::buffer::<T>(ms.len());
         T::decompose_slice_at::<S, F>(level, &ms, &mut out);
         let mut angles = vec![[T::ZERO; 3]; ms.len()];
@@ -782,26 +794,36 @@ fn normal_angles<S: BatchSequence, F: rotseq::batch::LaneForm, T: batch::BatchRe
 }
 
 /// The angles layout's streaming stores on AVX-512 and AVX2 lanes (large
-/// batches; forced on small ones with the hidden threshold), each level
-/// forced and through the public path, with the destination starting at
-/// every offset within a 64-byte line and tails of every length: bit for
-/// bit the angles and lock flags of the AVX2 normal loop (which agrees
-/// with AVX-512 bit for bit) and of the `Decomposition` layout (which
-/// prefetches at these sizes), the lock flags those of the scalar path.
+/// batches; forced on small ones with the hidden threshold), each lane
+/// level this process can run forced and through the public path, with
+/// the destination starting at every offset within a 64-byte line and
+/// tails of every length: bit for bit the angles and lock flags of the
+/// widest level's normal loop (lane levels agree bit for bit) and of the
+/// `Decomposition` layout (which prefetches at these sizes), the lock
+/// flags those of the scalar path. Without lanes the scalar loop (which
+/// never streams) is compared with itself through both entry points.
 fn streamed_angles<S: BatchSequence, F: rotseq::batch::LaneForm, T: batch::BatchReal>(
     cast: fn(f64) -> T,
 ) {
     let _hold = hold_stream_threshold();
     let large = (1 << 20) / core::mem::size_of::<[T; 3]>() + 37;
     let ms = many::<T>(S::KIND, F::default().form(), large + 64, cast);
+    let widest = batch::simd_level();
+    // The levels whose bits are the widest one's: the lane levels, or the
+    // scalar loop alone where it is the widest.
+    let same_bits: Vec<SimdLevel> = simd_levels()
+        .iter()
+        .copied()
+        .filter(|&l| l != SimdLevel::Scalar || widest == SimdLevel::Scalar)
+        .collect();
     // The streamed runs with threshold `stream_min`.
     let check = |ms: &[[[T; 3]; 3]], off: usize, stream_min: usize| {
         let n = ms.len();
-        let (want, want_l) = normal_angles::<S, F, T>(SimdLevel::Avx2Fma, ms);
+        let (want, want_l) = normal_angles::<S, F, T>(widest, ms);
         batch::set_stream_min_bytes(stream_min);
         let what = format!("{} n {n} off {off}", S::NAME);
         // Each lane level forced (None: the public path, the widest).
-        for level in [Some(SimdLevel::Avx512), Some(SimdLevel::Avx2Fma), None] {
+        for level in same_bits.iter().copied().map(Some).chain([None]) {
             // The destination `off` triples into its buffer: every alignment.
             let mut buf = vec![[T::ONE; 3]; n + off];
             let mut locked = vec![true; n];
@@ -852,7 +874,8 @@ fn streamed_angles_match_the_lanes_bit_for_bit_f64_and_f32() {
     streamed_angles::<Zyz, FrameIntrinsic, f32>(|x| x as f32);
 }
 
-/// Streaming forced (threshold 0) on AVX2 and on AVX-512 lanes for every
+/// Streaming forced (threshold 0) at every level this process can run
+/// (the scalar loop, which never streams, included) for every
 /// length 0..=64 at every output offset within a 64-byte line (0..8
 /// triples for f64, 0..16 for f32), so that the peel, the streamed
 /// groups of three lines and the tail take every split: the angles bit
@@ -878,7 +901,7 @@ fn streamed_every_offset<S: BatchSequence, F: rotseq::batch::LaneForm, T: batch:
     // No angle is 7: a triple left as it was shows.
     let unwritten = [cast(7.0); 3];
     let line = 64 / core::mem::size_of::<T>();
-    for level in [SimdLevel::Avx2Fma, SimdLevel::Avx512] {
+    for &level in simd_levels() {
         for n in 0..=64 {
             let ms = &all[..n];
             let (want, want_l) = normal_angles::<S, F, T>(level, ms);
@@ -962,75 +985,85 @@ fn record_bits<T: Real>(
 }
 
 /// The `Decomposition` records the lanes write whole from vectors (the
-/// lock word chosen per lane), AVX-512 and AVX2, for every length 0..40
-/// and the output starting 0..7 records into its buffer (every alignment
-/// mod 64 bytes): bit for bit, field by field, the records of the
-/// per-record path (each matrix alone, a tail block, which builds its
-/// record through the scalar lock policy), of the other lane width and of
-/// the public entry point; the lock case, distance and Euler flag exactly
-/// those of the scalar `decompose_rows_unchecked`, its angles within a
-/// few eps; the records around the output untouched. Returns how many
-/// locked records had each of the two singular values.
+/// lock word chosen per lane), at every level this process can run, for
+/// every length 0..40 and the output starting 0..7 records into its buffer
+/// (every alignment mod 64 bytes): bit for bit, field by field, the records
+/// of the per-record path at the same level (each matrix alone, a tail
+/// block, which builds its record through the scalar lock policy: a
+/// matrix's record does not depend on its position or the slice's length),
+/// of the other lane width and of the public entry point (the widest
+/// level); the lock case, distance and Euler flag exactly those of the
+/// scalar `decompose_rows_unchecked`, its angles within a few eps; the
+/// records around the output untouched. Returns how many locked records
+/// had each of the two singular values.
 fn records_agree<S: BatchSequence, F: rotseq::batch::LaneForm, T: batch::BatchReal>(
     ms: &[[[T; 3]; 3]],
 ) -> [usize; 2] {
-    let avx512 = batch::simd_level() == SimdLevel::Avx512;
     // A sentinel no decomposition of these inputs writes: NaN angles.
     let nan = T::from_f64(f64::NAN);
     let sentinel = S::decompose_rows_unchecked(F::default(), &[[nan; 3]; 3]);
     let mut at_counts = [0; 2];
+    let levels = simd_levels();
     for n in 0..=40.min(ms.len()) {
         for off in 0..8 {
             let ms = &ms[ms.len() - n - off % 3..][..n];
             let what = format!("{} n {n} off {off}", S::NAME);
-            let mut want = batch::buffer::<T>(n);
-            T::decompose_slice_at::<S, F>(SimdLevel::Avx2Fma, ms, &mut want);
-            let mut buf = vec![sentinel; n + off + 9];
-            T::decompose_slice_at::<S, F>(SimdLevel::Avx512, ms, &mut buf[off..off + n]);
             let mut public = vec![sentinel; n + off + 9];
             S::decompose_batch(F::default(), ms, &mut public[off..off + n]).unwrap();
-            let mut avx2 = vec![sentinel; n + off + 9];
-            T::decompose_slice_at::<S, F>(SimdLevel::Avx2Fma, ms, &mut avx2[off..off + n]);
-            for (i, m) in ms.iter().enumerate() {
-                // One matrix: the per-record path, at the level `want` ran.
-                T::decompose_slice_at::<S, F>(SimdLevel::Avx2Fma, &[*m], &mut want[i..=i]);
-            }
-            for b in [&buf, &public, &avx2] {
+            // Each level's slice, widest first.
+            let runs: Vec<_> = levels
+                .iter()
+                .map(|&level| {
+                    let mut buf = vec![sentinel; n + off + 9];
+                    T::decompose_slice_at::<S, F>(level, ms, &mut buf[off..off + n]);
+                    buf
+                })
+                .collect();
+            for b in runs.iter().chain([&public]) {
                 for (i, d) in b.iter().enumerate() {
                     if !(off..off + n).contains(&i) {
                         assert_eq!(record_bits(d), record_bits(&sentinel), "{what} #{i}");
                     }
                 }
             }
-            for (i, d) in avx2[off..off + n].iter().enumerate() {
-                assert_eq!(record_bits(d), record_bits(&want[i]), "{what} #{i} AVX2");
-            }
-            for (i, d) in buf[off..off + n].iter().enumerate() {
-                let got = record_bits(d);
-                if avx512 {
-                    assert_eq!(got, record_bits(&want[i]), "{what} #{i} AVX-512");
+            for (&level, buf) in levels.iter().zip(&runs) {
+                let what = format!("{what} {level:?}");
+                for (i, m) in ms.iter().enumerate() {
+                    // One matrix: the per-record path, at the same level.
+                    let mut one = batch::buffer::<T>(1);
+                    T::decompose_slice_at::<S, F>(level, &[*m], &mut one);
+                    let got = record_bits(&buf[off + i]);
+                    assert_eq!(got, record_bits(&one[0]), "{what} #{i} alone");
+                    if level != SimdLevel::Scalar {
+                        // Lane widths: the widest one's bits.
+                        assert_eq!(got, record_bits(&runs[0][off + i]), "{what} #{i} lanes");
+                    }
+                    if level == levels[0] {
+                        assert_eq!(got, record_bits(&public[off + i]), "{what} #{i} public");
+                    }
                 }
-                assert_eq!(got, record_bits(&public[off + i]), "{what} #{i} public");
-            }
-            for (i, (d, m)) in buf[off..off + n].iter().zip(ms).enumerate() {
-                let s = S::decompose_rows_unchecked(F::default(), m);
-                let (g, w) = (record_bits(d), record_bits(&s));
-                assert_eq!(
-                    (g.1.map(|l| (l.0, l.1)), g.2),
-                    (w.1.map(|l| (l.0, l.1)), w.2),
-                    "{what} #{i}"
-                );
-                assert_eq!(g.0[3], w.0[3], "{what} #{i}: distance");
-                if let Lock::Locked { at, value, .. } = d.lock {
-                    assert_eq!(value.to_f64().to_bits(), g.0[0], "{what} #{i}: value is a1");
-                    assert_eq!(g.0[2], 0, "{what} #{i}: a3 = +0 at lock");
-                    let first = matches!(at, rotseq::LockAt::HalfPi | rotseq::LockAt::Zero);
-                    at_counts[usize::from(!first)] += 1;
-                }
-                for (x, y) in d.angles.to_array().into_iter().zip(s.angles.to_array()) {
-                    let e = (x.to_f64() - y.to_f64()).abs();
-                    let e = e.min((e - 2.0 * PI).abs());
-                    assert!(e <= 64.0 * T::EPSILON.to_f64(), "{what} #{i}: {x} vs {y}");
+                for (i, (d, m)) in buf[off..off + n].iter().zip(ms).enumerate() {
+                    let s = S::decompose_rows_unchecked(F::default(), m);
+                    let (g, w) = (record_bits(d), record_bits(&s));
+                    assert_eq!(
+                        (g.1.map(|l| (l.0, l.1)), g.2),
+                        (w.1.map(|l| (l.0, l.1)), w.2),
+                        "{what} #{i}"
+                    );
+                    assert_eq!(g.0[3], w.0[3], "{what} #{i}: distance");
+                    if let Lock::Locked { at, value, .. } = d.lock {
+                        assert_eq!(value.to_f64().to_bits(), g.0[0], "{what} #{i}: value is a1");
+                        assert_eq!(g.0[2], 0, "{what} #{i}: a3 = +0 at lock");
+                        if level == levels[0] {
+                            let first = matches!(at, rotseq::LockAt::HalfPi | rotseq::LockAt::Zero);
+                            at_counts[usize::from(!first)] += 1;
+                        }
+                    }
+                    for (x, y) in d.angles.to_array().into_iter().zip(s.angles.to_array()) {
+                        let e = (x.to_f64() - y.to_f64()).abs();
+                        let e = e.min((e - 2.0 * PI).abs());
+                        assert!(e <= 64.0 * T::EPSILON.to_f64(), "{what} #{i}: {x} vs {y}");
+                    }
                 }
             }
         }
@@ -1077,4 +1110,300 @@ fn lane_records_match_the_per_record_path_bit_for_bit_f64() {
 #[test]
 fn lane_records_match_the_per_record_path_bit_for_bit_f32() {
     records_for_all_forms::<f32>(|x| x as f32);
+}
+
+/// `ROTSEQ_SIMD` caps the batch path: `simd_level()` is the lower of the
+/// CPU's level and the one the variable names (ignored when unknown), and
+/// `levels()` is every level from it down to the scalar loop. What the
+/// capped CI runs (`scripts/ci/simd_levels.sh`) rely on to run the level
+/// they name.
+#[test]
+fn simd_level_is_the_cpu_level_capped_by_rotseq_simd() {
+    let rank =
+        |l: SimdLevel| SimdLevel::ALL.len() - SimdLevel::ALL.iter().position(|&x| x == l).unwrap();
+    let cpu = batch::detected_simd_level();
+    let var = std::env::var("ROTSEQ_SIMD").unwrap_or_default();
+    let cap = match var.trim().to_ascii_lowercase().as_str() {
+        "avx512" => SimdLevel::Avx512,
+        "avx2" | "avx2-fma" => SimdLevel::Avx2Fma,
+        "scalar" => SimdLevel::Scalar,
+        _ => cpu,
+    };
+    let want = if rank(cap) < rank(cpu) { cap } else { cpu };
+    eprintln!(
+        "CPU {cpu:?}, ROTSEQ_SIMD={var:?}: batch path {:?}",
+        batch::simd_level()
+    );
+    assert_eq!(batch::simd_level(), want);
+    let levels: Vec<_> = SimdLevel::ALL
+        .into_iter()
+        .filter(|&l| rank(l) <= rank(want))
+        .collect();
+    assert_eq!(batch::levels(), &levels[..]);
+    for l in SimdLevel::ALL {
+        assert_eq!(l.available(), levels.contains(&l), "{l:?}");
+    }
+}
+
+/// A level this process cannot run is refused by every hidden `*_at`
+/// function (a panic naming it), empty slices included: never run as
+/// another level while the caller believes it ran.
+#[test]
+fn a_level_not_available_is_refused_not_replaced() {
+    use rotseq::batch::BatchReal;
+    use rotseq::{VectorIntrinsic, Zxy};
+    use std::panic::{AssertUnwindSafe, catch_unwind};
+    let missing: Vec<_> = SimdLevel::ALL
+        .into_iter()
+        .filter(|l| !batch::levels().contains(l))
+        .collect();
+    if missing.is_empty() {
+        eprintln!(
+            "every level is available here: nothing is refused (run with ROTSEQ_SIMD=scalar)"
+        );
+    }
+    let id = [[[1.0f64, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]; 5];
+    for level in missing {
+        for n in [0, 5] {
+            let ms = &id[..n];
+            let calls: [(&str, Box<dyn Fn()>); 8] = [
+                (
+                    "decompose_slice_at",
+                    Box::new(|| {
+                        let mut out = batch::buffer(n);
+                        f64::decompose_slice_at::<Zxy, VectorIntrinsic>(level, ms, &mut out);
+                    }),
+                ),
+                (
+                    "angles_slice_at",
+                    Box::new(|| {
+                        let (mut a, mut l) = (vec![[0.0; 3]; n], vec![false; n]);
+                        f64::angles_slice_at::<Zxy, VectorIntrinsic>(level, ms, &mut a, &mut l);
+                    }),
+                ),
+                (
+                    "compose_batch_at",
+                    Box::new(|| {
+                        let mut out = vec![[[0.0; 3]; 3]; n];
+                        let _ = batch::compose_batch_at::<Zxy, _, f64>(
+                            level,
+                            VectorIntrinsic,
+                            &vec![[0.0; 3]; n],
+                            &mut out,
+                        );
+                    }),
+                ),
+                (
+                    "check_rotations_at",
+                    Box::new(|| {
+                        let _ = batch::check_rotations_at(level, ms, 1e-6);
+                    }),
+                ),
+                (
+                    "decompose_batch_checked_at",
+                    Box::new(|| {
+                        let mut out = batch::buffer(n);
+                        let _ = batch::decompose_batch_checked_at::<Zxy, _, f64>(
+                            level,
+                            VectorIntrinsic,
+                            ms,
+                            &mut out,
+                            1e-6,
+                        );
+                    }),
+                ),
+                (
+                    "accepted_slice_at",
+                    Box::new(|| {
+                        let _ = f64::accepted_slice_at(level, ms, 1e-6);
+                    }),
+                ),
+                (
+                    "generic_slice_at",
+                    Box::new(|| {
+                        let _ = f64::generic_slice_at(level, ms, 1e-6);
+                    }),
+                ),
+                (
+                    "decompose_block_checked_at",
+                    Box::new(|| {
+                        let mut out = batch::buffer(n);
+                        let _ = f64::decompose_block_checked_at::<Zxy, VectorIntrinsic>(
+                            level, ms, &mut out, false, 1e-6,
+                        );
+                    }),
+                ),
+            ];
+            for (name, call) in calls {
+                let err = catch_unwind(AssertUnwindSafe(call)).expect_err(name);
+                let msg = err.downcast_ref::<String>().cloned().unwrap_or_default();
+                assert!(
+                    msg.contains(&format!("SimdLevel::{level:?} is not available")),
+                    "{name} {level:?} n {n}: {msg:?}"
+                );
+            }
+            eprintln!("{level:?} (n {n}): refused by all 8 functions");
+        }
+    }
+}
+
+/// The largest difference, in ulp of the angle, between the angles of the
+/// scalar loop and of each lane level this process runs (the lanes agree
+/// with each other bit for bit: `levels_agree`), over all 12 sequences x 4
+/// forms on random, near-lock-with-noise and exactly locked matrices, f64
+/// and f32: the figure docs/CONVENTIONS.md states. An angle of +-pi on one
+/// side and -+pi on the other is the same angle and counted by its
+/// distance after a turn.
+fn scalar_vs_lanes_ulps<T: batch::BatchReal>(
+    seed: u64,
+    cast: fn(f64) -> T,
+    ulps: fn(T, T) -> u64,
+) -> [u64; 3] {
+    use rotseq::{FrameExtrinsic, VectorExtrinsic, VectorIntrinsic};
+    let mut worst = [0u64; 3];
+    let lanes: Vec<SimdLevel> = simd_levels()
+        .iter()
+        .copied()
+        .filter(|&l| l != SimdLevel::Scalar)
+        .collect();
+    let mut rng = Rng(seed);
+    macro_rules! each {
+        ($($s:ident),*) => {$(
+            for form in Form::ALL {
+                let ms: Vec<[[T; 3]; 3]> = inputs(<rotseq::$s as rotseq::Sequence>::KIND, form, &mut rng)
+                    .iter()
+                    .map(|m| m.map(|r| r.map(cast)))
+                    .collect();
+                let run = |level| {
+                    let mut out = batch::buffer::<T>(ms.len());
+                    match form {
+                        Form::FrameIntrinsic => T::decompose_slice_at::<rotseq::$s, FrameIntrinsic>(level, &ms, &mut out),
+                        Form::FrameExtrinsic => T::decompose_slice_at::<rotseq::$s, FrameExtrinsic>(level, &ms, &mut out),
+                        Form::VectorIntrinsic => T::decompose_slice_at::<rotseq::$s, VectorIntrinsic>(level, &ms, &mut out),
+                        Form::VectorExtrinsic => T::decompose_slice_at::<rotseq::$s, VectorExtrinsic>(level, &ms, &mut out),
+                    }
+                    out
+                };
+                let scalar = run(SimdLevel::Scalar);
+                for &level in &lanes {
+                    for (i, (a, b)) in run(level).iter().zip(&scalar).enumerate() {
+                        // inputs(): 203 random, 201 near lock, 50 locked.
+                        let kind = if i < 203 { 0 } else if i < 404 { 1 } else { 2 };
+                        assert_eq!(a.lock.is_locked(), b.lock.is_locked());
+                        for (x, y) in a.angles.to_array().into_iter().zip(b.angles.to_array()) {
+                            let turn = T::from_f64(2.0 * PI);
+                            let u = ulps(x, y)
+                                .min(ulps(x, y + turn))
+                                .min(ulps(x, y - turn));
+                            worst[kind] = worst[kind].max(u);
+                        }
+                    }
+                }
+            }
+        )*};
+    }
+    each!(Xyz, Xzy, Yxz, Yzx, Zxy, Zyx, Xyx, Xzx, Yxy, Yzy, Zxz, Zyz);
+    worst
+}
+
+#[test]
+fn scalar_and_lane_angles_differ_by_at_most_a_few_ulp() {
+    if batch::levels() == [SimdLevel::Scalar] {
+        eprintln!("skipped: no lane level available, only the scalar loop (nothing to compare)");
+        return;
+    }
+    // Eight seeds: 174,336 matrices, 523,008 angles per precision. Over
+    // 44 seeds the worst was 2 ulp in both precisions (seeds 1 and 3 here
+    // reach it in f64).
+    let (mut w64, mut w32) = ([0; 3], [0; 3]);
+    for seed in 1..=8 {
+        let a = scalar_vs_lanes_ulps::<f64>(seed, |x| x, ulps64);
+        let b = scalar_vs_lanes_ulps::<f32>(seed, |x| x as f32, |a, b| u64::from(ulps32(a, b)));
+        for k in 0..3 {
+            w64[k] = w64[k].max(a[k]);
+            w32[k] = w32[k].max(b[k]);
+        }
+    }
+    eprintln!(
+        "scalar vs lanes {:?}, worst ulp (random, near lock, locked): f64 {w64:?}, f32 {w32:?}",
+        batch::levels()
+    );
+    assert!(
+        w64.iter().chain(&w32).all(|&u| u <= 2),
+        "f64 {w64:?} f32 {w32:?}"
+    );
+}
+
+/// At each level this process can run, a matrix's result does not depend
+/// on its position in the slice or on the slice's length: every window of
+/// `inputs` (free, near-lock and locked matrices) starting at each offset
+/// within a 16-lane block, of lengths 1 to 437 (every tail of 4, 8 and 16
+/// lanes among them), gives the bits of the whole slice, in both layouts
+/// (the streaming stores have their own tests above), all 12 sequences x
+/// 4 forms, f64 and f32.
+fn windows_agree<S: BatchSequence, F: rotseq::batch::LaneForm, T: batch::BatchReal>(
+    ms: &[[[T; 3]; 3]],
+) {
+    for &level in simd_levels() {
+        let decs = |ms: &[[[T; 3]; 3]]| {
+            let mut out = batch::buffer::<T>(ms.len());
+            T::decompose_slice_at::<S, F>(level, ms, &mut out);
+            out.iter().map(record_bits).collect::<Vec<_>>()
+        };
+        let angles = |ms: &[[[T; 3]; 3]]| {
+            let (mut a, mut l) = (vec![[T::ZERO; 3]; ms.len()], vec![false; ms.len()]);
+            T::angles_slice_at::<S, F>(level, ms, &mut a, &mut l);
+            (angle_bits(&a), l)
+        };
+        let (whole, (wa, wl)) = (decs(ms), angles(ms));
+        for off in 0..17 {
+            for len in [1, 2, 7, 16, 31, 100, 437] {
+                let what = format!("{} {level:?} off {off} len {len}", S::NAME);
+                let part = &ms[off..off + len];
+                assert_eq!(decs(part)[..], whole[off..off + len], "{what}");
+                let (a, l) = angles(part);
+                assert_eq!(
+                    (&a[..], &l[..]),
+                    (&wa[off..off + len], &wl[off..off + len]),
+                    "{what}"
+                );
+            }
+        }
+    }
+}
+
+fn windows_for_all_forms<T: batch::BatchReal>(cast: fn(f64) -> T) {
+    use rotseq::{FrameExtrinsic, VectorExtrinsic, VectorIntrinsic};
+    let mut rng = Rng(43);
+    macro_rules! each {
+        ($($s:ident),*) => {$(
+            let k = <rotseq::$s as rotseq::Sequence>::KIND;
+            for (f, form) in Form::ALL.iter().enumerate() {
+                // Shuffled so that free, near-lock and locked matrices
+                // share blocks.
+                let all = inputs(k, *form, &mut rng);
+                let ms: Vec<[[T; 3]; 3]> = (0..all.len())
+                    .map(|i| all[(i * 173) % all.len()])
+                    .map(|m| m.map(|r| r.map(cast)))
+                    .collect();
+                match f {
+                    0 => windows_agree::<rotseq::$s, FrameIntrinsic, T>(&ms),
+                    1 => windows_agree::<rotseq::$s, FrameExtrinsic, T>(&ms),
+                    2 => windows_agree::<rotseq::$s, VectorIntrinsic, T>(&ms),
+                    _ => windows_agree::<rotseq::$s, VectorExtrinsic, T>(&ms),
+                }
+            }
+        )*};
+    }
+    each!(Xyz, Xzy, Yxz, Yzx, Zxy, Zyx, Xyx, Xzx, Yxy, Yzy, Zxz, Zyz);
+}
+
+#[test]
+fn position_and_length_do_not_change_a_result_at_any_level_f64() {
+    windows_for_all_forms::<f64>(|x| x);
+}
+
+#[test]
+fn position_and_length_do_not_change_a_result_at_any_level_f32() {
+    windows_for_all_forms::<f32>(|x| x as f32);
 }

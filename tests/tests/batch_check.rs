@@ -14,12 +14,10 @@ use rotseq::batch::{
 };
 use rotseq::{Angles, Form, FrameIntrinsic, RotationError, SequenceKind, Zxy};
 use rotseq::{VectorIntrinsic, check_rotation};
-use rotseq_tests::{Rng, all_forms, ordered_check};
+use rotseq_tests::{Rng, all_forms, ordered_check, simd_levels};
 
 type M3 = [[f64; 3]; 3];
 type M3f = [[f32; 3]; 3];
-
-const LEVELS: [SimdLevel; 3] = [SimdLevel::Avx512, SimdLevel::Avx2Fma, SimdLevel::Scalar];
 
 /// 2^-44 and 1/16, the ends of the cross-product certificate's range.
 const LO: f64 = 1.0 / 17_592_186_044_416.0;
@@ -148,7 +146,7 @@ fn per_matrix<T: BatchReal>(ms: &[[[T; 3]; 3]], tol: T) -> String {
 /// The batch check at every level (and the public one) against the
 /// per-matrix answer `want`.
 fn agree<T: BatchReal>(ms: &[[[T; 3]; 3]], tol: T, want: &str) {
-    for level in LEVELS {
+    for &level in simd_levels() {
         let got = format!("{:?}", batch::check_rotations_at(level, ms, tol));
         assert_eq!(
             got,
@@ -334,7 +332,7 @@ fn the_lanes_accept_rotations() {
             })
             .collect();
         let ms32: Vec<M3f> = ms.iter().map(to32).collect();
-        for level in LEVELS {
+        for &level in simd_levels() {
             for tol in [1e-6, 1e-12, LO, HI, 0.5, 2.0, 1e-15, f64::INFINITY] {
                 assert!(
                     f64::accepted_slice_at(level, &ms, tol),
@@ -405,7 +403,7 @@ fn checked_decomposition_writes_what_the_batch_writes() {
         }
     }
     // Each level writes that level's unchecked decomposition.
-    for level in LEVELS {
+    for &level in simd_levels() {
         for len in [0usize, 1, 9, 17, 40, 4097] {
             let ms = &ms[..len];
             let mut want = batch::buffer::<f64>(len);
@@ -449,7 +447,7 @@ fn checked_decomposition_refuses_as_the_check() {
             ms[p] = bad;
             let refused = batch::check_rotations(&ms, 1e-6).expect_err("refused");
             assert_eq!(refused.index, p);
-            for level in LEVELS {
+            for &level in simd_levels() {
                 let mut out = batch::buffer::<f64>(ms.len());
                 let got = batch::decompose_batch_checked_at::<Zxy, _, f64>(
                     level,
@@ -557,7 +555,7 @@ fn checked_decomposition_refuses_in_the_last_partial_lane_step() {
                     let mut ms = base.to_vec();
                     ms[p] = kinds[k];
                     let ms32: Vec<M3f> = ms.iter().map(to32).collect();
-                    for level in LEVELS {
+                    for &level in simd_levels() {
                         checked_agrees(level, &ms, tol);
                         checked_agrees(level, &ms32, tol as f32);
                     }
@@ -568,7 +566,7 @@ fn checked_decomposition_refuses_in_the_last_partial_lane_step() {
     // The last lane step of a full block (4095) with the block after it.
     let mut ms = base.clone();
     ms[4095][2][2] = f64::NAN;
-    for level in LEVELS {
+    for &level in simd_levels() {
         checked_agrees(level, &ms, 1e-6);
         checked_agrees(level, &ms.iter().map(to32).collect::<Vec<_>>(), 1e-4);
     }
@@ -599,7 +597,7 @@ fn checked_decomposition_where_the_certificate_fails_and_the_generic_test_accept
                     assert!(!<f64 as rotseq::Real>::rotation_accepted(&ms[p], tol));
                     assert_eq!(check_rotation(&ms[p], tol), Ok(()), "{tol:e} {f}");
                 }
-                for level in LEVELS {
+                for &level in simd_levels() {
                     checked_agrees(level, &ms, tol);
                 }
                 // A refused matrix after the noisy ones: in the same block,
@@ -610,7 +608,7 @@ fn checked_decomposition_where_the_certificate_fails_and_the_generic_test_accept
                     }
                     let mut bad = ms.clone();
                     bad[q] = stretched(&bad[q], 1, 1.5, tol);
-                    for level in LEVELS {
+                    for &level in simd_levels() {
                         checked_agrees(level, &bad, tol);
                     }
                 }

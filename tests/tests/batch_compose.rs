@@ -6,9 +6,7 @@
 
 use rotseq::batch::{self, BatchSequence, SimdLevel};
 use rotseq::{Angles, Form, FormSpec, Sequence, SequenceKind};
-use rotseq_tests::plain;
-
-const LEVELS: [SimdLevel; 3] = [SimdLevel::Scalar, SimdLevel::Avx2Fma, SimdLevel::Avx512];
+use rotseq_tests::{plain, simd_levels};
 
 /// Deterministic angles: uniform in [-4 pi, 4 pi], then the doubles next
 /// to multiples of pi/2 (where the sines and cosines are hardest), zeros of
@@ -59,7 +57,7 @@ fn check<S: BatchSequence>() -> (f64, f64, f64) {
     let axes = S::AXES.map(|x| x as usize);
     let mut worst = (0.0f64, 0.0f64, 0.0f64);
     for form in Form::ALL {
-        for level in LEVELS {
+        for &level in simd_levels() {
             let mut out = vec![[[9.0; 3]; 3]; a.len()];
             batch::compose_batch_at::<S, _, f64>(level, form, &a, &mut out).unwrap();
             for (x, m) in a.iter().zip(&out) {
@@ -118,8 +116,11 @@ fn avx2_and_avx512_lanes_give_the_same_bits() {
     // The same operations lane by lane (FMA included), so the accuracy
     // report's batch column does not depend on which of the two a machine
     // has. Only checked where both are there.
-    if batch::simd_level() != SimdLevel::Avx512 {
-        eprintln!("no AVX-512 here: nothing to compare");
+    if !(SimdLevel::Avx512.available() && SimdLevel::Avx2Fma.available()) {
+        eprintln!(
+            "skipped AVX-512 vs AVX2: not both available (levels {:?})",
+            batch::levels()
+        );
         return;
     }
     let a = angles();
@@ -145,6 +146,42 @@ fn avx2_and_avx512_lanes_give_the_same_bits() {
         );
     }
 }
+/// At each level this process can run, an element's matrix does not
+/// depend on where it sits in the slice or on the slice's length: every
+/// element alone, and every window of the angles starting at each offset
+/// within a lane block, give the bits of the whole slice.
+#[test]
+fn position_and_length_do_not_change_a_matrix_at_any_level() {
+    let a = angles();
+    let a32: Vec<[f32; 3]> = a.iter().map(|x| x.map(|v| v as f32)).collect();
+    // The bits of every entry (f32 widened exactly), so -0.0 is not 0.0.
+    fn at<T: batch::BatchReal>(level: SimdLevel, form: Form, a: &[[T; 3]]) -> Vec<[u64; 9]> {
+        let mut out = vec![[[T::ZERO; 3]; 3]; a.len()];
+        batch::compose_batch_at::<rotseq::Xzx, _, T>(level, form, a, &mut out).unwrap();
+        let bits = |m: &[[T; 3]; 3]| std::array::from_fn(|k| m[k / 3][k % 3].to_f64().to_bits());
+        out.iter().map(bits).collect()
+    }
+    for &level in simd_levels() {
+        for form in Form::ALL {
+            let (whole, whole32) = (at(level, form, &a), at(level, form, &a32));
+            for (i, (x, y)) in a.iter().zip(&a32).enumerate().step_by(13) {
+                let what = format!("{level:?} {form:?} #{i}");
+                assert_eq!(at(level, form, &[*x])[0], whole[i], "{what}");
+                assert_eq!(at(level, form, &[*y])[0], whole32[i], "{what}");
+            }
+            for off in 0..17 {
+                for len in [1, 5, 16, 33, 200] {
+                    let what = format!("{level:?} {form:?} off {off} len {len}");
+                    let part = at(level, form, &a[off..off + len]);
+                    assert_eq!(part[..], whole[off..off + len], "{what}");
+                    let part = at(level, form, &a32[off..off + len]);
+                    assert_eq!(part[..], whole32[off..off + len], "{what}");
+                }
+            }
+        }
+    }
+}
+
 #[test]
 fn run_time_kind_is_the_type_path_bit_for_bit() {
     let a = angles();
@@ -187,7 +224,7 @@ fn out_of_range_and_non_finite_angles_behave_as_the_scalar_compose() {
         let mut a = angles();
         a[5][1] = bad;
         for form in Form::ALL {
-            for level in LEVELS {
+            for &level in simd_levels() {
                 let mut out = vec![[[0.0; 3]; 3]; a.len()];
                 batch::compose_batch_at::<rotseq::Zyz, _, f64>(level, form, &a, &mut out).unwrap();
                 let scalar = rotseq::Zyz::compose_rows(form, Angles::from(a[5]));

@@ -26,13 +26,10 @@
 
 use rotseq::batch::{self, BatchReal, SimdLevel};
 use rotseq::{Angles, Form, RotationError, SequenceKind, VectorIntrinsic, Zxy, check_rotation};
-use rotseq_tests::Rng;
+use rotseq_tests::{Rng, simd_levels};
 
 type M3 = [[f64; 3]; 3];
 type M3f = [[f32; 3]; 3];
-
-/// Every level; one this CPU lacks runs the scalar test.
-const LEVELS: [SimdLevel; 3] = [SimdLevel::Avx512, SimdLevel::Avx2Fma, SimdLevel::Scalar];
 
 /// 2^-44, the low end of the certificate's range (1/16 the high end).
 const LO: f64 = 1.0 / 17_592_186_044_416.0;
@@ -323,7 +320,7 @@ fn the_certificate_accepts_values_just_inside_its_limit() {
     for t in CERT_TOLERANCES {
         let cases = certificate_cases(t);
         let ms: Vec<M3> = cases.iter().map(|c| c.m).collect();
-        for level in LEVELS {
+        for &level in simd_levels() {
             for c in &cases {
                 assert!(
                     certified_at(level, &[c.m], t),
@@ -368,7 +365,7 @@ fn the_same_constructions_past_the_tolerance_are_refused() {
                 let what = format!("t {t:e}, base {b}, {name} scaled to 1.1 t");
                 let m = at_deviation(|s| certificate_move(base, d.map(|x| x * s)), t, &what);
                 refused_as_not_orthonormal(&m, t, &what);
-                for level in LEVELS {
+                for &level in simd_levels() {
                     assert!(!certified_at(level, &[m], t), "{level:?} {what}");
                     assert!(!f64::accepted_slice_at(level, &[m], t), "{level:?} {what}");
                     assert_eq!(
@@ -396,7 +393,7 @@ fn the_f32_certificate_accepts_values_just_inside_its_limit() {
     for t in CERT_TOLERANCES32 {
         let cases = certificate_cases32(t);
         let ms: Vec<M3f> = cases.iter().map(|c| c.m).collect();
-        for level in LEVELS {
+        for &level in simd_levels() {
             for c in &cases {
                 assert!(
                     certified_at(level, &[c.m], t),
@@ -435,7 +432,7 @@ fn the_same_f32_constructions_past_the_tolerance_are_refused() {
                 ));
                 assert!(deviation(&to64(&m)) > 1.09 * tf, "{what}");
                 refused_as_not_orthonormal(&m, t, &what);
-                for level in LEVELS {
+                for &level in simd_levels() {
                     assert!(!certified_at(level, &[m], t), "{level:?} {what}");
                     assert!(!f32::accepted_slice_at(level, &[m], t), "{level:?} {what}");
                     assert_eq!(
@@ -498,7 +495,7 @@ fn generic_boundary<T: BatchReal>(t: T, to: fn(&M3) -> [[T; 3]; 3], back: fn(&[[
     let tf = t.to_f64();
     let cases = generic_cases(tf, 0.9, to, back);
     let ms: Vec<[[T; 3]; 3]> = cases.iter().map(|c| c.0).collect();
-    for level in LEVELS {
+    for &level in simd_levels() {
         for (m, what) in &cases {
             assert!(T::generic_slice_at(level, &[*m], t), "{level:?} {what}");
             assert!(T::accepted_slice_at(level, &[*m], t), "{level:?} {what}");
@@ -514,7 +511,7 @@ fn generic_boundary<T: BatchReal>(t: T, to: fn(&M3) -> [[T; 3]; 3], back: fn(&[[
             // Rounded to f32: within 0.2% of 1.1 t still.
             assert!(deviation(&back(&m)) > 1.09 * tf, "{what}");
             refused_as_not_orthonormal(&m, t, &what);
-            for level in LEVELS {
+            for &level in simd_levels() {
                 assert!(!T::generic_slice_at(level, &[m], t), "{level:?} {what}");
                 assert!(!T::accepted_slice_at(level, &[m], t), "{level:?} {what}");
             }

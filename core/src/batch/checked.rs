@@ -21,7 +21,8 @@
 
 use super::lanes::Lanes;
 use super::{
-    BatchReal, BatchSequence, LengthMismatch, SimdLevel, check_len, far, run_checked_at, simd_level,
+    BatchReal, BatchSequence, LengthMismatch, SimdLevel, assert_available, check_len, far,
+    run_checked_at, simd_level,
 };
 use crate::check::accepted_generic;
 use crate::{FormSpec, RotationError, check_rotation};
@@ -149,17 +150,21 @@ pub fn check_rotations<T: BatchReal>(ms: &[[[T; 3]; 3]], tolerance: T) -> Result
 }
 
 /// [`check_rotations`] on the lanes of `level` (hidden: what the tests use
-/// to run every level this CPU has; a level the CPU lacks runs the scalar
-/// test).
+/// to run every level of [`levels`](super::levels)).
 ///
 /// # Errors
 /// [`Refused`] as for [`check_rotations`].
+///
+/// # Panics
+/// If `level` is not available ([`SimdLevel::available`]), even for an
+/// empty slice: no other level runs in its place.
 #[doc(hidden)]
 pub fn check_rotations_at<T: BatchReal>(
     level: SimdLevel,
     ms: &[[[T; 3]; 3]],
     tolerance: T,
 ) -> Result<(), Refused> {
+    assert_available(level);
     for (b, block) in ms.chunks(BLOCK).enumerate() {
         check_block(level, block, tolerance).map_err(|r| Refused {
             index: b * BLOCK + r.index,
@@ -205,11 +210,14 @@ pub(crate) fn accepted_scalar<T: BatchReal>(ms: &[[[T; 3]; 3]], tolerance: T) ->
 }
 
 /// [`BatchSequence::decompose_batch_checked`] on the lanes of `level`
-/// (hidden: what the tests use to run every level this CPU has; a level the
-/// CPU lacks runs the scalar loops).
+/// (hidden: what the tests use to run every level of
+/// [`levels`](super::levels)).
 ///
 /// # Errors
 /// [`CheckedBatchError`] as for [`BatchSequence::decompose_batch_checked`].
+///
+/// # Panics
+/// If `level` is not available, as [`check_rotations_at`].
 #[doc(hidden)]
 pub fn decompose_batch_checked_at<S: BatchSequence, F: FormSpec, T: BatchReal>(
     level: SimdLevel,
@@ -218,6 +226,7 @@ pub fn decompose_batch_checked_at<S: BatchSequence, F: FormSpec, T: BatchReal>(
     out: &mut [crate::Decomposition<T>],
     tolerance: T,
 ) -> Result<(), CheckedBatchError> {
+    assert_available(level);
     check_len(input.len(), out.len())?;
     // The prefetch as for the whole slice: each block alone is in cache.
     let far = far(input);

@@ -326,7 +326,8 @@ mod tests {
         } else {
             eprintln!("no AVX2 + FMA: that lane kernel is not tested on this CPU");
         }
-        if crate::batch::simd_level() == SimdLevel::Avx512 {
+        // The CPU's own level: this tests the kernel, not the batch path.
+        if crate::batch::detected_simd_level() == SimdLevel::Avx512 {
             // SAFETY: AVX-512 F + DQ detected.
             let (d, f) = unsafe { avx512(&xs, &ys) };
             check64(&d, &xs, "AVX-512 f64");

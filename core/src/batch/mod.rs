@@ -14,8 +14,11 @@
 //! - Which code runs is decided once per call, at run time: AVX-512 F + DQ
 //!   (`is_x86_feature_detected!`, cached by std) runs 8 f64 or 16 f32
 //!   matrices per step, else AVX2 + FMA 4 f64 or 8 f32; any other CPU runs
-//!   the scalar generated functions in a loop. No `-C target-cpu` is needed; [`simd_level`] says which path a
-//!   machine takes.
+//!   the scalar generated functions in a loop. No `-C target-cpu` is
+//!   needed; [`simd_level`] says which path a machine takes. The
+//!   environment variable `ROTSEQ_SIMD=avx512|avx2|scalar` caps it lower
+//!   (read once; see [`simd_level`]), so that one machine can run and test
+//!   every path; [`levels`] lists the levels a process can run.
 //! - Gimbal lock is decided exactly as in the scalar path: the same
 //!   distance h = sqrt(es^2 + ec^2), computed with the same operations, at
 //!   or below [`Real::LOCK_THRESHOLD`] sets a3 = 0 and reports the lock as
@@ -117,7 +120,14 @@ pub fn buffer<T: BatchReal>(len: usize) -> Vec<Decomposition<T>> {
     vec![identity; len]
 }
 
-/// Which code the batch functions run on this machine.
+/// Which code the batch functions run: the widest lanes the CPU has
+/// ([`detected_simd_level`]), unless the environment variable
+/// `ROTSEQ_SIMD` caps it lower ([`simd_level`]).
+///
+/// Lane levels agree with each other bit for bit (the same operations on
+/// more lanes); the scalar loop locks the same matrices, with the same
+/// distances, and its angles differ from the lanes' by at most a few ulp
+/// (docs/CONVENTIONS.md, "The algorithm, and the accuracy guarantee").
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum SimdLevel {
     /// AVX-512 F + DQ lanes: 8 f64 or 16 f32 per step, the polynomial atan2.
@@ -129,8 +139,123 @@ pub enum SimdLevel {
     Scalar,
 }
 
-/// The path the batch functions take on this CPU (detected at run time).
+impl SimdLevel {
+    /// Every level, widest first.
+    pub const ALL: [SimdLevel; 3] = [SimdLevel::Avx512, SimdLevel::Avx2Fma, SimdLevel::Scalar];
+
+    /// The level's name as `ROTSEQ_SIMD` spells it: `avx512`, `avx2` or
+    /// `scalar`.
+    pub const fn env_name(self) -> &'static str {
+        match self {
+            SimdLevel::Avx512 => "avx512",
+            SimdLevel::Avx2Fma => "avx2",
+            SimdLevel::Scalar => "scalar",
+        }
+    }
+
+    /// Whether this process can run `self`: the CPU has it and
+    /// `ROTSEQ_SIMD` does not cap the batch path below it (the scalar loop
+    /// is always available). The same test as `levels().contains(&self)`.
+    pub fn available(self) -> bool {
+        self.rank() <= simd_level().rank()
+    }
+
+    /// 0 for the scalar loop, higher for wider lanes.
+    const fn rank(self) -> u8 {
+        match self {
+            SimdLevel::Scalar => 0,
+            SimdLevel::Avx2Fma => 1,
+            SimdLevel::Avx512 => 2,
+        }
+    }
+
+    /// The narrower of two levels.
+    const fn min(self, other: SimdLevel) -> SimdLevel {
+        if self.rank() <= other.rank() {
+            self
+        } else {
+            other
+        }
+    }
+}
+
+/// The path the batch functions take in this process: the widest the CPU
+/// has ([`detected_simd_level`]), capped by the environment variable
+/// `ROTSEQ_SIMD` if it is set.
+///
+/// `ROTSEQ_SIMD` is read once per process, at the first batch call (later
+/// changes are not seen). Its values, ASCII case ignored: `avx512`,
+/// `avx2` (or `avx2-fma`) and `scalar`; the batch path then runs
+/// min(detected, requested), so a machine with AVX-512 can run and test
+/// the AVX2 and scalar paths too. A request above what the CPU has runs the
+/// highest level available and says so once on stderr (one line naming
+/// both levels). Any other value is ignored with a one-line warning on
+/// stderr naming the accepted values: a typo in an environment variable
+/// must not stop a program that works without it, so it neither panics
+/// nor errors. Empty or unset: no cap.
+///
+/// ```
+/// use rotseq::batch::{self, SimdLevel};
+///
+/// let level = batch::simd_level();
+/// assert!(level.available());
+/// assert_eq!(batch::levels()[0], level);
+/// assert!(batch::levels().contains(&SimdLevel::Scalar));
+/// ```
 pub fn simd_level() -> SimdLevel {
+    static LEVEL: std::sync::OnceLock<SimdLevel> = std::sync::OnceLock::new();
+    *LEVEL.get_or_init(|| {
+        let requested = std::env::var_os(SIMD_ENV);
+        let (level, note) = capped(
+            detected_simd_level(),
+            requested.as_ref().map(|v| v.to_string_lossy()).as_deref(),
+        );
+        if let Some(note) = note {
+            eprintln!("{note}");
+        }
+        level
+    })
+}
+
+/// The environment variable that caps the batch path's level.
+const SIMD_ENV: &str = "ROTSEQ_SIMD";
+
+/// The level run for a CPU with `detected` when `ROTSEQ_SIMD` is
+/// `requested`, and the one line to say on stderr about it, if any.
+fn capped(detected: SimdLevel, requested: Option<&str>) -> (SimdLevel, Option<String>) {
+    let Some(value) = requested.map(str::trim).filter(|v| !v.is_empty()) else {
+        return (detected, None);
+    };
+    let want = match value.to_ascii_lowercase().as_str() {
+        "avx512" => SimdLevel::Avx512,
+        "avx2" | "avx2-fma" => SimdLevel::Avx2Fma,
+        "scalar" => SimdLevel::Scalar,
+        _ => {
+            let note = format!(
+                "rotseq: ignoring {SIMD_ENV}={value:?}: expected avx512, avx2 or scalar; \
+                 the batch path runs {}",
+                detected.env_name()
+            );
+            return (detected, Some(note));
+        }
+    };
+    let level = want.min(detected);
+    let note = (level != want).then(|| {
+        format!(
+            "rotseq: {SIMD_ENV}={value} asks for {} but this CPU has at most {}: \
+             the batch path runs {}",
+            want.env_name(),
+            detected.env_name(),
+            level.env_name()
+        )
+    });
+    (level, note)
+}
+
+/// The widest level this CPU has, whatever `ROTSEQ_SIMD` says: AVX-512 F +
+/// DQ, else AVX2 + FMA, else the scalar loop (`is_x86_feature_detected!`,
+/// cached by std).
+pub fn detected_simd_level() -> SimdLevel {
     #[cfg(target_arch = "x86_64")]
     {
         if std::is_x86_feature_detected!("avx512f") && std::is_x86_feature_detected!("avx512dq") {
@@ -143,13 +268,37 @@ pub fn simd_level() -> SimdLevel {
     SimdLevel::Scalar
 }
 
-/// Whether this CPU can run `level` (the scalar loop runs anywhere).
-#[cfg_attr(not(target_arch = "x86_64"), allow(dead_code))]
-fn available(level: SimdLevel) -> bool {
-    matches!(
-        (level, simd_level()),
-        (SimdLevel::Scalar, _) | (_, SimdLevel::Avx512) | (SimdLevel::Avx2Fma, SimdLevel::Avx2Fma)
-    )
+/// The levels this process can run, widest first ([`simd_level`] and every
+/// level below it, down to [`SimdLevel::Scalar`]): what a test that
+/// compares levels iterates over.
+pub fn levels() -> &'static [SimdLevel] {
+    let all = &SimdLevel::ALL;
+    match simd_level() {
+        SimdLevel::Avx512 => all,
+        SimdLevel::Avx2Fma => &all[1..],
+        SimdLevel::Scalar => &all[2..],
+    }
+}
+
+/// Refuses a level this process cannot run: the hidden `*_at` functions
+/// run exactly the level they are given, never another one in its place,
+/// so that a test comparing levels compares the code it names. A panic, as
+/// these are test knobs; callers iterate over [`levels`].
+#[inline]
+fn assert_available(level: SimdLevel) {
+    #[cold]
+    #[inline(never)]
+    fn unavailable(level: SimdLevel) -> ! {
+        panic!(
+            "rotseq: SimdLevel::{level:?} is not available in this process (CPU: {}, \
+             {SIMD_ENV} cap applied: {}); run only the levels of rotseq::batch::levels()",
+            detected_simd_level().env_name(),
+            simd_level().env_name()
+        )
+    }
+    if !level.available() {
+        unavailable(level);
+    }
 }
 
 pub(crate) const fn identity<T: Real>() -> [[T; 3]; 3] {
@@ -229,9 +378,9 @@ pub trait BatchReal: Real + Send + Sync + sealed::Sealed {
         locked: &mut [bool],
     );
     /// [`BatchReal::decompose_slice`] on the lanes of `level` (what the
-    /// tests use to run every level this CPU has, not only the widest);
-    /// a level the CPU lacks runs the scalar loop. Panics if the lengths
-    /// differ.
+    /// tests use to run every level of [`levels`], not only the widest).
+    /// Panics if the lengths differ, or if `level` is not available
+    /// ([`SimdLevel::available`]): no other level runs in its place.
     #[doc(hidden)]
     fn decompose_slice_at<S: BatchSequence, F: LaneForm>(
         level: SimdLevel,
@@ -264,8 +413,8 @@ pub trait BatchReal: Real + Send + Sync + sealed::Sealed {
     #[doc(hidden)]
     fn atan2_slice(y: &[Self], x: &[Self], out: &mut [Self]);
     /// The slice loop behind [`BatchSequence::compose_batch`] on the lanes
-    /// of `level` (a level the CPU lacks runs the scalar loop). Panics if
-    /// the lengths differ.
+    /// of `level`. Panics if the lengths differ or `level` is not
+    /// available, as [`BatchReal::decompose_slice_at`].
     #[doc(hidden)]
     fn compose_slice_at<S: BatchSequence, F: LaneForm>(
         level: SimdLevel,
@@ -273,7 +422,7 @@ pub trait BatchReal: Real + Send + Sync + sealed::Sealed {
         out: &mut [[[Self; 3]; 3]],
     );
     /// The accepting test of [`check_rotations`] over `ms` on the lanes of
-    /// `level` (a level the CPU lacks runs the scalar accepting test):
+    /// `level` (panics if `level` is not available):
     /// true only if [`check_rotation`](crate::check_rotation) accepts every
     /// matrix; false may still be all accepted (then the caller checks one
     /// by one).
@@ -332,17 +481,16 @@ macro_rules! batch_real {
         impl BatchReal for $t {
             #[inline]
             fn accepted_slice_at(level: SimdLevel, ms: &[[[$t; 3]; 3]], tolerance: $t) -> bool {
+                assert_available(level);
                 #[cfg(target_arch = "x86_64")]
-                if available(level) {
-                    match level {
-                        // SAFETY (both): the lanes' features were detected
-                        // (`available`).
-                        SimdLevel::Avx512 => return unsafe { x86::$accepted512(ms, tolerance) },
-                        SimdLevel::Avx2Fma => return unsafe { x86::$accepted(ms, tolerance) },
-                        SimdLevel::Scalar => {}
-                    }
+                match level {
+                    // SAFETY (both): the lanes' features were detected
+                    // (`assert_available`: the cap only lowers the
+                    // detected level).
+                    SimdLevel::Avx512 => return unsafe { x86::$accepted512(ms, tolerance) },
+                    SimdLevel::Avx2Fma => return unsafe { x86::$accepted(ms, tolerance) },
+                    SimdLevel::Scalar => {}
                 }
-                let _ = level;
                 checked::accepted_scalar(ms, tolerance)
             }
 
@@ -353,20 +501,18 @@ macro_rules! batch_real {
                 out: &mut [[[$t; 3]; 3]],
             ) {
                 assert_eq!(angles.len(), out.len());
+                assert_available(level);
                 #[cfg(target_arch = "x86_64")]
-                if available(level) {
-                    match level {
-                        // SAFETY (both): as in `decompose_slice_at`.
-                        SimdLevel::Avx512 => {
-                            return unsafe { compose::$compose512::<S, F>(angles, out) };
-                        }
-                        SimdLevel::Avx2Fma => {
-                            return unsafe { compose::$compose::<S, F>(angles, out) };
-                        }
-                        SimdLevel::Scalar => {}
+                match level {
+                    // SAFETY (both): as in `decompose_slice_at`.
+                    SimdLevel::Avx512 => {
+                        return unsafe { compose::$compose512::<S, F>(angles, out) };
                     }
+                    SimdLevel::Avx2Fma => {
+                        return unsafe { compose::$compose::<S, F>(angles, out) };
+                    }
+                    SimdLevel::Scalar => {}
                 }
-                let _ = level;
                 compose::scalar_compose::<S, F, $t>(angles, out);
             }
 
@@ -404,25 +550,25 @@ macro_rules! batch_real {
                 far: bool,
             ) {
                 assert_eq!(input.len(), out.len());
+                assert_available(level);
                 #[cfg(target_arch = "x86_64")]
-                if available(level) {
-                    match level {
-                        // SAFETY (both): the lanes' features were detected
-                        // (`available`); the lengths are equal.
-                        SimdLevel::Avx512 => {
-                            let test = checked::Unchecked;
-                            unsafe { x86::$decompose512::<S, F, _>(input, out, far, test) };
-                            return;
-                        }
-                        SimdLevel::Avx2Fma => {
-                            let test = checked::Unchecked;
-                            unsafe { x86::$decompose::<S, F, _>(input, out, far, test) };
-                            return;
-                        }
-                        SimdLevel::Scalar => {}
+                match level {
+                    // SAFETY (both): the lanes' features were detected
+                    // (`assert_available`: the cap only lowers the
+                    // detected level); the lengths are equal.
+                    SimdLevel::Avx512 => {
+                        let test = checked::Unchecked;
+                        unsafe { x86::$decompose512::<S, F, _>(input, out, far, test) };
+                        return;
                     }
+                    SimdLevel::Avx2Fma => {
+                        let test = checked::Unchecked;
+                        unsafe { x86::$decompose::<S, F, _>(input, out, far, test) };
+                        return;
+                    }
+                    SimdLevel::Scalar => {}
                 }
-                let _ = (level, far);
+                let _ = far;
                 scalar_slice::<S, F, $t>(input, out);
             }
 
@@ -435,35 +581,32 @@ macro_rules! batch_real {
                 tolerance: $t,
             ) -> bool {
                 assert_eq!(input.len(), out.len());
+                assert_available(level);
                 #[cfg(target_arch = "x86_64")]
-                if available(level) {
-                    match level {
-                        // SAFETY (both): as in `decompose_block_at`.
-                        SimdLevel::Avx512 => {
-                            return unsafe { x86::$checked512::<S, F>(input, out, far, tolerance) };
-                        }
-                        SimdLevel::Avx2Fma => {
-                            return unsafe { x86::$checked::<S, F>(input, out, far, tolerance) };
-                        }
-                        SimdLevel::Scalar => {}
+                match level {
+                    // SAFETY (both): as in `decompose_block_at`.
+                    SimdLevel::Avx512 => {
+                        return unsafe { x86::$checked512::<S, F>(input, out, far, tolerance) };
                     }
+                    SimdLevel::Avx2Fma => {
+                        return unsafe { x86::$checked::<S, F>(input, out, far, tolerance) };
+                    }
+                    SimdLevel::Scalar => {}
                 }
-                let _ = (level, far);
+                let _ = far;
                 checked::scalar_checked::<S, F, $t>(input, out, tolerance)
             }
 
             #[inline]
             fn generic_slice_at(level: SimdLevel, ms: &[[[$t; 3]; 3]], tolerance: $t) -> bool {
+                assert_available(level);
                 #[cfg(target_arch = "x86_64")]
-                if available(level) {
-                    match level {
-                        // SAFETY (both): as in `accepted_slice_at`.
-                        SimdLevel::Avx512 => return unsafe { x86::$generic512(ms, tolerance) },
-                        SimdLevel::Avx2Fma => return unsafe { x86::$generic(ms, tolerance) },
-                        SimdLevel::Scalar => {}
-                    }
+                match level {
+                    // SAFETY (both): as in `accepted_slice_at`.
+                    SimdLevel::Avx512 => return unsafe { x86::$generic512(ms, tolerance) },
+                    SimdLevel::Avx2Fma => return unsafe { x86::$generic(ms, tolerance) },
+                    SimdLevel::Scalar => {}
                 }
-                let _ = level;
                 checked::generic_scalar(ms, tolerance)
             }
 
@@ -475,30 +618,26 @@ macro_rules! batch_real {
                 locked: &mut [bool],
             ) {
                 assert!(input.len() == angles.len() && input.len() == locked.len());
+                assert_available(level);
                 #[cfg(target_arch = "x86_64")]
-                if available(level) {
-                    match level {
-                        // SAFETY (both): as in `decompose_slice_at`.
-                        SimdLevel::Avx512 => {
-                            if streams(core::mem::size_of_val(angles)) {
-                                return unsafe {
-                                    x86::$angles512_stream::<S, F>(input, angles, locked)
-                                };
-                            }
-                            return unsafe { x86::$angles512::<S, F>(input, angles, locked) };
+                match level {
+                    // SAFETY (both): as in `decompose_slice_at`.
+                    SimdLevel::Avx512 => {
+                        if streams(core::mem::size_of_val(angles)) {
+                            return unsafe {
+                                x86::$angles512_stream::<S, F>(input, angles, locked)
+                            };
                         }
-                        SimdLevel::Avx2Fma => {
-                            if streams(core::mem::size_of_val(angles)) {
-                                return unsafe {
-                                    x86::$angles_stream::<S, F>(input, angles, locked)
-                                };
-                            }
-                            return unsafe { x86::$angles::<S, F>(input, angles, locked) };
-                        }
-                        SimdLevel::Scalar => {}
+                        return unsafe { x86::$angles512::<S, F>(input, angles, locked) };
                     }
+                    SimdLevel::Avx2Fma => {
+                        if streams(core::mem::size_of_val(angles)) {
+                            return unsafe { x86::$angles_stream::<S, F>(input, angles, locked) };
+                        }
+                        return unsafe { x86::$angles::<S, F>(input, angles, locked) };
+                    }
+                    SimdLevel::Scalar => {}
                 }
-                let _ = level;
                 scalar_angles::<S, F, $t>(input, angles, locked);
             }
 
@@ -921,8 +1060,11 @@ pub trait BatchSequence: Sequence {
 }
 
 /// [`BatchSequence::compose_batch`] on the lanes of `level` (hidden: what
-/// the tests use to run every level this CPU has; a level the CPU lacks runs
-/// the scalar loop).
+/// the tests use to run every level of [`levels`]).
+///
+/// # Panics
+/// If `level` is not available ([`SimdLevel::available`]), even for empty
+/// slices: no other level runs in its place.
 ///
 /// # Errors
 /// [`LengthMismatch`] as for [`BatchSequence::compose_batch`].
@@ -933,6 +1075,7 @@ pub fn compose_batch_at<S: BatchSequence, F: FormSpec, T: BatchReal>(
     angles: &[[T; 3]],
     out: &mut [[[T; 3]; 3]],
 ) -> Result<(), LengthMismatch> {
+    assert_available(level);
     check_len(angles.len(), out.len())?;
     match form.form() {
         Form::FrameIntrinsic => T::compose_slice_at::<S, FrameIntrinsic>(level, angles, out),
@@ -1138,4 +1281,52 @@ pub fn atan2<T: BatchReal>(y: &[T], x: &[T], out: &mut [T]) -> Result<(), Length
     check_len(y.len(), out.len())?;
     T::atan2_slice(y, x, out);
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{SimdLevel, capped};
+    use SimdLevel::{Avx2Fma, Avx512, Scalar};
+
+    #[test]
+    fn the_cap_runs_the_lower_of_the_cpu_and_the_request() {
+        for cpu in SimdLevel::ALL {
+            assert_eq!(capped(cpu, None), (cpu, None));
+            assert_eq!(capped(cpu, Some("")), (cpu, None));
+            assert_eq!(capped(cpu, Some(" ")), (cpu, None));
+            assert_eq!(capped(cpu, Some("scalar")), (Scalar, None));
+            assert_eq!(capped(cpu, Some("SCALAR")), (Scalar, None));
+        }
+        assert_eq!(capped(Avx512, Some("avx2")), (Avx2Fma, None));
+        assert_eq!(capped(Avx512, Some("avx2-fma")), (Avx2Fma, None));
+        assert_eq!(capped(Avx512, Some("avx512")), (Avx512, None));
+        assert_eq!(capped(Avx2Fma, Some("avx2")), (Avx2Fma, None));
+    }
+
+    #[test]
+    fn a_request_above_the_cpu_runs_the_highest_available_and_says_so() {
+        let (level, note) = capped(Avx2Fma, Some("avx512"));
+        assert_eq!(level, Avx2Fma);
+        let note = note.expect("a note");
+        assert!(!note.contains('\n'), "{note}");
+        assert!(
+            note.contains("avx512") && note.contains("runs avx2"),
+            "{note}"
+        );
+        let (level, note) = capped(Scalar, Some("avx2"));
+        assert_eq!(level, Scalar);
+        assert!(note.expect("a note").contains("runs scalar"));
+    }
+
+    #[test]
+    fn an_unknown_value_is_ignored_with_a_warning_naming_the_accepted_ones() {
+        for cpu in SimdLevel::ALL {
+            let (level, note) = capped(cpu, Some("sse4"));
+            assert_eq!(level, cpu);
+            let note = note.expect("a warning");
+            assert!(!note.contains('\n'), "{note}");
+            assert!(note.contains("\"sse4\""), "{note}");
+            assert!(note.contains("avx512, avx2 or scalar"), "{note}");
+        }
+    }
 }
