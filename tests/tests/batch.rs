@@ -1145,6 +1145,9 @@ fn simd_level_is_the_cpu_level_capped_by_rotseq_simd() {
     }
 }
 
+/// One hidden `*_at` call, for the refusal test.
+type Call<'a> = Box<dyn Fn() + 'a>;
+
 /// A level this process cannot run is refused by every hidden `*_at`
 /// function (a panic naming it), empty slices included: never run as
 /// another level while the caller believes it ran.
@@ -1166,7 +1169,7 @@ fn a_level_not_available_is_refused_not_replaced() {
     for level in missing {
         for n in [0, 5] {
             let ms = &id[..n];
-            let calls: [(&str, Box<dyn Fn()>); 8] = [
+            let calls: [(&str, Call); 8] = [
                 (
                     "decompose_slice_at",
                     Box::new(|| {
