@@ -1,8 +1,8 @@
-//! `rotseq emit`: the derived compose, decompose and rate functions as a C header, a NumPy module or MATLAB/Octave files.
+//! `rotseq emit`: the derived compose, decompose and rate functions as a C header, a NumPy module, MATLAB/Octave files or a JavaScript module.
 
 use crate::output::Outputs;
 use clap::{Args, Subcommand, ValueEnum};
-use rotseq_engine::emit::{Plan, c, matlab, numpy};
+use rotseq_engine::emit::{Function, Options, Plan, Precision, c, js, matlab, numpy};
 use rotseq_engine::{Form, Sequence};
 use std::fs;
 use std::io::{self, Write};
@@ -28,17 +28,27 @@ singular factor exactly 0, or a rate overflowing). See docs/EMIT.md.
           _angle_rates(angles, omega_moving) -> (rates, singular)
   matlab  one .m file per function in --out DIR, vectorised over 3x3xN
           and Nx3: rotseq_<seq>_<form>_decompose(m) -> [angles, locked],
-          _compose, _angular_velocity, _angle_rates -> [rates, singular]";
+          _compose, _angular_velocity, _angle_rates -> [rates, singular]
+  js      one dependency-free ES module, one matrix (9 numbers, row-major)
+          per call: <seq>_<form>_decompose(m) -> {angles, locked}, _compose,
+          _angular_velocity -> {moving, fixed}, _angle_rates -> {rates,
+          singular}, and `formulas` (LaTeX); --types: its .d.ts
+
+A NaN in any entry gives NaN angles and the lock flag. decompose does not
+check that m is a rotation; --checked adds <seq>_<form>_decompose_checked,
+flag 3 (NaN angles) for a matrix rotseq's checked path refuses.";
 
 /// The language.
 #[derive(Debug, Subcommand)]
 pub enum Language {
     /// One C99 / C++11 header on stdout (or --out FILE)
-    C(CodeArgs),
+    C(CArgs),
     /// One NumPy module on stdout (or --out FILE)
     Numpy(CodeArgs),
     /// One .m function file per function in --out DIR
     Matlab(MatlabArgs),
+    /// One ES module (or with --types its TypeScript declarations) on stdout (or --out FILE)
+    Js(JsArgs),
 }
 
 /// Arguments of `emit`.
@@ -83,11 +93,63 @@ pub struct Selection {
     forms: Vec<FormName>,
 }
 
-/// Arguments of `emit c` and `emit numpy`.
+/// A function by its command-line name.
+#[derive(Clone, Copy, Debug, ValueEnum)]
+enum FunctionName {
+    /// The angles and the lock flag of a matrix
+    Decompose,
+    /// The matrix of the angles
+    Compose,
+    /// w_m and w_f from the angles and their rates
+    #[value(alias = "angular_velocity")]
+    AngularVelocity,
+    /// The angle rates from w_m
+    #[value(alias = "angle_rates")]
+    AngleRates,
+}
+
+/// The precisions of the C header.
+#[derive(Clone, Copy, Debug, ValueEnum)]
+enum PrecisionName {
+    /// double only
+    Double,
+    /// float only (the _f functions)
+    Float,
+    /// double and float
+    Both,
+}
+
+/// Arguments of `emit c`.
+#[derive(Debug, Args)]
+pub struct CArgs {
+    #[command(flatten)]
+    code: CodeArgs,
+    /// Functions, comma-separated (decompose,compose,angular-velocity,angle-rates); all four by default
+    #[arg(long, value_name = "NAME,...", value_delimiter = ',', value_enum)]
+    functions: Vec<FunctionName>,
+    /// double, float (the _f functions) or both
+    #[arg(long, value_enum, default_value = "both")]
+    precision: PrecisionName,
+}
+
+/// Arguments of `emit js`.
+#[derive(Debug, Args)]
+pub struct JsArgs {
+    #[command(flatten)]
+    code: CodeArgs,
+    /// Write the TypeScript declarations (.d.ts) of the module instead
+    #[arg(long)]
+    types: bool,
+}
+
+/// Arguments of `emit numpy` (and, flattened, of `c` and `js`).
 #[derive(Debug, Args)]
 pub struct CodeArgs {
     #[command(flatten)]
     selection: Selection,
+    /// Also emit <seq>_<form>_decompose_checked: flag 3 and NaN angles for a matrix that is not a rotation within rotseq's tolerance
+    #[arg(long)]
+    checked: bool,
     /// Write to FILE (through a temporary file and a rename; `-` is stdout; a device or FIFO is written directly) instead of stdout
     #[arg(long, value_name = "FILE")]
     out: Option<PathBuf>,
@@ -98,6 +160,9 @@ pub struct CodeArgs {
 pub struct MatlabArgs {
     #[command(flatten)]
     selection: Selection,
+    /// Also emit rotseq_<seq>_<form>_decompose_checked.m: flag 3 and NaN angles for a matrix that is not a rotation within rotseq's tolerance
+    #[arg(long)]
+    checked: bool,
     /// The folder for the .m files (created if missing; files of the same name are replaced)
     #[arg(long, value_name = "DIR")]
     out: PathBuf,
@@ -145,16 +210,73 @@ fn output(texts: &[(Option<PathBuf>, String)]) -> ExitCode {
     }
 }
 
+/// The options of `emit c`, or the one-line usage error.
+fn c_options(a: &CArgs) -> Result<Options, ExitCode> {
+    let mut functions: Vec<Function> = a
+        .functions
+        .iter()
+        .map(|f| match f {
+            FunctionName::Decompose => Function::Decompose,
+            FunctionName::Compose => Function::Compose,
+            FunctionName::AngularVelocity => Function::AngularVelocity,
+            FunctionName::AngleRates => Function::AngleRates,
+        })
+        .collect();
+    if functions.is_empty() {
+        functions = Function::ALL.to_vec();
+    }
+    functions.sort();
+    functions.dedup();
+    if a.code.checked && !functions.contains(&Function::Decompose) {
+        return Err(fail(
+            "--checked needs decompose among --functions (decompose_checked calls it)",
+            super::USAGE_ERROR,
+        ));
+    }
+    let precisions = match a.precision {
+        PrecisionName::Double => vec![Precision::F64],
+        PrecisionName::Float => vec![Precision::F32],
+        PrecisionName::Both => vec![Precision::F64, Precision::F32],
+    };
+    Ok(Options {
+        functions,
+        precisions,
+        checked: a.code.checked,
+    })
+}
+
+fn checked(on: bool) -> Options {
+    Options {
+        checked: on,
+        ..Options::default()
+    }
+}
+
 /// `rotseq emit`.
 pub fn run(args: &EmitArgs) -> Result<ExitCode, ExitCode> {
     let version = env!("CARGO_PKG_VERSION");
     Ok(match &args.language {
-        Language::C(a) => output(&[(a.out.clone(), c::header(&plans(&a.selection)?, version))]),
+        Language::C(a) => {
+            let opts = c_options(a)?;
+            let text = c::header_with(&plans(&a.code.selection)?, version, &opts);
+            output(&[(a.code.out.clone(), text)])
+        }
         Language::Numpy(a) => {
-            output(&[(a.out.clone(), numpy::module(&plans(&a.selection)?, version))])
+            let text = numpy::module_with(&plans(&a.selection)?, version, &checked(a.checked));
+            output(&[(a.out.clone(), text)])
+        }
+        Language::Js(a) => {
+            let p = plans(&a.code.selection)?;
+            let opts = checked(a.code.checked);
+            let text = if a.types {
+                js::declarations(&p, version, &opts)
+            } else {
+                js::module_with(&p, version, &opts)
+            };
+            output(&[(a.code.out.clone(), text)])
         }
         Language::Matlab(a) => {
-            let files = matlab::files(&plans(&a.selection)?, version);
+            let files = matlab::files_with(&plans(&a.selection)?, version, &checked(a.checked));
             if let Err(e) = fs::create_dir_all(&a.out) {
                 return Err(fail(&format!("creating {}: {e}", a.out.display()), 1));
             }

@@ -1,6 +1,6 @@
 //! The MATLAB / GNU Octave functions: one `.m` file per function, vectorised over 3x3xN arrays.
 
-use super::{Expr, Plan, Syntax, header_lines, numbered};
+use super::{Expr, Function, Options, Plan, Precision, Syntax, header_lines, numbered};
 
 /// How MATLAB indexes tIJ.
 const INDEXING: &str = "m(i,j,k) = tij of matrix k, one-based";
@@ -51,7 +51,28 @@ impl Syntax for Matlab {
         }
         s
     }
+    fn any_nan(&self) -> String {
+        self.assign("bad", "any(any(isnan(m), 1), 2)")
+    }
 }
+
+/// The usage line of a call with too few arguments, and the check of a
+/// 3x3xN input that names what it got (`got 3x4 int32`): a 4-D array is
+/// refused rather than read as N = its last two sizes' product.
+fn check_matrices(out: &mut String, name: &str, usage: &str) {
+    out.push_str(&format!(
+        "  if nargin < 1\n\
+         \x20   error('rotseq:usage', 'usage: {usage} = {name}(m), m a 3x3xN double or single array');\n\
+         \x20 end\n\
+         \x20 if ~isfloat(m) || size(m, 1) ~= 3 || size(m, 2) ~= 3 || ndims(m) > 3\n\
+         \x20   error('rotseq:shape', '{name}: expected a 3x3xN double or single array, got %s %s', rotseq_size(m), class(m));\n\
+         \x20 end\n"
+    ));
+}
+
+/// The local function every file that checks its input ends with: the
+/// size as `3x4x2`.
+const SIZE_TEXT: &str = "\nfunction s = rotseq_size(x)\n  s = sprintf('%dx', size(x));\n  s = s(1:end-1);\nend\n";
 
 /// What the help comment of one function says: its H1 line is ` NAME
 /// <what> of <sequence> (<form>) from <from>`, `doc` follows.
@@ -89,6 +110,8 @@ fn open(
     for l in header_lines(version, "matlab", INDEXING) {
         out.push_str(&format!("% {l}\n"));
     }
+    // After the help block (whose first line is the H1 line `lookfor` reads).
+    out.push_str(&format!("\n% SPDX-License-Identifier: {}\n", super::LICENSE));
     (name, out)
 }
 
@@ -106,14 +129,59 @@ fn decompose(p: &Plan, version: &str) -> File {
         doc,
     };
     let (name, mut out) = open(p, "decompose", "[angles, locked]", "m", help, version);
-    out.push_str(&format!(
-        "  if ~isfloat(m) || size(m, 1) ~= 3 || size(m, 2) ~= 3\n\
-         \x20   error('rotseq:shape', '{name}: expected a 3x3xN double or single array');\n\
-         \x20 end\n"
-    ));
+    check_matrices(&mut out, &name, "[angles, locked]");
     out.push_str("  cls = class(m);\n  m = reshape(m, 3, 3, []);\n");
     Matlab.steps(&mut out, &p.steps);
-    out.push_str("  angles = [a1(:), a2(:), a3(:)];\n  locked = locked(:);\nend\n");
+    out.push_str(concat!(
+        "  bad = bad(:);\n",
+        "  angles = [a1(:), a2(:), a3(:)];\n",
+        "  angles(bad, :) = NaN;\n",
+        "  locked = locked(:) | bad;\n",
+        "end\n",
+    ));
+    out.push_str(SIZE_TEXT);
+    (format!("{name}.m"), out)
+}
+
+fn decompose_checked(p: &Plan, version: &str) -> File {
+    let doc = vec![
+        "decompose, after checking that m is a rotation as rotseq's checked decompose does: every".into(),
+        format!(
+            "entry finite, det >= 0, every entry of M M^T - I within rotseq's tolerance ({} in double, {} in single).",
+            Precision::F64.tolerance(),
+            Precision::F32.tolerance()
+        ),
+        String::new(),
+        "m: 3x3xN (double or single); angles: Nx3 of its class, NaN rows where m is not a rotation;".into(),
+        "flag: Nx1 double, 0 free, 1 locked, 3 not a rotation.".into(),
+    ];
+    let help = Help {
+        what: "angles, checked,",
+        from: "3x3xN matrices",
+        doc,
+    };
+    let (name, mut out) = open(p, "decompose_checked", "[angles, flag]", "m", help, version);
+    check_matrices(&mut out, &name, "[angles, flag]");
+    out.push_str(&format!(
+        "  [angles, locked] = rotseq_{stem}_decompose(m);\n\
+         \x20 m = reshape(m, 3, 3, []);\n\
+         \x20 if isa(m, 'single'), tol = single({t32}); else, tol = {t64}; end\n\
+         \x20 d = @(i, j) m(i,1,:) .* m(j,1,:) + m(i,2,:) .* m(j,2,:) + m(i,3,:) .* m(j,3,:);\n\
+         \x20 dev = max(max(max(abs(d(1,1) - 1), abs(d(2,2) - 1)), max(abs(d(3,3) - 1), abs(d(1,2)))), max(abs(d(1,3)), abs(d(2,3))));\n\
+         \x20 dt = m(1,1,:) .* (m(2,2,:) .* m(3,3,:) - m(2,3,:) .* m(3,2,:)) ...\n\
+         \x20   - m(1,2,:) .* (m(2,1,:) .* m(3,3,:) - m(2,3,:) .* m(3,1,:)) ...\n\
+         \x20   + m(1,3,:) .* (m(2,1,:) .* m(3,2,:) - m(2,2,:) .* m(3,1,:));\n\
+         \x20 ok = all(all(isfinite(m), 1), 2) & dev <= tol & ~(dt < 0);\n\
+         \x20 ok = ok(:);\n\
+         \x20 flag = double(locked);\n\
+         \x20 flag(~ok) = 3;\n\
+         \x20 angles(~ok, :) = NaN;\n\
+         end\n",
+        stem = p.stem,
+        t32 = Precision::F32.tolerance(),
+        t64 = Precision::F64.tolerance(),
+    ));
+    out.push_str(SIZE_TEXT);
     (format!("{name}.m"), out)
 }
 
@@ -128,8 +196,11 @@ fn compose(p: &Plan, version: &str) -> File {
     };
     let (name, mut out) = open(p, "compose", "m", "angles", help, version);
     out.push_str(&format!(
-        "  if ~isfloat(angles) || size(angles, 2) ~= 3 || ndims(angles) ~= 2\n\
-         \x20   error('rotseq:shape', '{name}: expected an Nx3 double or single array');\n\
+        "  if nargin < 1\n\
+         \x20   error('rotseq:usage', 'usage: m = {name}(angles), angles an Nx3 double or single array');\n\
+         \x20 end\n\
+         \x20 if ~isfloat(angles) || size(angles, 2) ~= 3 || ndims(angles) ~= 2\n\
+         \x20   error('rotseq:shape', '{name}: expected an Nx3 double or single array, got %s %s', rotseq_size(angles), class(angles));\n\
          \x20 end\n"
     ));
     out.push_str("  cls = class(angles);\n  n = size(angles, 1);\n");
@@ -146,14 +217,18 @@ fn compose(p: &Plan, version: &str) -> File {
         }
     }
     out.push_str("end\n");
+    out.push_str(SIZE_TEXT);
     (format!("{name}.m"), out)
 }
 
 /// The argument checks and the common class of two Nx3 inputs.
-fn pair(out: &mut String, name: &str, x: &str, y: &str) {
+fn pair(out: &mut String, name: &str, outputs: &str, x: &str, y: &str) {
     out.push_str(&format!(
-        "  if ~isfloat({x}) || ~isfloat({y}) || size({x}, 2) ~= 3 || ndims({x}) ~= 2 || ~isequal(size({x}), size({y}))\n\
-         \x20   error('rotseq:shape', '{name}: expected two Nx3 double or single arrays of the same size');\n\
+        "  if nargin < 2\n\
+         \x20   error('rotseq:usage', 'usage: {outputs} = {name}({x}, {y}), two Nx3 double or single arrays');\n\
+         \x20 end\n\
+         \x20 if ~isfloat({x}) || ~isfloat({y}) || size({x}, 2) ~= 3 || ndims({x}) ~= 2 || ~isequal(size({x}), size({y}))\n\
+         \x20   error('rotseq:shape', '{name}: expected two Nx3 double or single arrays of the same size, got %s %s and %s %s', rotseq_size({x}), class({x}), rotseq_size({y}), class({y}));\n\
          \x20 end\n\
          \x20 if isa({x}, 'single') && isa({y}, 'single'), cls = 'single'; else, cls = 'double'; end\n\
          \x20 {x} = cast({x}, cls);\n  {y} = cast({y}, cls);\n"
@@ -197,7 +272,7 @@ fn angular_velocity(p: &Plan, version: &str) -> File {
         help,
         version,
     );
-    pair(&mut out, &name, "angles", "rates");
+    pair(&mut out, &name, "[omega_moving, omega_fixed]", "angles", "rates");
     out.push_str("  n = size(angles, 1);\n");
     trig(&mut out);
     for k in 1..=3 {
@@ -207,6 +282,7 @@ fn angular_velocity(p: &Plan, version: &str) -> File {
         out.push_str(&Matlab.assign(&v, &column(e)));
     }
     out.push_str("  omega_moving = [wm0, wm1, wm2];\n  omega_fixed = [wf0, wf1, wf2];\nend\n");
+    out.push_str(SIZE_TEXT);
     (format!("{name}.m"), out)
 }
 
@@ -232,7 +308,7 @@ fn angle_rates(p: &Plan, version: &str) -> File {
         help,
         version,
     );
-    pair(&mut out, &name, "angles", "omega_moving");
+    pair(&mut out, &name, "[rates, singular]", "angles", "omega_moving");
     out.push_str("  n = size(angles, 1);\n");
     for k in 1..=3 {
         out.push_str(&format!("  w{k} = omega_moving(:, {k});\n"));
@@ -249,21 +325,36 @@ fn angle_rates(p: &Plan, version: &str) -> File {
          \x20 rates(~finite | singular, :) = NaN;\n\
          end\n",
     );
+    out.push_str(SIZE_TEXT);
     (format!("{name}.m"), out)
 }
 
 /// Every file for `plans`, generated by rotseq `version`: decompose,
 /// compose, angular velocity and angle rates per plan, in order.
 pub fn files(plans: &[Plan], version: &str) -> Vec<File> {
-    plans
-        .iter()
-        .flat_map(|p| {
-            [
-                decompose(p, version),
-                compose(p, version),
-                angular_velocity(p, version),
-                angle_rates(p, version),
-            ]
-        })
-        .collect()
+    files_with(plans, version, &Options::default())
+}
+
+/// The files for `plans` with `opts`' functions and checked variant
+/// (MATLAB follows its input's class: the precisions are not read).
+pub fn files_with(plans: &[Plan], version: &str, opts: &Options) -> Vec<File> {
+    let mut v = Vec::new();
+    for p in plans {
+        if opts.has(Function::Decompose) {
+            v.push(decompose(p, version));
+            if opts.checked {
+                v.push(decompose_checked(p, version));
+            }
+        }
+        if opts.has(Function::Compose) {
+            v.push(compose(p, version));
+        }
+        if opts.has(Function::AngularVelocity) {
+            v.push(angular_velocity(p, version));
+        }
+        if opts.has(Function::AngleRates) {
+            v.push(angle_rates(p, version));
+        }
+    }
+    v
 }

@@ -1,19 +1,24 @@
-//! Code for other languages (C, NumPy, MATLAB/Octave), rendered from one language-neutral plan of each derivation.
+//! Code for other languages (C, NumPy, MATLAB/Octave, JavaScript), rendered from one language-neutral plan of each derivation.
 //!
 //! [`Plan::new`] reads a [`Derivation`] into the steps the generated Rust
 //! decomposition runs (the macros' `decompose_fn` and
 //! `rotseq::__private::middle` / `Middle::finish`): the signed entries of
 //! the middle angle and the a3 pair, h, a2, the lock test, the scaling of
 //! the pair when h > 1, a3, the residual's y and x, a1. The order and the
-//! arithmetic of each step are fixed here, once; [`c`], [`numpy`] and
-//! [`matlab`] only spell each [`Step`] in their language, so the emitted
-//! code computes what the Rust code computes, operation for operation.
+//! arithmetic of each step are fixed here, once; [`c`], [`numpy`],
+//! [`matlab`] and [`js`] only spell each [`Step`] in their language, so the
+//! emitted code computes what the Rust code computes, operation for
+//! operation. One step is the emitters' own: [`Step::AnyNan`], the NaN rule
+//! (a NaN in any entry gives NaN angles and the lock flag, where the Rust
+//! unchecked path reads only the entries its formulas use).
 
 pub mod c;
+pub mod js;
 pub mod matlab;
 pub mod numpy;
 
 use crate::derive::{Derivation, DeriveError, EntryRef, LockAt, MiddleTrig};
+use crate::render::latex::{self, Style};
 use crate::render::{Names, text};
 use crate::sequence::{Form, Sequence};
 use crate::symbolic::{Angle, Factor, Poly};
@@ -162,6 +167,11 @@ pub enum Step {
     /// `a1 = atan2_in_range(y, x)`: at lock (sn3, cn3 = 0, 1) the
     /// combination a1 +- a3 with a3 = 0.
     First,
+    /// `bad = any entry is NaN`: each language's function tail then gives
+    /// NaN angles and the lock flag where `bad` holds. The steps above read
+    /// only 5 to 7 of the 9 entries, so without it a NaN elsewhere (t11 of
+    /// ZYX) would give finite angles, unflagged.
+    AnyNan,
 }
 
 /// What is known at lock, for comments.
@@ -193,6 +203,51 @@ pub struct Plan {
     pub formulas: Vec<String>,
     /// The rate functions, from the engine's rate derivation.
     pub rates: RatePlan,
+    /// The same formulas in LaTeX (the engine's renderer, `\\cos\\theta`
+    /// style), for a page to typeset.
+    pub latex: Latex,
+}
+
+/// The LaTeX of one form, each a display-formula body without delimiters,
+/// as `rotseq formula --format latex` renders them (standard names
+/// phi, theta, psi for a1, a2, a3).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Latex {
+    /// `T = R_z(\psi) R_y(\theta) R_x(\phi) = \begin{bmatrix} ... \end{bmatrix}`.
+    pub matrix: String,
+    /// The formula of each angle, indexed by angle (a1, a2, a3), though
+    /// evaluated a2, a3, a1.
+    pub angles: [String; 3],
+    /// The two lock cases, in the order of [`Plan::locks`]: the reduced
+    /// matrix and the combination's formula.
+    pub locks: [String; 2],
+    /// w_m = E_m (rates), w_f = E_f (rates), the angle rates from w_m and
+    /// from w_f, and where they are singular (the acceleration left out).
+    pub rates: Vec<String>,
+}
+
+impl Latex {
+    fn new(d: &Derivation) -> Result<Latex, DeriveError> {
+        let names = Names::standard();
+        let e = latex::equations(d, Style::Trig, &names);
+        let mut r = latex::rate_equations(d, Style::Trig, &names);
+        if e.len() != 6 || r.len() != 6 {
+            return Err(DeriveError(format!(
+                "{}: {} LaTeX equations and {} rate equations, not 6 and 6",
+                d.sequence,
+                e.len(),
+                r.len()
+            )));
+        }
+        // The angular acceleration is not emitted.
+        r.remove(4);
+        Ok(Latex {
+            matrix: e[0].clone(),
+            angles: [e[3].clone(), e[1].clone(), e[2].clone()],
+            locks: [e[4].clone(), e[5].clone()],
+            rates: r,
+        })
+    }
 }
 
 /// The rate functions of one form: the angular velocity from the angle
@@ -350,6 +405,7 @@ impl Plan {
                 x: Expr::from_poly(&d.a1_cos, &residual_atom)?,
             },
             Step::First,
+            Step::AnyNan,
         ];
         let mut compose: [[Expr; 3]; 3] = Default::default();
         for (i, row) in d.matrix.rows.iter().enumerate() {
@@ -374,6 +430,7 @@ impl Plan {
             locks,
             formulas,
             rates: RatePlan::new(d)?,
+            latex: Latex::new(d)?,
         })
     }
 
@@ -404,6 +461,57 @@ impl Plan {
             "Locked when h = hypot(psi's pair) is not above 2 eps (NaN too): then psi = 0 and phi holds the combination."
                 .into(),
         );
+        v.push(
+            "A NaN in any of the nine entries gives NaN angles and the lock flag. m is not checked to be a rotation."
+                .into(),
+        );
+        v.extend(self.equivalents());
+        v
+    }
+
+    /// What other libraries' functions give these angles, from the
+    /// convention map of docs/CONVENTIONS.md: SciPy's and MATLAB's Euler
+    /// angles are those of the vector forms (upper case intrinsic, lower
+    /// case extrinsic; `rotm2eul` intrinsic, its extrinsic the reversed
+    /// sequence with the angles reversed), and a frame form's matrix is the
+    /// transpose of the vector form's for the same angles.
+    pub fn equivalents(&self) -> Vec<String> {
+        let seq = self.sequence.name();
+        let rev: String = seq.chars().rev().collect();
+        let (m, mt) = match self.form {
+            Form::FrameIntrinsic | Form::FrameExtrinsic => ("m.T", "m.'"),
+            Form::VectorIntrinsic | Form::VectorExtrinsic => ("m", "m"),
+        };
+        let (scipy, matlab) = match self.form {
+            Form::FrameIntrinsic | Form::VectorIntrinsic => (
+                format!("Rotation.from_matrix({m}).as_euler('{seq}')"),
+                format!("rotm2eul({mt}, '{seq}')"),
+            ),
+            Form::FrameExtrinsic | Form::VectorExtrinsic => (
+                format!(
+                    "Rotation.from_matrix({m}).as_euler('{}')",
+                    seq.to_lowercase()
+                ),
+                format!("fliplr(rotm2eul({mt}, '{rev}'))"),
+            ),
+        };
+        let frame = matches!(self.form, Form::FrameIntrinsic | Form::FrameExtrinsic);
+        let mut v = vec![format!(
+            "Equivalent, away from gimbal lock: SciPy {scipy}{}",
+            if frame { " (of m transposed)" } else { "" }
+        )];
+        let mut ml = format!("and MATLAB {matlab} (Robotics System Toolbox");
+        if self.sequence.family() == crate::sequence::Family::Euler {
+            ml.push_str("; it may return the other solution");
+        }
+        ml.push(')');
+        if self.form == Form::FrameIntrinsic {
+            ml.push_str(&format!(
+                ", [a1, a2, a3] = dcm2angle(m, '{seq}') (Aerospace Toolbox)"
+            ));
+        }
+        ml.push('.');
+        v.push(ml);
         v
     }
 
@@ -419,9 +527,10 @@ impl Plan {
     }
 }
 
-/// The file header every language opens with: the version and the
-/// conventions of docs/CONVENTIONS.md that the emitted code follows;
-/// `indexing` says how the language indexes the entry tIJ.
+/// The file header every language opens with: the version, the
+/// conventions of docs/CONVENTIONS.md that the emitted code follows and
+/// the project's address (each language puts the SPDX licence line first
+/// itself); `indexing` says how the language indexes the entry tIJ.
 pub fn header_lines(version: &str, language: &str, indexing: &str) -> Vec<String> {
     vec![
         format!("Generated by rotseq {version} (`rotseq emit {language}`) from its symbolic derivation; do not edit."),
@@ -435,7 +544,73 @@ pub fn header_lines(version: &str, language: &str, indexing: &str) -> Vec<String
         "  (2 DBL_EPSILON in double, 2 FLT_EPSILON in float) or NaN, a3 = 0 and a1 takes the combination".into(),
         "  a1 + a3 or a1 - a3 the matrix determines; the decomposition reports it (locked = 1 / true).".into(),
         "- accuracy: the angles rebuild the input to within 4 eps plus its own deviation from orthonormality.".into(),
+        "- NaN: a NaN in any entry gives NaN angles and the lock flag (locked = 1 / true).".into(),
+        "- decompose does not check that m is a rotation: a matrix that is not gives angles without error".into(),
+        "  (`--checked` adds decompose_checked: flag 3 and NaN angles when m is not a rotation within".into(),
+        "  rotseq's tolerance, 1e-6 in double and 1e-4 in float on every entry of M M^T - I, det >= 0).".into(),
+        format!("rotseq: {PROJECT_URL}"),
     ]
+}
+
+/// The licence of the emitted code: rotseq's own, as its generator.
+pub const LICENSE: &str = "MIT OR Apache-2.0";
+
+/// The address named in every emitted file: rotseq's documentation (the
+/// workspace declares no repository URL).
+pub const PROJECT_URL: &str = "https://docs.rs/rotseq";
+
+/// The functions an emitter can write for each form.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub enum Function {
+    /// `decompose`: the angles and the lock flag of a matrix.
+    Decompose,
+    /// `compose`: the matrix of the angles.
+    Compose,
+    /// `angular_velocity`: w_m and w_f from the angles and their rates.
+    AngularVelocity,
+    /// `angle_rates`: the angle rates from w_m.
+    AngleRates,
+}
+
+impl Function {
+    /// All four, in the order every emitter writes them.
+    pub const ALL: [Function; 4] = [
+        Function::Decompose,
+        Function::Compose,
+        Function::AngularVelocity,
+        Function::AngleRates,
+    ];
+}
+
+/// What an emitter writes besides the plans: which functions, which
+/// precisions (the C header; the other languages follow their input's
+/// type), and whether the checked decompose is added.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Options {
+    /// The functions written per form.
+    pub functions: Vec<Function>,
+    /// The precisions written (C only): double, float or both.
+    pub precisions: Vec<Precision>,
+    /// Adds `decompose_checked` (needs [`Function::Decompose`]).
+    pub checked: bool,
+}
+
+impl Default for Options {
+    /// Every function, both precisions, no checked variant.
+    fn default() -> Options {
+        Options {
+            functions: Function::ALL.to_vec(),
+            precisions: vec![Precision::F64, Precision::F32],
+            checked: false,
+        }
+    }
+}
+
+impl Options {
+    /// Whether `f` is written.
+    pub fn has(&self, f: Function) -> bool {
+        self.functions.contains(&f)
+    }
 }
 
 /// How one language spells the code every language shares: the atoms of
@@ -465,6 +640,9 @@ pub(crate) trait Syntax {
     /// `name = atan2(y, x)` mapped into (-pi, pi]; 0 where `locked` when
     /// `guarded`.
     fn angle(&self, name: &str, y: &str, x: &str, guarded: bool) -> String;
+    /// The [`Step::AnyNan`] statement: `bad` true where any of the nine
+    /// entries is NaN.
+    fn any_nan(&self) -> String;
 
     /// One factor: the entries as the language indexes them, the rest by
     /// the names every language shares.
@@ -521,6 +699,7 @@ pub(crate) trait Syntax {
                     self.assign("y", &self.expr(y)) + &self.assign("x", &self.expr(x))
                 }
                 Step::First => self.angle("a1", "y", "x", false),
+                Step::AnyNan => self.any_nan(),
             });
         }
     }
@@ -570,6 +749,15 @@ impl Precision {
         match self {
             Precision::F64 => format!("{:e}", 2.0 * f64::EPSILON),
             Precision::F32 => format!("{:e}", 2.0 * f32::EPSILON),
+        }
+    }
+
+    /// The checked decomposition's tolerance: `Real::DEFAULT_TOLERANCE` of
+    /// rotseq, the largest entry of |M M^T - I| accepted.
+    pub fn tolerance(self) -> &'static str {
+        match self {
+            Precision::F64 => "1e-6",
+            Precision::F32 => "1e-4",
         }
     }
 
