@@ -94,8 +94,9 @@ fn inputs(k: SequenceKind, f: Form, rng: &mut Rng) -> Vec<M> {
             v.push(m.map(|r| r.map(|x| x * scale)));
         }
     }
-    // Non-finite entries, one position at a time: the lock test is
-    // written so that NaN takes the locked path, in Rust and in C alike.
+    // Non-finite entries, one position at a time: NaN in each of the 9
+    // (NaN angles and the lock flag, the emitters' rule), infinities as
+    // Rust answers them.
     for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
         for pos in 0..9 {
             let mut m = compose([rng.unit() * PI, 0.5, rng.unit() * PI]);
@@ -151,8 +152,15 @@ fn driver(cases: &[(SequenceKind, Form)]) -> String {
         ("rat_d", "", "angle_rates"),
         ("vel_f", "_f", "angular_velocity"),
         ("rat_f", "_f", "angle_rates"),
+        ("dec_d", "", "decompose_checked"),
+        ("dec_f", "_f", "decompose_checked"),
     ] {
-        writeln!(s, "static const {ty} T_{ty}[] = {{").unwrap();
+        let table = if op == "decompose_checked" {
+            format!("K_{ty}")
+        } else {
+            format!("T_{ty}")
+        };
+        writeln!(s, "static const {ty} {table}[] = {{").unwrap();
         for &(k, f) in cases {
             writeln!(s, "    rotseq_{}_{op}{suffix},", stem(k, f)).unwrap();
         }
@@ -164,15 +172,15 @@ fn driver(cases: &[(SequenceKind, Form)]) -> String {
     char op;
     int k, i, j;
     while (scanf(" %c %d", &op, &k) == 2) {
-        if (op == 'd') {
+        if (op == 'd' || op == 'D') {
             double m[3][3], a[3];
             for (i = 0; i < 3; i++) for (j = 0; j < 3; j++) if (scanf("%lf", &m[i][j]) != 1) return 2;
-            i = T_dec_d[k]((const double (*)[3])m, a);
+            i = (op == 'd' ? T_dec_d : K_dec_d)[k]((const double (*)[3])m, a);
             printf("%d %.17g %.17g %.17g\n", i, a[0], a[1], a[2]);
-        } else if (op == 'f') {
+        } else if (op == 'f' || op == 'F') {
             float m[3][3], a[3];
             for (i = 0; i < 3; i++) for (j = 0; j < 3; j++) if (scanf("%f", &m[i][j]) != 1) return 2;
-            i = T_dec_f[k]((const float (*)[3])m, a);
+            i = (op == 'f' ? T_dec_f : K_dec_f)[k]((const float (*)[3])m, a);
             printf("%d %.9g %.9g %.9g\n", i, (double)a[0], (double)a[1], (double)a[2]);
         } else if (op == 'c') {
             double a[3], m[3][3];
@@ -284,6 +292,7 @@ struct Worst {
     locked: usize,
     n: usize,
     non_finite: usize,
+    nan: usize,
 }
 
 /// Compares the driver's answers in precision T with the Rust functions.
@@ -328,6 +337,17 @@ where
             let c_locked = v[0] == "1";
             let c: Vec<T> = v[1..].iter().map(|x| x.parse::<T>().unwrap()).collect();
             let r = k.decompose_rows_unchecked(f, &m);
+            if m.iter().flatten().any(|x| x.to_f64().is_nan()) {
+                // The emitters' NaN rule, where Rust's unchecked path reads
+                // only the entries its formulas use: NaN angles, locked.
+                w.nan += 1;
+                assert!(
+                    c_locked && c.iter().all(|x| x.to_f64().is_nan()),
+                    "{k} {f:?}: NaN input {m:?} gives {line}"
+                );
+                rust_angles.push(r.angles);
+                continue;
+            }
             let r_locked = matches!(r.lock, Lock::Locked { .. });
             assert_eq!(c_locked, r_locked, "{k} {f:?}: lock flag differs on {m:?}");
             w.locked += usize::from(c_locked);
@@ -548,11 +568,91 @@ where
     w
 }
 
+/// The inputs of the checked variant: the form's inputs (rotations, at
+/// and near lock, multiples, non-finite), their reflections, and rotations
+/// with one entry moved by 0.5, 0.999, 1.001 and 2 times the f64 and f32
+/// tolerances (either side of the limit).
+fn checked_inputs(ms: &[M], rng: &mut Rng) -> Vec<M> {
+    let mut v = ms.to_vec();
+    v.extend(ms.iter().take(20).map(|m| m.map(|r| r.map(|x| -x))));
+    for tol in [1e-6, 1e-4] {
+        for factor in [0.5, 0.999, 1.001, 2.0] {
+            for i in 0..4 {
+                let mut m = ms[i];
+                let pos = (rng.next() % 9) as usize;
+                m[pos / 3][pos % 3] += factor * tol / 2.0 * if i % 2 == 0 { 1.0 } else { -1.0 };
+                v.push(m);
+            }
+        }
+    }
+    v
+}
+
+/// Counts of the checked comparison.
+#[derive(Default, Debug)]
+struct Checked {
+    n: usize,
+    refused: usize,
+}
+
+/// decompose_checked against `check_rotation` with rotseq's default
+/// tolerance (whose value the header's ROTSEQ_TOLERANCE must be): flag 3
+/// and NaN angles exactly where Rust refuses, else decompose's answer.
+fn compare_checked<T: Real + std::str::FromStr + std::fmt::Debug>(
+    exe: &Path,
+    cases: &[(SequenceKind, Form)],
+    all: &[Vec<M>],
+    op: char,
+) -> Checked
+where
+    <T as std::str::FromStr>::Err: std::fmt::Debug,
+{
+    let conv = |m: &M| m.map(|r| r.map(T::from_f64));
+    let mut input = String::new();
+    for (i, ms) in all.iter().enumerate() {
+        for m in ms {
+            write!(input, "{op} {i}").unwrap();
+            for x in conv(m).iter().flatten() {
+                write!(input, " {x:?}").unwrap();
+            }
+            input.push('\n');
+        }
+    }
+    let lines = run(exe, &input);
+    let mut it = lines.iter();
+    let mut w = Checked::default();
+    for (i, ms) in all.iter().enumerate() {
+        let (k, f) = cases[i];
+        for m in ms {
+            let m = conv(m);
+            let line = it.next().expect("one line per matrix");
+            let v: Vec<&str> = line.split(' ').collect();
+            let c: Vec<T> = v[1..].iter().map(|x| x.parse::<T>().unwrap()).collect();
+            let ok = rotseq::check::check_rotation(&m, T::DEFAULT_TOLERANCE).is_ok();
+            w.n += 1;
+            if ok {
+                let r = k.decompose_rows_unchecked(f, &m);
+                let want = if matches!(r.lock, Lock::Locked { .. }) { "1" } else { "0" };
+                assert_eq!(v[0], want, "{k} {f:?}: checked flag on {m:?}: {line}");
+            } else {
+                w.refused += 1;
+                assert!(
+                    v[0] == "3" && c.iter().all(|x| x.to_f64().is_nan()),
+                    "{k} {f:?}: not a rotation for Rust, C gives {line} on {m:?}"
+                );
+            }
+        }
+    }
+    assert!(it.next().is_none(), "the driver wrote extra lines");
+    assert!(w.refused > 0 && w.refused < w.n, "{w:?}");
+    w
+}
+
 #[test]
 fn emitted_c_matches_the_rust_functions() {
     let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("emit_c");
     std::fs::create_dir_all(&dir).unwrap();
-    let out = common::run(&["emit", "c"], b"");
+    let out = common::run(&["emit", "c", "--checked"], b"");
     assert!(
         out.status.success(),
         "{}",
@@ -589,7 +689,15 @@ fn emitted_c_matches_the_rust_functions() {
         // Every class is present: some inputs lock, most do not.
         for w in [&w64, &w32] {
             assert!(w.locked > 0 && w.locked < w.n, "{w:?}");
+            assert_eq!(w.nan, 9 * cases.len(), "{w:?}");
         }
+        let checked_all: Vec<Vec<M>> = all
+            .iter()
+            .map(|ms| checked_inputs(ms, &mut Rng(0xc4ec_4ed)))
+            .collect();
+        let k64 = compare_checked::<f64>(exe, &cases, &checked_all, 'D');
+        let k32 = compare_checked::<f32>(exe, &cases, &checked_all, 'F');
+        eprintln!("{}: checked f64 {k64:?}, f32 {k32:?}", exe.display());
         eprintln!(
             "{}: f64 {w64:?}\n{}: f32 {w32:?}",
             exe.display(),
@@ -610,5 +718,48 @@ fn emitted_c_matches_the_rust_functions() {
             exe.display(),
             exe.display()
         );
+    }
+}
+
+/// Compiles `src` (which includes the header in `dir`) with gcc and
+/// `flags`: the status and stderr.
+fn try_compile(dir: &Path, flags: &[&str], src: &str) -> (bool, String) {
+    std::fs::write(dir.join("probe.c"), src).unwrap();
+    let out = Command::new("gcc")
+        .args(["-std=c99", "-Wall", "-Wextra", "-pedantic", "-Werror", "-c", "-o"])
+        .arg(dir.join("probe.o"))
+        .args(flags)
+        .arg(dir.join("probe.c"))
+        .output()
+        .expect("run gcc");
+    (
+        out.status.success(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
+}
+
+#[test]
+fn header_refuses_fast_math_unless_opted_in() {
+    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("emit_c_fast_math");
+    std::fs::create_dir_all(&dir).unwrap();
+    let out = common::run(&["emit", "c", "--sequences", "ZYX", "--checked"], b"");
+    assert!(out.status.success());
+    let h = String::from_utf8(out.stdout).unwrap();
+    // The checked path's tolerances are rotseq's.
+    assert!(h.contains(&format!("#define ROTSEQ_TOLERANCE {:e}\n", f64::DEFAULT_TOLERANCE)));
+    assert!(h.contains(&format!("#define ROTSEQ_TOLERANCE_F {:e}f\n", f32::DEFAULT_TOLERANCE)));
+    std::fs::write(dir.join("rotseq.h"), &h).unwrap();
+    let src = "#include \"rotseq.h\"\nint probe(const double m[3][3], double a[3]) { return rotseq_zyx_vector_intrinsic_decompose(m, a); }\n";
+    let (ok, err) = try_compile(&dir, &[], src);
+    assert!(ok, "{err}");
+    for flag in ["-ffast-math", "-ffinite-math-only"] {
+        let (ok, err) = try_compile(&dir, &[flag], src);
+        assert!(!ok, "{flag} compiled");
+        assert!(
+            err.contains("#error") && err.contains("define ROTSEQ_ALLOW_FAST_MATH"),
+            "{flag}: {err}"
+        );
+        let (ok, err) = try_compile(&dir, &[flag, "-DROTSEQ_ALLOW_FAST_MATH"], src);
+        assert!(ok, "{flag} with the opt-in: {err}");
     }
 }
