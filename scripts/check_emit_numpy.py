@@ -14,7 +14,17 @@ decimals) and `rotseq compose`. Checked, in float64:
   within the Rust guarantee: 4 eps plus the input's own deviation from
   orthonormality (max |M M^T - I|);
 - the emitted compose, fed the Rust angles, within 4 eps of `rotseq compose`;
-- batch shape: a (2, N/2, 3, 3) input gives the same answers as the flat one.
+- batch shape: a (2, N/2, 3, 3) input gives the same answers as the flat one;
+- the NaN rule: a NaN in each of the 9 positions gives NaN angles and the
+  lock flag (float64 and float32);
+- decompose_checked (`--checked`): flag 3 and NaN angles exactly where
+  `rotseq decompose` (default tolerance 1e-6) refuses the line, on the
+  inputs, their reflections, multiples, rotations with one entry moved by
+  0.5 to 2 times the tolerance, and NaN / infinite entries; elsewhere
+  decompose's angles and flag;
+- the SciPy equivalent each decompose docstring names (`SciPy
+  Rotation.from_matrix(m).as_euler('ZYX')`, of m.T for the frame forms),
+  evaluated with SciPy on the random rotations, within 1e-9 of the angles.
 
 In float32 (no f32 path in the CLI): the same recomposition guarantee with
 float32's eps, the float32 input as the reference.
@@ -244,10 +254,81 @@ def check_singular(label, w, angles, omega, want, rates, singular):
     w.singular += int(want.sum())
 
 
+def nan_inputs(ms):
+    """A rotation with a NaN in each of the 9 positions."""
+    out = np.repeat(ms[:1], 9, axis=0)
+    for k in range(9):
+        out[k, k // 3, k % 3] = np.nan
+    return out
+
+
+def check_nan_rule(label, decompose, ms):
+    for dt in (np.float64, np.float32):
+        a, locked = decompose(nan_inputs(ms).astype(dt))
+        if not (np.isnan(a).all() and locked.all()):
+            sys.exit(f"FAIL {label} {dt.__name__}: a NaN entry gives angles {a.tolist()}, locked {locked.tolist()}")
+
+
+def checked_inputs(ms, rng):
+    """Rotations (and the near and exact lock ones), what is not: reflections,
+    multiples, one entry moved by 0.5 ... 2 times the tolerance, non-finite."""
+    parts = [ms, -ms[:20], 3 * ms[:5], 1e-20 * ms[:5]]
+    for factor in (0.5, 0.999, 1.001, 2.0):
+        m = ms[:8].copy()
+        pos = rng.integers(0, 9, len(m))
+        m[np.arange(len(m)), pos // 3, pos % 3] += factor * 0.5e-6 * np.where(np.arange(len(m)) % 2, -1, 1)
+        parts.append(m)
+    bad = np.repeat(ms[:3], 3, axis=0)
+    bad[[0, 3, 6], 0, 0] = np.nan
+    bad[[1, 4, 7], 1, 1] = np.inf
+    bad[[2, 5, 8], 2, 2] = -np.inf
+    parts.append(bad)
+    return np.concatenate(parts)
+
+
+def rust_accepts(rotseq, seq, flags, ms):
+    """Whether `rotseq decompose` (its checked path, default tolerance) accepts each matrix."""
+    p = subprocess.run([rotseq, "decompose", seq, "--skip-invalid"] + flags, input=rows_text(ms.reshape(-1, 9)),
+                       capture_output=True, text=True, check=True)
+    ok = np.ones(len(ms), dtype=bool)
+    for line in p.stderr.splitlines():
+        if line.startswith("skipped: line "):
+            ok[int(line.split()[2].rstrip(":")) - 1] = False
+    return ok
+
+
+def check_checked(label, rotseq, seq, flags, decompose, checked, ms, rng):
+    cm = checked_inputs(ms, rng)
+    angles, flag = checked(cm)
+    ok = rust_accepts(rotseq, seq, flags, cm)
+    if not np.array_equal(flag == 3, ~ok):
+        i = int(np.nonzero((flag == 3) != ~ok)[0][0])
+        sys.exit(f"FAIL {label}: decompose_checked flag {flag[i]} where rotseq {'accepts' if ok[i] else 'refuses'} {cm[i].tolist()}")
+    a, locked = decompose(cm[ok])
+    if not (np.isnan(angles[~ok]).all() and np.array_equal(angles[ok], a)
+            and np.array_equal(flag[ok], locked.astype(np.int8))):
+        sys.exit(f"FAIL {label}: decompose_checked differs from decompose on rotations, or angles not NaN at flag 3")
+    return int((~ok).sum()), len(cm)
+
+
+def check_scipy_equivalent(label, decompose, ms):
+    """Evaluates the SciPy expression the docstring names on the random rotations."""
+    from scipy.spatial.transform import Rotation  # noqa: F401 (used by eval)
+    doc = " ".join(decompose.__doc__.split())
+    start = doc.index("SciPy ") + len("SciPy ")
+    expr = doc[start:doc.index(")", doc.index("as_euler(", start)) + 1]
+    got = np.array([eval(expr, {"Rotation": Rotation, "m": m}) for m in ms])
+    want, locked = decompose(ms)
+    d = angle_diff(got, want).max()
+    if d > 1e-9:
+        sys.exit(f"FAIL {label}: the docstring's SciPy equivalent {expr} differs by {d:.3g} rad")
+    return expr, d
+
+
 def load_module(rotseq, folder):
     path = os.path.join(folder, "rotseq_emitted.py")
     with open(path, "w") as f:
-        f.write(run(rotseq, ["emit", "numpy"], ""))
+        f.write(run(rotseq, ["emit", "numpy", "--checked"], ""))
     spec = importlib.util.spec_from_file_location("rotseq_emitted", path)
     mod = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(mod)
@@ -258,6 +339,8 @@ def main():
     rotseq = sys.argv[1] if len(sys.argv) > 1 else "target/debug/rotseq"
     rng = np.random.default_rng(13)
     w64, w32, wr = Worst(), Worst(), RateWorst()
+    refused = checked_n = 0
+    scipy_worst = 0.0
     with tempfile.TemporaryDirectory() as folder:
         mod = load_module(rotseq, folder)
         for seq, form, flags in cases():
@@ -280,6 +363,13 @@ def main():
             w64.compose = max(w64.compose, c)
             if c > 4:
                 sys.exit(f"FAIL {label}: compose differs from rotseq compose by {c:.3g} eps")
+            check_nan_rule(label, decompose, ms)
+            r, n = check_checked(label, rotseq, seq, flags, decompose, getattr(mod, f"{stem}_decompose_checked"),
+                                 ms, rng)
+            refused += r
+            checked_n += n
+            _, d = check_scipy_equivalent(label, decompose, ms[:200])
+            scipy_worst = max(scipy_worst, d)
             m32 = ms.astype(np.float32)
             a32, _ = decompose(m32)
             assert a32.dtype == np.float32
@@ -317,6 +407,10 @@ def main():
     print(f"numpy float32, all 48 forms: {w32.n} matrices: recomposition error beyond the input's "
           f"deviation {w32.excess:.3g} eps (float32)")
     print(f"numpy rates, all 48 forms: {wr}")
+    print("numpy NaN rule: a NaN in each of the 9 positions, float64 and float32, all 48 forms: NaN angles, locked")
+    print(f"numpy decompose_checked, all 48 forms: {checked_n} matrices, {refused} refused, "
+          f"exactly where rotseq decompose refuses")
+    print(f"numpy docstrings' SciPy equivalents on 200 rotations per form: max {scipy_worst:.3g} rad from the angles")
 
 
 if __name__ == "__main__":

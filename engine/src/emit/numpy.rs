@@ -75,7 +75,14 @@ fn decompose(out: &mut String, p: &Plan) {
         "m: array of shape (..., 3, 3), float32 kept, anything else as float64.\n    Returns (angles, locked): angles (..., 3) of m's type, locked (...) bool.",
     );
     out.push_str("    m = _matrices(m)\n    dt = m.dtype\n");
-    NumPy.steps(out, &p.steps);
+    // Infinite or huge entries (inf * 0, overflowing squares) answer as the
+    // Rust code does; NumPy's warnings about them would only be noise.
+    out.push_str("    with np.errstate(invalid=\"ignore\", over=\"ignore\"):\n");
+    let mut steps = String::new();
+    NumPy.steps(&mut steps, &p.steps);
+    for l in steps.lines() {
+        out.push_str(&format!("    {l}\n"));
+    }
     out.push_str(concat!(
         "    angles = np.stack([a1, a2, a3], axis=-1)\n",
         "    angles[bad] = np.nan\n",
