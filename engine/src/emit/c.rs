@@ -376,7 +376,7 @@ pub fn header_with(plans: &[Plan], version: &str, opts: &Options) -> String {
     out.push_str(concat!(
         "/* gcc and clang define __FAST_MATH__ under -ffast-math and __FINITE_MATH_ONLY__ = 1 under\n",
         " * -ffinite-math-only (which -ffast-math implies): then isnan is folded to 0 and h > threshold\n",
-        " * is true for a NaN h, so an all-NaN matrix gave finite angles, unflagged. */\n",
+        " * is true for a NaN h, so NaN input would give finite angles, unflagged. */\n",
         "#if (defined(__FAST_MATH__) || (defined(__FINITE_MATH_ONLY__) && __FINITE_MATH_ONLY__)) \\\n",
         "    && !defined(ROTSEQ_ALLOW_FAST_MATH)\n",
         "#error \"rotseq.h: compiled with -ffast-math or -ffinite-math-only, under which NaN input gives wrong answers; compile it without them, or define ROTSEQ_ALLOW_FAST_MATH to accept that\"\n",
