@@ -122,7 +122,10 @@ fn c_takes_functions_and_precision() {
     );
     assert!(out.status.success(), "{}", text(&out.stderr));
     let h = text(&out.stdout);
-    let defs: Vec<&str> = h.lines().filter(|l| l.starts_with("static inline")).collect();
+    let defs: Vec<&str> = h
+        .lines()
+        .filter(|l| l.starts_with("static inline"))
+        .collect();
     assert_eq!(
         defs,
         [
@@ -136,7 +139,12 @@ fn c_takes_functions_and_precision() {
     // The checked variant calls decompose: refused without it.
     let out = run(&["emit", "c", "--functions", "compose", "--checked"], b"");
     assert_eq!(out.status.code(), Some(2));
-    assert_eq!(text(&out.stderr).lines().count(), 1, "{}", text(&out.stderr));
+    assert_eq!(
+        text(&out.stderr).lines().count(),
+        1,
+        "{}",
+        text(&out.stderr)
+    );
     let out = run(&["emit", "c", "--functions", "invert"], b"");
     assert_eq!(out.status.code(), Some(2));
 }
@@ -146,13 +154,27 @@ fn every_file_has_the_licence_the_address_and_the_warnings() {
     let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("emit_headers");
     let _ = std::fs::remove_dir_all(&dir);
     let d = dir.to_str().unwrap();
-    let out = run(&["emit", "matlab", "--sequences", "XYZ", "--checked", "--out", d], b"");
+    let out = run(
+        &[
+            "emit",
+            "matlab",
+            "--sequences",
+            "XYZ",
+            "--checked",
+            "--out",
+            d,
+        ],
+        b"",
+    );
     assert!(out.status.success(), "{}", text(&out.stderr));
     let mut texts: Vec<(String, String)> = std::fs::read_dir(&dir)
         .unwrap()
         .map(|e| {
             let p = e.unwrap().path();
-            (p.display().to_string(), std::fs::read_to_string(&p).unwrap())
+            (
+                p.display().to_string(),
+                std::fs::read_to_string(&p).unwrap(),
+            )
         })
         .collect();
     assert_eq!(texts.len(), 20);
@@ -165,9 +187,15 @@ fn every_file_has_the_licence_the_address_and_the_warnings() {
     let out = run(&["emit", "js", "--types", "--sequences", "XYZ"], b"");
     texts.push(("d.ts".into(), text(&out.stdout)));
     for (name, t) in &texts {
-        assert!(t.contains("SPDX-License-Identifier: MIT OR Apache-2.0"), "{name}");
+        assert!(
+            t.contains("SPDX-License-Identifier: MIT OR Apache-2.0"),
+            "{name}"
+        );
         assert!(t.contains("rotseq: https://"), "{name}");
-        assert!(t.contains("decompose does not check that m is a rotation"), "{name}");
+        assert!(
+            t.contains("decompose does not check that m is a rotation"),
+            "{name}"
+        );
     }
 }
 
@@ -180,15 +208,27 @@ fn decompose_docs_name_the_equivalent_functions() {
         py[start..start + py[start..].find("m = _matrices").unwrap()].to_string()
     };
     let vi = doc("vector_intrinsic");
-    assert!(vi.contains("SciPy Rotation.from_matrix(m).as_euler('ZYX')"), "{vi}");
+    assert!(
+        vi.contains("SciPy Rotation.from_matrix(m).as_euler('ZYX')"),
+        "{vi}"
+    );
     assert!(vi.contains("MATLAB rotm2eul(m, 'ZYX')"), "{vi}");
     let ve = doc("vector_extrinsic");
-    assert!(ve.contains("as_euler('zyx')") && ve.contains("fliplr(rotm2eul(m, 'XYZ'))"), "{ve}");
+    assert!(
+        ve.contains("as_euler('zyx')") && ve.contains("fliplr(rotm2eul(m, 'XYZ'))"),
+        "{ve}"
+    );
     let fi = doc("frame_intrinsic");
-    assert!(fi.contains("Rotation.from_matrix(m.T).as_euler('ZYX') (of m transposed)"), "{fi}");
+    assert!(
+        fi.contains("Rotation.from_matrix(m.T).as_euler('ZYX') (of m transposed)"),
+        "{fi}"
+    );
     assert!(fi.contains("dcm2angle(m, 'ZYX')"), "{fi}");
     let fe = doc("frame_extrinsic");
-    assert!(fe.contains("from_matrix(m.T).as_euler('zyx')") && !fe.contains("dcm2angle"), "{fe}");
+    assert!(
+        fe.contains("from_matrix(m.T).as_euler('zyx')") && !fe.contains("dcm2angle"),
+        "{fe}"
+    );
 }
 
 #[test]
@@ -196,8 +236,15 @@ fn js_module_and_types_go_to_stdout_or_a_file() {
     let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("emit_js");
     std::fs::create_dir_all(&dir).unwrap();
     let p = dir.join("rotseq.d.ts");
-    let out = run(&["emit", "js", "--types", "--out", p.to_str().unwrap()], b"");
-    assert!(out.status.success() && out.stdout.is_empty(), "{}", text(&out.stderr));
+    let out = run(
+        &["emit", "js", "--types", "--out", p.to_str().unwrap()],
+        b"",
+    );
+    assert!(
+        out.status.success() && out.stdout.is_empty(),
+        "{}",
+        text(&out.stderr)
+    );
     let stdout = run(&["emit", "js", "--types"], b"").stdout;
     assert_eq!(std::fs::read(&p).unwrap(), stdout);
     let d = text(&stdout);

@@ -632,7 +632,11 @@ where
             w.n += 1;
             if ok {
                 let r = k.decompose_rows_unchecked(f, &m);
-                let want = if matches!(r.lock, Lock::Locked { .. }) { "1" } else { "0" };
+                let want = if matches!(r.lock, Lock::Locked { .. }) {
+                    "1"
+                } else {
+                    "0"
+                };
                 assert_eq!(v[0], want, "{k} {f:?}: checked flag on {m:?}: {line}");
             } else {
                 w.refused += 1;
@@ -726,7 +730,15 @@ fn emitted_c_matches_the_rust_functions() {
 fn try_compile(dir: &Path, flags: &[&str], src: &str) -> (bool, String) {
     std::fs::write(dir.join("probe.c"), src).unwrap();
     let out = Command::new("gcc")
-        .args(["-std=c99", "-Wall", "-Wextra", "-pedantic", "-Werror", "-c", "-o"])
+        .args([
+            "-std=c99",
+            "-Wall",
+            "-Wextra",
+            "-pedantic",
+            "-Werror",
+            "-c",
+            "-o",
+        ])
         .arg(dir.join("probe.o"))
         .args(flags)
         .arg(dir.join("probe.c"))
@@ -746,8 +758,14 @@ fn header_refuses_fast_math_unless_opted_in() {
     assert!(out.status.success());
     let h = String::from_utf8(out.stdout).unwrap();
     // The checked path's tolerances are rotseq's.
-    assert!(h.contains(&format!("#define ROTSEQ_TOLERANCE {:e}\n", f64::DEFAULT_TOLERANCE)));
-    assert!(h.contains(&format!("#define ROTSEQ_TOLERANCE_F {:e}f\n", f32::DEFAULT_TOLERANCE)));
+    assert!(h.contains(&format!(
+        "#define ROTSEQ_TOLERANCE {:e}\n",
+        f64::DEFAULT_TOLERANCE
+    )));
+    assert!(h.contains(&format!(
+        "#define ROTSEQ_TOLERANCE_F {:e}f\n",
+        f32::DEFAULT_TOLERANCE
+    )));
     std::fs::write(dir.join("rotseq.h"), &h).unwrap();
     let src = "#include \"rotseq.h\"\nint probe(const double m[3][3], double a[3]) { return rotseq_zyx_vector_intrinsic_decompose(m, a); }\n";
     let (ok, err) = try_compile(&dir, &[], src);

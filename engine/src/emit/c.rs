@@ -184,7 +184,14 @@ fn is_rotation(out: &mut String, t: &Ty) {
         finite[..5].join(" && "),
         finite[5..].join(" && ")
     ));
-    for (name, i, j) in [("d0", 0, 0), ("d1", 1, 1), ("d2", 2, 2), ("o01", 0, 1), ("o02", 0, 2), ("o12", 1, 2)] {
+    for (name, i, j) in [
+        ("d0", 0, 0),
+        ("d1", 1, 1),
+        ("d2", 2, 2),
+        ("o01", 0, 1),
+        ("o02", 0, 2),
+        ("o12", 1, 2),
+    ] {
         out.push_str(&format!("    const {ty} {name} = {};\n", dot(i, j)));
     }
     out.push_str(&format!(

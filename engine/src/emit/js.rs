@@ -157,7 +157,9 @@ fn signatures(p: &Plan, opts: &Options) -> Vec<(Function, bool, Sig)> {
     doc.push(String::new());
     doc.push("@param angles [a1, a2, a3] in radians.".into());
     doc.push("@param rates [da1, da2, da3].".into());
-    doc.push("@returns moving (body) and fixed (space) coordinates of the angular velocity.".into());
+    doc.push(
+        "@returns moving (body) and fixed (space) coordinates of the angular velocity.".into(),
+    );
     v.push((
         Function::AngularVelocity,
         false,
@@ -256,7 +258,10 @@ fn velocity_body(out: &mut String, p: &Plan, name: &str) {
     let all: Vec<&super::Expr> = r.omega_moving.iter().chain(&r.omega_fixed).collect();
     used_trig(out, &all);
     for i in 0..3 {
-        if all.iter().any(|e| e.0.iter().any(|p| p.atoms.contains(&super::Atom::Rate(i)))) {
+        if all
+            .iter()
+            .any(|e| e.0.iter().any(|p| p.atoms.contains(&super::Atom::Rate(i))))
+        {
             out.push_str(&format!("  const d{n} = rates[{i}];\n", n = i + 1));
         }
     }

@@ -72,7 +72,8 @@ fn check_matrices(out: &mut String, name: &str, usage: &str) {
 
 /// The local function every file that checks its input ends with: the
 /// size as `3x4x2`.
-const SIZE_TEXT: &str = "\nfunction s = rotseq_size(x)\n  s = sprintf('%dx', size(x));\n  s = s(1:end-1);\nend\n";
+const SIZE_TEXT: &str =
+    "\nfunction s = rotseq_size(x)\n  s = sprintf('%dx', size(x));\n  s = s(1:end-1);\nend\n";
 
 /// What the help comment of one function says: its H1 line is ` NAME
 /// <what> of <sequence> (<form>) from <from>`, `doc` follows.
@@ -111,7 +112,10 @@ fn open(
         out.push_str(&format!("% {l}\n"));
     }
     // After the help block (whose first line is the H1 line `lookfor` reads).
-    out.push_str(&format!("\n% SPDX-License-Identifier: {}\n", super::LICENSE));
+    out.push_str(&format!(
+        "\n% SPDX-License-Identifier: {}\n",
+        super::LICENSE
+    ));
     (name, out)
 }
 
@@ -272,7 +276,13 @@ fn angular_velocity(p: &Plan, version: &str) -> File {
         help,
         version,
     );
-    pair(&mut out, &name, "[omega_moving, omega_fixed]", "angles", "rates");
+    pair(
+        &mut out,
+        &name,
+        "[omega_moving, omega_fixed]",
+        "angles",
+        "rates",
+    );
     out.push_str("  n = size(angles, 1);\n");
     trig(&mut out);
     for k in 1..=3 {
@@ -308,7 +318,13 @@ fn angle_rates(p: &Plan, version: &str) -> File {
         help,
         version,
     );
-    pair(&mut out, &name, "[rates, singular]", "angles", "omega_moving");
+    pair(
+        &mut out,
+        &name,
+        "[rates, singular]",
+        "angles",
+        "omega_moving",
+    );
     out.push_str("  n = size(angles, 1);\n");
     for k in 1..=3 {
         out.push_str(&format!("  w{k} = omega_moving(:, {k});\n"));

@@ -106,7 +106,10 @@ fn decompose_checked(out: &mut String, p: &Plan) {
         "decompose_checked",
         "m",
         &doc,
-        &format!("Returns (angles, flag): flag (...) int8, 0 free, 1 locked, 3 not a rotation (angles NaN there).\n    Otherwise as {}_decompose.", p.stem),
+        &format!(
+            "Returns (angles, flag): flag (...) int8, 0 free, 1 locked, 3 not a rotation (angles NaN there).\n    Otherwise as {}_decompose.",
+            p.stem
+        ),
     );
     out.push_str(&format!(
         "    m = _matrices(m)\n    angles, locked = {}_decompose(m)\n    ok = _is_rotation(m)\n    angles[~ok] = np.nan\n    return angles, np.where(ok, locked.astype(np.int8), np.int8(3))\n\n\n",
