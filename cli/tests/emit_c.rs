@@ -577,8 +577,8 @@ fn checked_inputs(ms: &[M], rng: &mut Rng) -> Vec<M> {
     v.extend(ms.iter().take(20).map(|m| m.map(|r| r.map(|x| -x))));
     for tol in [1e-6, 1e-4] {
         for factor in [0.5, 0.999, 1.001, 2.0] {
-            for i in 0..4 {
-                let mut m = ms[i];
+            for (i, &m) in ms.iter().take(4).enumerate() {
+                let mut m = m;
                 let pos = (rng.next() % 9) as usize;
                 m[pos / 3][pos % 3] += factor * tol / 2.0 * if i % 2 == 0 { 1.0 } else { -1.0 };
                 v.push(m);
@@ -697,7 +697,7 @@ fn emitted_c_matches_the_rust_functions() {
         }
         let checked_all: Vec<Vec<M>> = all
             .iter()
-            .map(|ms| checked_inputs(ms, &mut Rng(0xc4ec_4ed)))
+            .map(|ms| checked_inputs(ms, &mut Rng(0x0c4e_c4ed)))
             .collect();
         let k64 = compare_checked::<f64>(exe, &cases, &checked_all, 'D');
         let k32 = compare_checked::<f32>(exe, &cases, &checked_all, 'F');
