@@ -24,7 +24,9 @@ decimals) and `rotseq compose`. Checked, in float64:
   decompose's angles and flag;
 - the SciPy equivalent each decompose docstring names (`SciPy
   Rotation.from_matrix(m).as_euler('ZYX')`, of m.T for the frame forms),
-  evaluated with SciPy on the random rotations, within 1e-9 of the angles.
+  evaluated with SciPy on the random rotations, within 1e-9 of the angles;
+  and each compose docstring's (`Rotation.from_euler('ZYX',
+  angles).as_matrix()`, transposed for the frame forms), within 1e-12.
 
 In float32 (no f32 path in the CLI): the same recomposition guarantee with
 float32's eps, the float32 input as the reference.
@@ -325,6 +327,20 @@ def check_scipy_equivalent(label, decompose, ms):
     return expr, d
 
 
+def check_scipy_compose(label, compose, angles):
+    """Evaluates the SciPy expression the compose docstring names."""
+    from scipy.spatial.transform import Rotation
+    doc = " ".join(compose.__doc__.split())
+    start = doc.index("SciPy ") + len("SciPy ")
+    end = doc.index("as_matrix()", start) + len("as_matrix()")
+    expr = doc[start:end] + (".T" if doc[end:end + 2] == ".T" else "")
+    got = np.array([eval(expr, {"Rotation": Rotation, "angles": a}) for a in angles])
+    d = np.abs(got - compose(angles)).max()
+    if d > 1e-12:
+        sys.exit(f"FAIL {label}: the compose docstring's SciPy equivalent {expr} differs by {d:.3g}")
+    return d
+
+
 def load_module(rotseq, folder):
     path = os.path.join(folder, "rotseq_emitted.py")
     with open(path, "w") as f:
@@ -340,7 +356,7 @@ def main():
     rng = np.random.default_rng(13)
     w64, w32, wr = Worst(), Worst(), RateWorst()
     refused = checked_n = 0
-    scipy_worst = 0.0
+    scipy_worst = scipy_compose = 0.0
     with tempfile.TemporaryDirectory() as folder:
         mod = load_module(rotseq, folder)
         for seq, form, flags in cases():
@@ -370,6 +386,7 @@ def main():
             checked_n += n
             _, d = check_scipy_equivalent(label, decompose, ms[:200])
             scipy_worst = max(scipy_worst, d)
+            scipy_compose = max(scipy_compose, check_scipy_compose(label, compose, ra[:200]))
             m32 = ms.astype(np.float32)
             a32, _ = decompose(m32)
             assert a32.dtype == np.float32
@@ -410,7 +427,8 @@ def main():
     print("numpy NaN rule: a NaN in each of the 9 positions, float64 and float32, all 48 forms: NaN angles, locked")
     print(f"numpy decompose_checked, all 48 forms: {checked_n} matrices, {refused} refused, "
           f"exactly where rotseq decompose refuses")
-    print(f"numpy docstrings' SciPy equivalents on 200 rotations per form: max {scipy_worst:.3g} rad from the angles")
+    print(f"numpy docstrings' SciPy equivalents on 200 rotations per form: decompose max {scipy_worst:.3g} rad "
+          f"from the angles, compose max {scipy_compose:.3g} from the matrices")
 
 
 if __name__ == "__main__":

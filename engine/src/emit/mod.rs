@@ -523,7 +523,44 @@ impl Plan {
             self.form.label()
         )];
         v.extend(self.formulas[..9].iter().map(|l| format!("  {l}")));
+        v.extend(self.compose_equivalents());
         v
+    }
+
+    /// What other libraries' functions give this matrix, read off the same
+    /// convention map as [`Plan::equivalents`].
+    pub fn compose_equivalents(&self) -> Vec<String> {
+        let seq = self.sequence.name();
+        let rev: String = seq.chars().rev().collect();
+        let frame = matches!(self.form, Form::FrameIntrinsic | Form::FrameExtrinsic);
+        let (t, tm) = if frame { (".T", ".'") } else { ("", "") };
+        let (scipy, matlab) = match self.form {
+            Form::FrameIntrinsic | Form::VectorIntrinsic => (
+                format!("Rotation.from_euler('{seq}', angles).as_matrix(){t}"),
+                format!("eul2rotm(angles, '{seq}'){tm}"),
+            ),
+            Form::FrameExtrinsic | Form::VectorExtrinsic => (
+                format!(
+                    "Rotation.from_euler('{}', angles).as_matrix(){t}",
+                    seq.to_lowercase()
+                ),
+                format!("eul2rotm(fliplr(angles), '{rev}'){tm}"),
+            ),
+        };
+        let mut ml = format!("and MATLAB {matlab} (Robotics System Toolbox)");
+        if self.form == Form::FrameIntrinsic {
+            ml.push_str(&format!(
+                ", angle2dcm(a1, a2, a3, '{seq}') (Aerospace Toolbox)"
+            ));
+        }
+        ml.push('.');
+        vec![
+            format!(
+                "Equivalent: SciPy {scipy}{}",
+                if frame { " (transposed)" } else { "" }
+            ),
+            ml,
+        ]
     }
 }
 
