@@ -435,8 +435,16 @@ fn big_batch() {
     let (mut angles2, mut locked2) = (vec![[0.0; 3]; BIG], vec![false; BIG]);
     let (mut angles3, mut locked3) = (vec![[0.0; 3]; BIG], vec![false; BIG]);
     let (mut angles4, mut locked4) = (vec![[0.0; 3]; BIG], vec![false; BIG]);
+    // The AVX2 lanes where this CPU (and ROTSEQ_SIMD) allows them, else the
+    // batch path's own level: the forcing functions refuse a level that is
+    // not available.
+    let forced = if SimdLevel::Avx2Fma.available() {
+        SimdLevel::Avx2Fma
+    } else {
+        rotseq::batch::simd_level()
+    };
     let avx2 = |ms: &[[[f64; 3]; 3]], a: &mut [[f64; 3]], l: &mut [bool]| {
-        <f64 as BatchReal>::angles_slice_at::<Zxy, VectorIntrinsic>(SimdLevel::Avx2Fma, ms, a, l);
+        <f64 as BatchReal>::angles_slice_at::<Zxy, VectorIntrinsic>(forced, ms, a, l);
     };
     let (mut out24, mut out56) = (vec![[0.0f64; 3]; BIG], vec![[0.0f64; 7]; BIG]);
     let t = interleaved(

@@ -334,11 +334,11 @@ fn csv_detection_by_content_and_extension() {
     let text = tmp("notes");
     fs::write(&text, "Trial notes\nThe subject walked twice.\n".repeat(20)).unwrap();
     let (o, _) = angles(&text, &[]);
-    refused(&o, "not a C3D or CSV trajectory file: its first line");
+    refused(&o, "not a C3D, CSV or TRC trajectory file: its first line");
     let (o, t) = angles(Path::new("/dev/zero"), &[]);
     refused(
         &o,
-        "/dev/zero: not a C3D or CSV trajectory file: binary content (byte 1 is 0x00)",
+        "/dev/zero: not a C3D, CSV or TRC trajectory file: binary content (byte 1 is 0x00)",
     );
     assert!(t < Duration::from_secs(5));
     // A C3D named .csv, and a CSV named .c3d.

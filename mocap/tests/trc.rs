@@ -272,7 +272,7 @@ fn malformed_files_are_each_their_own_error() {
         ),
         (
             good().replace("PathFileType", "PathFileType4"),
-            "t.trc: not a C3D or CSV trajectory file: named `.trc` but it does not start with `PathFileType`",
+            "t.trc: not a C3D, CSV or TRC trajectory file: named `.trc` but it does not start with `PathFileType`",
         ),
     ];
     for (text, expected) in &cases {
@@ -349,11 +349,11 @@ fn limits_on_lines_and_cells() {
     for (bytes, expected) in [
         (
             &b""[..],
-            "t.trc: not a C3D or CSV trajectory file: the `.trc` file is empty",
+            "t.trc: not a C3D, CSV or TRC trajectory file: the `.trc` file is empty",
         ),
         (
             &b"PathFileType\0"[..],
-            "t.trc: not a C3D or CSV trajectory file: named `.trc` but it holds binary content (byte 13 is 0x00)",
+            "t.trc: not a C3D, CSV or TRC trajectory file: named `.trc` but it holds binary content (byte 13 is 0x00)",
         ),
     ] {
         let e = load_bytes(Path::new("t.trc"), bytes, &strings(&["A"]), None).unwrap_err();

@@ -336,7 +336,7 @@ mod tests {
         let e = load("Dear diary, today\nI walked.\n", &["A"]).unwrap_err();
         assert!(
             e.to_string()
-                .starts_with("t.csv: not a C3D or CSV trajectory file: its first line"),
+                .starts_with("t.csv: not a C3D, CSV or TRC trajectory file: its first line"),
             "{e}"
         );
         assert!(matches!(

@@ -233,7 +233,7 @@ impl fmt::Display for MarkerError {
             MarkerError::Io { path, error } => write!(f, "reading {}: {error}", path.display()),
             MarkerError::NotTrajectory { path, why } => write!(
                 f,
-                "{}: not a C3D or CSV trajectory file: {why}",
+                "{}: not a C3D, CSV or TRC trajectory file: {why}",
                 path.display()
             ),
             MarkerError::NotC3d { path, why } => {
