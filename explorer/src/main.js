@@ -387,6 +387,15 @@ function update() {
     tex($("fr2"), f.rates[4]);
   }
 
+  // which axis turns at each step: the moving frame's for the intrinsic forms, the fixed one's for the extrinsic
+  const ax = st.sequence.split("");
+  const primes = ["", "′", "″"];
+  const intrinsic = st.form.endsWith("intrinsic");
+  $("steps").innerHTML = "Steps: " + ax
+    .map((l, i) => `${i + 1}. a${i + 1} about ${intrinsic ? `${l.toLowerCase()}${primes[i]}` : l}${c.angles ? ` by ${fmtA(c.angles[i])}` : ""}`)
+    .join("; ") + (intrinsic ? " (the axes of the frame turned so far: intrinsic)" : " (the fixed axes: extrinsic)") +
+    (st.form.startsWith("vector") ? "; the matrix A rotates vectors (its columns are the moving axes)." : "; the matrix T maps fixed to moving coordinates (its rows are the moving axes).");
+
   // 3D
   const show = !!c.angles;
   for (const g of [frames.first, frames.second, frames.moving]) g.visible = show;

@@ -95,7 +95,7 @@ before(async () => {
   await page.setRequestInterception(true);
   page.on("request", (r) => {
     const u = r.url();
-    if (u.startsWith(base) || u.startsWith("data:")) r.continue();
+    if (u.startsWith(base) || u.startsWith("data:") || u.startsWith(`blob:${base.slice(0, -1)}`)) r.continue();
     else { problems.push(`outside request: ${u}`); r.abort(); }
   });
   await page.goto(base, { waitUntil: "networkidle0" });
@@ -293,6 +293,29 @@ test("a trial from rotseq joint-angles loads and seeks", async () => {
   assert.ok(curve > 1000, `the angle curves drew ${curve} pixels`);
   const text = await page.evaluate(() => document.getElementById("trial-reported").textContent);
   for (const name of trial.names) assert.ok(text.includes(name), `the readout lacks ${name}`);
+});
+
+test("a trial's missing frame shows as missing; a trial that is not one is refused", async () => {
+  const rows = trial.rows.slice(0, 3).map((r) => ({ ...r }));
+  rows[1] = { ...rows[1], angles: null, raw: null, lock: "missing", T_c: null };
+  const missing = { ...trial, rows };
+  const bad = { ...trial, sequence: "XXZ" };
+  const r = await page.evaluate(async (missing, bad) => {
+    const url = (o) => URL.createObjectURL(new Blob([JSON.stringify(o)], { type: "application/json" }));
+    await window.explorer.loadTrial(url(missing));
+    const s = window.explorer.seek(1);
+    const back = window.explorer.seek(2);
+    let err = null;
+    try { await window.explorer.loadTrial(url(bad)); } catch (e) { err = e.message; }
+    return { s, back, err, after: window.explorer.state() };
+  }, missing, bad);
+  assert.equal(r.s.angles, null);
+  assert.equal(r.s.matrix, null);
+  assert.equal(r.s.alternative, null);
+  assert.deepEqual(r.back.angles, rows[2].raw);
+  assert.match(r.err, /unknown sequence "XXZ"/);
+  assert.deepEqual(r.after.angles, rows[2].raw); // the refused file left the loaded trial alone
+  await page.evaluate(() => window.explorer.loadTrial("/test-trial.json"));
 });
 
 test("a screenshot; the page logged no errors", async () => {
