@@ -318,6 +318,36 @@ test("a trial's missing frame shows as missing; a trial that is not one is refus
   await page.evaluate(() => window.explorer.loadTrial("/test-trial.json"));
 });
 
+test("by hand: dragging the a2 slider to 90 deg shows the lock; the bundled example trial loads and plays", async () => {
+  await set({ sequence: "ZXY", form: "frame-intrinsic", angles: [30, 40, 20], degrees: true });
+  const slide = (v) => page.evaluate((v) => {
+    const r = document.querySelectorAll("#angle-rows input[type=range]")[1];
+    r.value = String(v);
+    r.dispatchEvent(new Event("input"));
+    return { max: r.max, banner: document.getElementById("lock-banner").className, state: window.explorer.state() };
+  }, v);
+  let r = await slide(85);
+  assert.equal(r.max, "90");
+  assert.equal(r.banner, "warn-near");
+  assert.equal(r.state.locked, false);
+  r = await slide(90);
+  assert.equal(r.state.angles[1], Math.PI / 2);
+  assert.equal(r.state.locked, true);
+  assert.equal(r.banner, "warn-lock");
+  await page.click("#trial-example");
+  await page.waitForFunction(() => window.explorer.state().trial?.index === 0 && window.explorer.state().trial.attached);
+  const s = await state();
+  assert.equal(s.sequence, "YXZ");
+  assert.equal(s.trial.rows, trial.rows.length);
+  assert.deepEqual(s.angles, trial.rows[0].raw); // the bundled trial is this one
+  await page.click("#trial-play");
+  await page.waitForFunction(() => window.explorer.state().trial.index >= 5, { timeout: 10000 });
+  await page.click("#trial-play"); // pause
+  const i = (await state()).trial.index;
+  await new Promise((ok) => setTimeout(ok, 300));
+  assert.equal((await state()).trial.index, i);
+});
+
 test("a screenshot; the page logged no errors", async () => {
   await page.evaluate(() => window.explorer.seek(Math.floor(window.explorer.state().trial.rows * 0.4)));
   await set({ sequence: "ZXY", form: "frame-intrinsic", angles: [35, 82, 25], degrees: true });
