@@ -88,17 +88,31 @@ const $ = (id) => document.getElementById(id);
 // ---------------------------------------------------------------- 3D view
 
 const view = $("view");
-const renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
-renderer.setPixelRatio(1);
-renderer.setClearColor(0xffffff, 1);
-view.appendChild(renderer.domElement);
+// preserveDrawingBuffer: the picture stays readable (toDataURL) after it is drawn
+let renderer = null;
+try {
+  renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
+  renderer.setPixelRatio(1);
+  renderer.setClearColor(0xffffff, 1);
+  view.appendChild(renderer.domElement);
+} catch (e) {
+  // without WebGL the numbers and formulas still work; say why the view is empty
+  renderer = null;
+  const p = document.createElement("p");
+  p.className = "error";
+  p.textContent = `no 3D view: WebGL is not available in this browser (${e.message})`;
+  view.appendChild(p);
+}
 const scene = new THREE.Scene();
 const camera = new THREE.PerspectiveCamera(40, 1, 0.1, 100);
 camera.up.set(0, 0, 1); // rotseq's fixed Z up
-camera.position.set(2.8, -3.5, 2.3);
-const controls = new OrbitControls(camera, renderer.domElement);
-controls.target.set(0.1, 0.1, 0.25);
-controls.addEventListener("change", () => render());
+camera.position.set(2.3, -2.9, 1.9);
+if (renderer) {
+  const controls = new OrbitControls(camera, renderer.domElement);
+  controls.target.set(0.1, 0.1, 0.45);
+  controls.update();
+  controls.addEventListener("change", () => render());
+}
 scene.add(new THREE.AmbientLight(0xffffff, 1.6));
 const sun = new THREE.DirectionalLight(0xffffff, 1.6);
 sun.position.set(3, -2, 5);
@@ -172,6 +186,7 @@ function place(group, m) {
 }
 
 function resize() {
+  if (!renderer) return;
   const w = view.clientWidth;
   const h = view.clientHeight;
   renderer.setSize(w, h, false);
@@ -184,6 +199,7 @@ function resize() {
 
 let frameCount = 0;
 function render() {
+  if (!renderer) return;
   renderer.render(scene, camera);
   frameCount++;
 }
@@ -212,7 +228,12 @@ function buildAngleRows() {
     div.innerHTML = `<span class="name"></span><input type="range"><input type="number" step="any">`;
     rows.appendChild(div);
     const [name, range, num] = div.children;
-    range.addEventListener("input", () => setAngle(i, fromUnit(Number(range.value))));
+    range.addEventListener("input", () => {
+      // the browser keeps ~15 digits of a range's value: its ends are the range limits themselves
+      const [lo, hi] = angleRange(i);
+      const v = fromUnit(Number(range.value));
+      setAngle(i, Math.abs(v - hi) < 1e-9 ? hi : Math.abs(v - lo) < 1e-9 ? lo : v);
+    });
     num.addEventListener("change", () => {
       const v = Number(num.value);
       if (num.value.trim() !== "" && Number.isFinite(v)) setAngle(i, fromUnit(v));
@@ -234,6 +255,12 @@ function buildAngleRows() {
     });
     rateInputs.push({ name, num, unit });
   }
+}
+
+/** The slider's range of angle i: a1, a3 in [-pi, pi]; a2 in [-pi/2, pi/2] (Cardan) or [0, pi] (Euler). */
+function angleRange(i) {
+  if (i !== 1) return [-Math.PI, Math.PI];
+  return isEuler(st.sequence) ? [0, Math.PI] : [-Math.PI / 2, Math.PI / 2];
 }
 
 function setAngle(i, radians) {
@@ -272,13 +299,13 @@ function update() {
   // angle rows
   for (let i = 0; i < 3; i++) {
     const { name, range, num } = angleInputs[i];
-    const lo = i === 1 ? (euler ? 0 : -Math.PI / 2) : -Math.PI;
-    const hi = i === 1 ? (euler ? Math.PI : Math.PI / 2) : Math.PI;
+    const [lo, hi] = angleRange(i);
     name.innerHTML = "";
     katex.render(`${names[i][0]}_${names[i][1]} = ${f.names[i]}`, name, { throwOnError: false });
     range.min = String(toUnit(lo));
     range.max = String(toUnit(hi));
-    range.step = st.degrees ? "0.1" : "0.001";
+    // "any" in radians: a step grid from -pi/2 would never reach pi/2 itself
+    range.step = st.degrees ? "0.1" : "any";
     if (c.angles) {
       range.value = String(toUnit(c.angles[i]));
       if (document.activeElement !== num) num.value = String(+toUnit(c.angles[i]).toFixed(st.degrees ? 6 : 8));

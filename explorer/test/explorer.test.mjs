@@ -334,6 +334,12 @@ test("by hand: dragging the a2 slider to 90 deg shows the lock; the bundled exam
   assert.equal(r.state.angles[1], Math.PI / 2);
   assert.equal(r.state.locked, true);
   assert.equal(r.banner, "warn-lock");
+  // in radians the slider reaches pi/2 itself too
+  await set({ angles: [0.5, 0.7, 0.2], degrees: false });
+  r = await slide(String(Math.PI / 2));
+  assert.equal(r.max, String(Math.PI / 2));
+  assert.equal(r.state.angles[1], Math.PI / 2);
+  assert.equal(r.state.locked, true);
   await page.click("#trial-example");
   await page.waitForFunction(() => window.explorer.state().trial?.index === 0 && window.explorer.state().trial.attached);
   const s = await state();
