@@ -37,6 +37,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from . import _rotseq
 from ._rotseq import FORMS, SEQUENCES, RotationError, simd_level
+from ._trial import JointAngles, Preset, SegmentFrames, Trial, presets, read_trial, segment_frames
 
 __all__ = [
     "Decomposition",
@@ -54,6 +55,12 @@ __all__ = [
     "segment_frames",
     "read_c3d",
     "C3d",
+    "read_trial",
+    "Trial",
+    "JointAngles",
+    "presets",
+    "Preset",
+    "SegmentFrames",
 ]
 
 __version__ = "0.1.0"
@@ -236,7 +243,8 @@ def joint_angles(
     """Joint angles from segment orientations, frame by frame.
 
     ``proximal`` and ``distal`` (N, 3, 3) (or any equal batch shapes) hold
-    each segment's axes i, j, k as columns, in lab coordinates. The joint's
+    each segment's axes i, j, k as columns, in lab coordinates; a single
+    (3, 3) or (1, 3, 3) one is used for every frame of the other. The joint's
     frame rotation T_c = R_dist^T R_prox (eq. 1.15 of the reference notes (docs/CONVENTIONS.md))
     is decomposed in ``form`` (frame-intrinsic, what motion capture
     reports, by default); equivalently R_prox^T R_dist in vector-intrinsic,
@@ -259,6 +267,11 @@ def joint_angles(
     d = _floats(distal, "distal")
     if p.dtype != d.dtype:
         p, d = p.astype(np.float64), d.astype(np.float64)
+    # One (3, 3) or (1, 3, 3) segment (a lab-fixed one) against N frames.
+    if p.shape in ((3, 3), (1, 3, 3)) and d.ndim >= 3 and d.shape != p.shape:
+        p = np.broadcast_to(p.reshape(3, 3), d.shape)
+    elif d.shape in ((3, 3), (1, 3, 3)) and p.ndim >= 3 and d.shape != p.shape:
+        d = np.broadcast_to(d.reshape(3, 3), p.shape)
     return _result(
         *_rotseq.joint_angles(p, d, seq, form, bool(degrees), continuous=bool(continuous))
     )
@@ -282,33 +295,6 @@ def formula(seq: str, form: str = "frame-intrinsic", format: str = "text") -> st
     ``"markdown"``.
     """
     return _rotseq.formula(seq, form, format)
-
-
-def segment_frames(origin: ArrayLike, x: ArrayLike, y: ArrayLike, z: ArrayLike) -> NDArray[np.float64]:
-    """Segment rotations (N, 3, 3) from four markers per frame.
-
-    ``origin``, ``x``, ``y``, ``z``: marker positions (N, 3) in lab
-    coordinates: the segment's origin and one point on each of its positive
-    axes (Plug-in Gait's bone markers O, A, L, P). Each frame's rotation is
-    the nearest rotation (polar decomposition) to the three normalised
-    directions x - O, y - O, z - O (``rotseq_mocap::segment_frame``, the
-    CLI's four-marker construction); its columns are the segment's axes
-    i, j, k in lab coordinates, as :func:`joint_angles` takes them.
-
-    Missing markers: a frame where any coordinate of any of the four
-    markers is NaN (as :func:`read_c3d` gives a missing point) is a matrix
-    of NaN, kept in its place (nothing is dropped or interpolated);
-    :func:`joint_angles` turns it into NaN angles with ``locked`` False.
-
-    Raises ``ValueError`` naming the frame (0-based index) when the
-    markers of a frame fix no rotation: a marker on the origin, collinear
-    markers, directions far from perpendicular (a swapped marker), a
-    left-handed triple (mirrored markers), or an infinite coordinate; and
-    for shapes other than (N, 3) or different N.
-    """
-    return _rotseq.segment_frames(
-        *(np.asarray(_floats(a, n), dtype=np.float64) for a, n in ((origin, "origin"), (x, "x"), (y, "y"), (z, "z")))
-    )
 
 
 class C3d(NamedTuple):

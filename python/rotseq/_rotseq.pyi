@@ -40,10 +40,59 @@ def joint_angles(
 def nearest_rotation(m: _Floats) -> _Floats: ...
 def formula(seq: str, form: str, format: str) -> str: ...
 def simd_level() -> str: ...
-def segment_frames(
-    origin: NDArray[np.float64],
-    x: NDArray[np.float64],
-    y: NDArray[np.float64],
-    z: NDArray[np.float64],
-) -> NDArray[np.float64]: ...
 def read_c3d(path: str) -> Tuple[List[str], NDArray[np.float64], float]: ...
+
+# The trial pipeline (src/trial.rs) and segment frames (src/mocap.rs);
+# the public API is rotseq/_trial.py.
+from typing import Optional as _Optional
+
+def segment_frames(
+    markers: List[NDArray[np.float64]],
+    axes: _Optional[str],
+    strict: bool,
+) -> Tuple[NDArray[np.float64], List[Tuple[int, str]]]: ...
+def read_trial(
+    path: str, rate: _Optional[float] = None
+) -> Tuple[
+    List[str],
+    NDArray[np.float64],
+    NDArray[np.int64],
+    NDArray[np.float64],
+    _Optional[float],
+]: ...
+def request_markers(
+    proximal: str,
+    proximal_axes: _Optional[str],
+    distal: str,
+    distal_axes: _Optional[str],
+) -> List[str]: ...
+def run_joint(
+    labels: List[str],
+    points: NDArray[np.float64],
+    frames: NDArray[np.int64],
+    times: NDArray[np.float64],
+    preset: _Optional[str],
+    sequence: _Optional[str],
+    proximal: str,
+    proximal_axes: _Optional[str],
+    distal: str,
+    distal_axes: _Optional[str],
+    degrees: bool,
+    continuous: bool,
+    velocity: bool,
+    strict: bool,
+) -> Tuple[
+    List[str],
+    str,
+    NDArray[np.float64],
+    NDArray[np.bool_],
+    NDArray[np.bool_],
+    List[str],
+    _Optional[NDArray[np.float64]],
+    List[Tuple[int, str, str]],
+    List[str],
+]: ...
+def presets() -> List[
+    Tuple[str, str, List[str], List[float], str, str, str]
+]: ...
+def closest_labels(label: str, labels: List[str]) -> List[str]: ...

@@ -10,6 +10,7 @@
 mod arrays;
 mod mocap;
 mod pipeline;
+mod trial;
 
 use arrays::{Dtype, Flat, batch_shape, dtype, fresh_slice, position, readonly, zeros};
 use numpy::PyUntypedArrayMethods;
@@ -354,6 +355,8 @@ mod _rotseq {
     use super::{compose, decompose, formula, joint_angles, nearest_rotation, simd_level};
     #[pymodule_export]
     use crate::mocap::{read_c3d, segment_frames};
+    #[pymodule_export]
+    use crate::trial::{closest_labels, presets, read_trial, request_markers, run_joint};
 
     #[pymodule_init]
     fn init(m: &Bound<'_, PyModule>) -> PyResult<()> {

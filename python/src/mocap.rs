@@ -1,4 +1,4 @@
-//! Bindings of the mocap crate: segment frames from marker arrays, and every point of a C3D file.
+//! Bindings of the mocap crate: segment frames from marker arrays (four or three markers, strict or lenient), and every point of a C3D file.
 
 use crate::arrays::{Flat, batch_shape, fresh_slice, py_tuple, readonly, zeros};
 use nalgebra::Vector3;
@@ -6,6 +6,8 @@ use numpy::PyUntypedArrayMethods;
 use pyo3::exceptions::{PyFileNotFoundError, PyOSError, PyValueError};
 use pyo3::prelude::*;
 use rotseq_mocap::markers::{self, MarkerError};
+use rotseq_mocap::request::{ArgNames, parse_segment};
+use rotseq_mocap::trial::Side;
 use rotseq_mocap::{Construction, SegmentError, segment_frame};
 use std::path::PathBuf;
 
@@ -15,41 +17,86 @@ struct Refusal {
     error: SegmentError,
 }
 
-/// The segment frame of each row of four marker arrays (n rows of x, y, z
-/// each), row-major 3x3 into `out`: a row where any coordinate of any of
-/// the four markers is NaN (a missing marker) is a matrix of NaN; the
-/// first row the geometry refuses is the error.
-fn frames(markers: [&[[f64; 3]]; 4], out: &mut [[[f64; 3]; 3]]) -> Result<(), Refusal> {
+/// The segment frame of each row of the marker arrays (n rows of x, y, z
+/// each; four for `AxisPoints`, three for `ThreePoints`), row-major 3x3
+/// into `out`: a row where any coordinate of any marker is NaN (a missing
+/// marker) is a matrix of NaN; a row the geometry refuses is a matrix of
+/// NaN and a [`Refusal`], or with `strict` the error.
+fn frames(
+    construction: Construction,
+    markers: &[&[[f64; 3]]],
+    out: &mut [[[f64; 3]; 3]],
+    strict: bool,
+) -> Result<Vec<Refusal>, Refusal> {
+    let mut refused = Vec::new();
+    let mut row = Vec::with_capacity(markers.len());
     for (index, o) in out.iter_mut().enumerate() {
-        let row = markers.map(|m| Vector3::from(m[index]));
+        row.clear();
+        row.extend(markers.iter().map(|m| Vector3::from(m[index])));
+        *o = [[f64::NAN; 3]; 3];
         if row.iter().any(|v| v.iter().any(|x| x.is_nan())) {
-            *o = [[f64::NAN; 3]; 3];
             continue;
         }
-        let r = segment_frame(Construction::AxisPoints, &row)
-            .map_err(|error| Refusal { index, error })?;
-        *o = core::array::from_fn(|i| core::array::from_fn(|j| r[(i, j)]));
+        match segment_frame(construction, &row) {
+            Ok(r) => *o = core::array::from_fn(|i| core::array::from_fn(|j| r[(i, j)])),
+            Err(error) if strict => return Err(Refusal { index, error }),
+            Err(error) => refused.push(Refusal { index, error }),
+        }
     }
-    Ok(())
+    Ok(refused)
 }
 
-/// segment_frames(origin, x, y, z)
+/// How segment_frames' keywords are spelled in a parse error.
+const SEGMENT_NAMES: ArgNames = ArgNames {
+    distal: "markers",
+    distal_axes: "axes",
+    ..ArgNames::RUST
+};
+
+/// What [`segment_frames`] returns: the rotations, and the refused frames
+/// (index, reason) when not strict.
+type SegmentFrames<'py> = (Bound<'py, PyAny>, Vec<(usize, String)>);
+
+/// segment_frames(markers, axes, strict)
 /// --
 ///
 /// Segment rotations (N, 3, 3), axes as columns in lab coordinates, from
-/// four float64 marker arrays (N, 3): the origin and a point on each
-/// positive axis (rotseq_mocap::segment_frame, AxisPoints). A frame with a
-/// NaN coordinate in any marker is a NaN matrix.
+/// float64 marker arrays (N, 3) (rotseq_mocap::segment_frame): four (the
+/// origin and a point on each positive axis) without `axes`, three (O, A,
+/// P) with `axes` `"AXIS,PLANE"` as the CLI's --proximal-axes. A frame
+/// with a NaN coordinate in any marker is a NaN matrix; a frame the
+/// geometry refuses is an error when `strict`, else a NaN matrix listed in
+/// the second element (index, reason).
 #[pyfunction]
+#[pyo3(signature = (markers, axes, strict))]
 pub fn segment_frames<'py>(
     py: Python<'py>,
-    origin: &Bound<'py, PyAny>,
-    x: &Bound<'py, PyAny>,
-    y: &Bound<'py, PyAny>,
-    z: &Bound<'py, PyAny>,
-) -> PyResult<Bound<'py, PyAny>> {
-    let names = ["origin", "x", "y", "z"];
-    let arrays = [origin, x, y, z]
+    markers: Vec<Bound<'py, PyAny>>,
+    axes: Option<&str>,
+    strict: bool,
+) -> PyResult<SegmentFrames<'py>> {
+    let names: &[&str] = if markers.len() == 3 {
+        &["origin", "a", "p"]
+    } else {
+        &["origin", "x", "y", "z"]
+    };
+    // The CLI's parser decides the construction and words the errors.
+    let placeholder = ["O", "A", "P", "Q"][..markers.len().min(4)].join(",");
+    let construction = parse_segment(Side::Distal, &placeholder, axes)
+        .map_err(|e| match (markers.len(), axes) {
+            (4, Some(_)) => PyValueError::new_err(
+                "axes is for three markers (origin, a, p); four markers (origin, x, y, z) need none",
+            ),
+            (3, None) => PyValueError::new_err(
+                "three markers (origin, a, p): say which axis a lies on and which plane p lies in with axes=\"AXIS,PLANE\", e.g. \"z,x\"",
+            ),
+            (3 | 4, _) => PyValueError::new_err(e.message(&SEGMENT_NAMES)),
+            (n, _) => PyValueError::new_err(format!(
+                "segment_frames takes four markers (origin, x, y, z) or three (origin, a, p with axes=); got {n}"
+            )),
+        })?
+        .construction;
+    let arrays = markers
         .iter()
         .map(|a| readonly::<f64>(a))
         .collect::<PyResult<Vec<_>>>()?;
@@ -83,17 +130,29 @@ pub fn segment_frames<'py>(
         })
         .collect();
     let result = py.detach(|| {
-        let m: [&[[f64; 3]]; 4] =
-            core::array::from_fn(|k| crate::arrays::Item::cast(owned[k].as_slice()));
-        frames(m, crate::arrays::Item::cast_mut(slice))
+        let m: Vec<&[[f64; 3]]> = owned
+            .iter()
+            .map(|o| crate::arrays::Item::cast(o.as_slice()))
+            .collect();
+        frames(construction, &m, crate::arrays::Item::cast_mut(slice), strict)
     });
-    result.map_err(|r| {
+    let markers_named = names
+        .iter()
+        .enumerate()
+        .map(|(i, n)| format!("{i} {n}"))
+        .collect::<Vec<_>>()
+        .join(", ");
+    let refused = result.map_err(|r| {
         PyValueError::new_err(format!(
-            "segment_frames: frame {}: {} (markers: 0 origin, 1 x, 2 y, 3 z)",
+            "segment_frames: frame {}: {} (markers: {markers_named}; strict=False gives NaN for such frames)",
             r.index, r.error
         ))
     })?;
-    Ok(out.into_any())
+    let refused = refused
+        .into_iter()
+        .map(|r| (r.index, r.error.to_string()))
+        .collect();
+    Ok((out.into_any(), refused))
 }
 
 type C3dContents<'py> = (Vec<String>, Bound<'py, PyAny>, f64);
