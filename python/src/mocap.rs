@@ -134,7 +134,12 @@ pub fn segment_frames<'py>(
             .iter()
             .map(|o| crate::arrays::Item::cast(o.as_slice()))
             .collect();
-        frames(construction, &m, crate::arrays::Item::cast_mut(slice), strict)
+        frames(
+            construction,
+            &m,
+            crate::arrays::Item::cast_mut(slice),
+            strict,
+        )
     });
     let markers_named = names
         .iter()

@@ -395,7 +395,11 @@ pub fn run_joint<'py>(
     let mut angles = Vec::with_capacity(rows * 3);
     for r in 0..rows {
         // + 0.0: no -0, as the CSV writes it.
-        angles.extend(result.angles(r).map_or([f64::NAN; 3], |a| a.map(|x| x + 0.0)));
+        angles.extend(
+            result
+                .angles(r)
+                .map_or([f64::NAN; 3], |a| a.map(|x| x + 0.0)),
+        );
     }
     let angles = PyArray1::from_vec(py, angles).reshape([rows, 3])?;
     let locked: Vec<bool> = (0..rows).map(|r| result.is_locked(r)).collect();
@@ -404,7 +408,11 @@ pub fn run_joint<'py>(
     let w = if result.velocity.is_some() {
         let mut w = Vec::with_capacity(rows * 6);
         for r in 0..rows {
-            w.extend(result.velocity(r).map_or([f64::NAN; 6], |v| v.map(|x| x + 0.0)));
+            w.extend(
+                result
+                    .velocity(r)
+                    .map_or([f64::NAN; 6], |v| v.map(|x| x + 0.0)),
+            );
         }
         Some(PyArray1::from_vec(py, w).reshape([rows, 6])?.into_any())
     } else {
@@ -489,6 +497,9 @@ mod tests {
         ]
         .map(String::from)
         .to_vec();
-        assert_eq!(trc_labels(&lines), (vec!["M1".into(), "M2".into()], Some(120.0)));
+        assert_eq!(
+            trc_labels(&lines),
+            (vec!["M1".into(), "M2".into()], Some(120.0))
+        );
     }
 }
