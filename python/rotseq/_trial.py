@@ -11,17 +11,12 @@ CLI's to the last bit.
 from __future__ import annotations
 
 import os
-from typing import Any, List, NamedTuple, Optional, Sequence, Tuple, Union, overload
+from typing import Any, Dict, List, Literal, NamedTuple, Optional, Sequence, Tuple, Union, overload
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from . import _rotseq
-
-try:  # Python 3.8+: typing.Literal
-    from typing import Literal
-except ImportError:  # pragma: no cover
-    from typing_extensions import Literal  # type: ignore
 
 __all__ = [
     "Trial",
@@ -239,7 +234,7 @@ class JointAngles:
                 "JointAngles.to_pandas needs pandas, an optional dependency of rotseq: "
                 "pip install pandas (or pip install 'rotseq[pandas]')"
             ) from e
-        data: dict = {"time": self.time}
+        data: Dict[str, Any] = {"time": self.time}
         for k, n in enumerate(self.names):
             data[n] = self.angles[:, k]
         data["lock"] = self.lock
@@ -405,6 +400,19 @@ class Trial:
             An unknown preset or sequence, a bad marker list or axes, no
             walking direction for ``"progression"``, with ``strict`` a
             refused frame, with ``velocity`` a frame without a time.
+
+        Examples
+        --------
+        A segment turned 30 degrees about the lab's z axis, then missing:
+
+        >>> import numpy as np, rotseq
+        >>> c, s = np.cos(np.pi / 6), np.sin(np.pi / 6)
+        >>> frame = [[0, 0, 0], [c, s, 0], [-s, c, 0], [0, 0, 1]]
+        >>> points = np.array([frame, np.full((4, 3), np.nan)])
+        >>> trial = rotseq.Trial(["O", "X", "Y", "Z"], points, [1, 2], [0.0, 0.01])
+        >>> ja = trial.joint_angles(sequence="ZXY", proximal="lab", distal="O,X,Y,Z", degrees=True)
+        >>> ja.names, np.round(ja.angles[0], 9).tolist(), ja.lock.tolist()
+        (('a1', 'a2', 'a3'), [30.0, 0.0, 0.0], ['none', 'missing'])
         """
         if proximal is None or distal is None:
             raise ValueError("give proximal= and distal= (marker lists, or 'lab'/'progression' for proximal)")
@@ -591,5 +599,5 @@ def segment_frames(
     markers = [_f64(a, n) for a, n in zip(given, names)]
     out, refused = _rotseq.segment_frames(markers, _axes(axes, "axes"), bool(strict))
     if strict:
-        return out  # type: ignore[no-any-return]
+        return out
     return SegmentFrames(out, [tuple(r) for r in refused])  # type: ignore[misc]
