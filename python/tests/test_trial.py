@@ -230,7 +230,10 @@ def test_pickle_repr_and_pandas():
         "<JointAngles preset 'pig-left-hip' (flexion, adduction, internal_rotation): "
         f"301 rows, {int(ja.missing.sum())} missing, 0 locked; degrees, velocity>"
     )
-    import pandas as pd  # a test dependency: the optional to_pandas is tested, not skipped
+    try:
+        import pandas as pd  # optional for users, required here: to_pandas is tested, not skipped
+    except ImportError:
+        pytest.fail("pandas is not installed: the to_pandas test needs pip install pandas in the test venv")
 
     df = ja.to_pandas()
     assert df.index.name == "frame" and list(df.columns) == list(ja.columns[1:])
