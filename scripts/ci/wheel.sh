@@ -188,7 +188,8 @@ if ! $test_only; then
   # --only-binary: pip must not build anything (maturin's sdist build would
   # fetch a Rust toolchain when cargo is missing).
   "${norust_env[@]}" "$test_venv/bin/python" -m pip install "${pip_q[@]}" --only-binary :all: \
-    -c scripts/requirements.txt "$wheel" numpy scipy pytest
+    -c scripts/requirements.txt -c scripts/ci/constraints-python-tests.txt \
+    "$wheel" numpy scipy pytest pandas "dask[distributed]"
 fi
 
 # An empty directory as the working directory, so that `import rotseq` can
