@@ -5,13 +5,22 @@
 //! "proximal"), the same reference in every frame of the trial.
 //!
 //! - [`Reference::Lab`]: the lab axes themselves (R_ref = I).
-//! - [`Reference::Progression`]: x along the lab's horizontal axis (+-X or
-//!   +-Y, of the two horizontal axes) nearest the net displacement of the
-//!   segment's origin over the trial, z the lab's vertical axis ([`Up`],
-//!   +Z unless said otherwise), y = z x x. Plug-in Gait reports its pelvis
-//!   angles so (Y-X-Z, frame intrinsic): tests/data's `gait-pig-nz.c3d`
-//!   walks along -X, and its `RPelvisAngles`/`LPelvisAngles` are
-//!   reproduced to 1e-3 degrees (`mocap/tests/pelvis.rs`).
+//! - [`Reference::Progression`]: x a signed horizontal lab axis (+-X or
+//!   +-Y, of the two horizontal axes), z the lab's vertical axis ([`Up`],
+//!   +Z unless said otherwise), y = z x x. Vicon's rule
+//!   ([`progression_rule`]): if the walker (`LASI` when the trial has it,
+//!   else the segment's origin) moves more than [`WALKING_PROGRESSION`]
+//!   (800 mm) horizontally between its first and last present frames, the
+//!   horizontal axis nearest that displacement; otherwise (a static
+//!   trial) the pelvis facing direction (mid-PSIS to mid-ASIS, see
+//!   [`facing`]) averaged over the middle 10 % of the frames, snapped to
+//!   the nearest signed axis. Plug-in Gait reports its pelvis, thorax,
+//!   head and foot progression angles against it (Y-X-Z, frame intrinsic):
+//!   tests/data's `gait-pig-nz.c3d` walks along -X and its
+//!   `RPelvisAngles`/`LPelvisAngles` are reproduced to 1e-3 degrees
+//!   (`mocap/tests/pelvis.rs`); the static trials of
+//!   `tests/data/pycgm-full-body` take the facing branch
+//!   (`mocap/tests/full_body.rs`).
 //!
 //! The vertical axis is the caller's to give: the marker readers do not
 //! report a file's own vertical axis (C3D's `POINT:Y_SCREEN` hint), so
@@ -80,6 +89,12 @@ pub enum ProgressionError {
         /// The horizontal net displacement, in the markers' unit.
         displacement: f64,
     },
+    /// A static trial whose pelvis facing direction is missing in the
+    /// middle 10 % of its frames, or not horizontal.
+    NoFacing {
+        /// Rows of the middle 10 % with a facing direction.
+        rows: usize,
+    },
 }
 
 impl fmt::Display for ProgressionError {
@@ -92,6 +107,10 @@ impl fmt::Display for ProgressionError {
             ProgressionError::NoProgression { displacement } => write!(
                 f,
                 "the segment origin moved only {displacement:.3} horizontally over the trial: no walking direction (use the lab frame)"
+            ),
+            ProgressionError::NoFacing { rows } => write!(
+                f,
+                "a static trial: the progression frame needs the pelvis facing direction (RASI, LASI and RPSI, LPSI or SACR; or PELO, PELA) in the middle 10 % of the frames; {rows} frame(s) there have it, none horizontal"
             ),
         }
     }
@@ -142,19 +161,125 @@ pub fn progression_frame(
     if !(displacement >= MIN_PROGRESSION) {
         return Err(ProgressionError::NoProgression { displacement });
     }
+    Ok(frame_of(snap(&horizontal, up), up))
+}
+
+/// The walker's least horizontal displacement over a walking trial, in
+/// the markers' unit (mm): Vicon's threshold between a walk and a static
+/// trial.
+pub const WALKING_PROGRESSION: f64 = 800.0;
+
+/// The signed horizontal lab axis nearest `v` (on an exact tie, the first
+/// in x, y, z order), as a unit vector.
+fn snap(v: &Vector3<f64>, up: Up) -> Vector3<f64> {
     let axis = [Axis::X, Axis::Y, Axis::Z]
         .into_iter()
         .filter(|a| *a != up.axis)
         .fold(None::<Axis>, |best, a| match best {
-            Some(b) if horizontal[b as usize].abs() >= horizontal[a as usize].abs() => Some(b),
+            Some(b) if v[b as usize].abs() >= v[a as usize].abs() => Some(b),
             _ => Some(a),
         })
         .unwrap_or(Axis::X);
-    let x = signed(axis, horizontal[axis as usize] > 0.0);
+    signed(axis, v[axis as usize] > 0.0)
+}
+
+/// The frame of x axis `x` (horizontal, unit) and z up.
+fn frame_of(x: Vector3<f64>, up: Up) -> Rotation3<f64> {
+    let z = up.vector();
     let y = z.cross(&x);
-    Ok(Rotation3::from_matrix_unchecked(Matrix3::from_columns(&[
-        x, y, z,
-    ])))
+    Rotation3::from_matrix_unchecked(Matrix3::from_columns(&[x, y, z]))
+}
+
+/// The pelvis facing direction in every row of `trial`, from the markers
+/// it has: mid-PSIS (`RPSI`, `LPSI`; else `SACR`) to mid-ASIS (`RASI`,
+/// `LASI`); else the pelvis bone markers `PELO` to `PELA` (its x axis);
+/// `None` in a row missing one of them, or for the whole trial when it
+/// has neither set.
+pub fn facing(trial: &Trial) -> Option<Vec<Option<Vector3<f64>>>> {
+    let rows = trial.frames.len();
+    let get = |labels: &[&str]| -> Option<Vec<&[Option<Vector3<f64>>]>> {
+        labels.iter().map(|l| trial.marker(l)).collect()
+    };
+    let mean = |ms: &[&[Option<Vector3<f64>>]], r: usize| -> Option<Vector3<f64>> {
+        let mut sum = Vector3::zeros();
+        for m in ms {
+            sum += m[r]?;
+        }
+        Some(sum / ms.len() as f64)
+    };
+    let pair = |front: Vec<&[Option<Vector3<f64>>]>, back: Vec<&[Option<Vector3<f64>>]>| {
+        (0..rows)
+            .map(|r| Some(mean(&front, r)? - mean(&back, r)?))
+            .collect()
+    };
+    let asis = get(&["RASI", "LASI"]);
+    let psis = get(&["RPSI", "LPSI"]).or_else(|| get(&["SACR"]));
+    if let (Some(front), Some(back)) = (asis, psis) {
+        return Some(pair(front, back));
+    }
+    let (o, a) = (get(&["PELO"])?, get(&["PELA"])?);
+    Some(pair(a, o))
+}
+
+/// Vicon's progression frame (see the module documentation): from the
+/// walker's trajectory if it moves more than [`WALKING_PROGRESSION`]
+/// horizontally between its first and last present frames, else from
+/// `facing` (per row, lab coordinates) averaged over the middle 10 % of
+/// the rows (at least one), snapped to the nearest signed horizontal lab
+/// axis. Without `facing`, a walker that moves at least
+/// [`MIN_PROGRESSION`] still gives its axis ([`progression_frame`]).
+///
+/// ```
+/// use nalgebra::Vector3;
+/// use rotseq_mocap::frames::{Up, progression_rule};
+///
+/// // Standing still, facing 35 degrees off +X: the frame is +X's.
+/// let still = vec![Some(Vector3::new(0.0, 0.0, 900.0)); 10];
+/// let f = Vector3::new(35f64.to_radians().cos(), 35f64.to_radians().sin(), 0.0);
+/// let r = progression_rule(&still, Some(&vec![Some(f); 10]), Up::default()).unwrap();
+/// assert_eq!(r.matrix().column(0), Vector3::x());
+/// ```
+///
+/// # Errors
+/// [`ProgressionError`]: a static trial without facing rows in the middle
+/// 10 %, or whose mean facing is not horizontal; without `facing`, as
+/// [`progression_frame`].
+pub fn progression_rule(
+    walker: &[Option<Vector3<f64>>],
+    facing: Option<&[Option<Vector3<f64>>]>,
+    up: Up,
+) -> Result<Rotation3<f64>, ProgressionError> {
+    let z = up.vector();
+    let horizontal = |d: Vector3<f64>| d - z * z.dot(&d);
+    if let (Some(first), Some(last)) = (
+        walker.iter().flatten().next(),
+        walker.iter().flatten().next_back(),
+    ) {
+        let d = horizontal(last - first);
+        if d.norm() > WALKING_PROGRESSION {
+            return Ok(frame_of(snap(&d, up), up));
+        }
+    }
+    let Some(facing) = facing else {
+        return progression_frame(walker, up);
+    };
+    let n = facing.len();
+    let lo = (n as f64 * 0.45).floor() as usize;
+    let hi = ((n as f64 * 0.55).ceil() as usize).max(lo + 1).min(n);
+    let mut sum = Vector3::zeros();
+    let mut count = 0usize;
+    for f in facing[lo.min(n)..hi].iter().flatten() {
+        sum += horizontal(*f);
+        count += 1;
+    }
+    let mean = if count > 0 { sum / count as f64 } else { sum };
+    let size = mean.norm();
+    // `!(a > 0)` also refuses a NaN mean.
+    #[allow(clippy::neg_cmp_op_on_partial_ord)]
+    if !(size > 0.0) {
+        return Err(ProgressionError::NoFacing { rows: count });
+    }
+    Ok(frame_of(snap(&mean, up), up))
 }
 
 /// The joint angles of `segment` relative to `reference` in every row of
@@ -224,17 +349,46 @@ pub fn reference_and_segment(
         .map_err(FrameAnglesError::Trial)?;
     let r = match reference {
         Reference::Lab => Rotation3::identity(),
-        Reference::Progression => {
-            let origin = trial.marker(&segment.markers[0]).ok_or_else(|| {
-                FrameAnglesError::Trial(TrialAnglesError::NotInTrial {
-                    side: Side::Distal,
-                    label: segment.markers[0].clone(),
-                })
-            })?;
-            progression_frame(origin, up).map_err(FrameAnglesError::Progression)?
-        }
+        Reference::Progression => trial_progression(trial, up, segment)?,
     };
     Ok((vec![Some(r); distal.len()], distal))
+}
+
+/// The progression frame of `trial` ([`progression_rule`]): the walker is
+/// `LASI` when the trial has it, else `segment`'s origin; the facing
+/// direction is [`facing`]'s, else (a trial without pelvis markers) the
+/// segment's own x axis when its first two markers are O and the x axis
+/// point (four-marker segments).
+///
+/// # Errors
+/// The segment's origin not in the trial, or [`progression_rule`]'s.
+pub fn trial_progression(
+    trial: &Trial,
+    up: Up,
+    segment: &Segment,
+) -> Result<Rotation3<f64>, FrameAnglesError> {
+    let origin = trial.marker(&segment.markers[0]).ok_or_else(|| {
+        FrameAnglesError::Trial(TrialAnglesError::NotInTrial {
+            side: Side::Distal,
+            label: segment.markers[0].clone(),
+        })
+    })?;
+    let walker = trial.marker("LASI").unwrap_or(origin);
+    let own = || -> Option<Vec<Option<Vector3<f64>>>> {
+        if segment.construction != crate::segment::Construction::AxisPoints {
+            return None;
+        }
+        let x = trial.marker(&segment.markers[1])?;
+        Some(
+            origin
+                .iter()
+                .zip(x)
+                .map(|(o, x)| Some((*x)? - (*o)?))
+                .collect(),
+        )
+    };
+    let facing = facing(trial).or_else(own);
+    progression_rule(walker, facing.as_deref(), up).map_err(FrameAnglesError::Progression)
 }
 
 /// Why [`trial_angles_in`] refused a trial.

@@ -82,6 +82,7 @@ pub mod compare;
 pub mod frames;
 pub mod joint;
 pub mod markers;
+pub mod model;
 pub mod opensim;
 pub mod pipeline;
 pub mod presets;

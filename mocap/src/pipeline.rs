@@ -256,7 +256,7 @@ pub fn run_with_progress(
     } else {
         None
     };
-    Ok(JointResult {
+    let mut result = JointResult {
         convention: request.convention.clone(),
         degrees: request.degrees,
         continuous: request.continuous,
@@ -266,7 +266,12 @@ pub fn run_with_progress(
         decompositions,
         velocity,
         refused,
-    })
+        shift: [0.0; 3],
+    };
+    if request.continuous {
+        result.shift = result.continuous_shift();
+    }
+    Ok(result)
 }
 
 /// The twelve sequences ranked by their closest approach to gimbal lock
@@ -306,6 +311,11 @@ pub struct JointResult {
     pub velocity: Option<Vec<Option<JointVelocity>>>,
     /// The rows whose markers fixed no segment frame.
     pub refused: Vec<Refusal>,
+    /// Added to every continuous row's reported angles (in the unit): the
+    /// multiple of 360 degrees that puts the first present row into
+    /// (-180, 180], so a continuous series starts where the wrapped one
+    /// does. Zero without continuity.
+    pub shift: [f64; 3],
 }
 
 impl JointResult {
@@ -328,7 +338,7 @@ impl JointResult {
     /// then with velocity [`VELOCITY_COLUMNS`].
     pub fn columns(&self) -> Vec<String> {
         let mut c = vec!["frame".to_string(), "time".to_string()];
-        c.extend(self.convention.names.iter().cloned());
+        c.extend(self.convention.reported_names());
         c.push("lock".into());
         if self.velocity.is_some() {
             c.extend(VELOCITY_COLUMNS.map(String::from));
@@ -336,11 +346,33 @@ impl JointResult {
         c
     }
 
-    /// Row `row`'s angles as reported: signs applied, in the unit.
+    /// Row `row`'s angles as reported: the convention's mapping applied,
+    /// in the unit; wrapped into (-180, 180], or with continuity shifted
+    /// by [`shift`](Self::shift) and left unwrapped.
     pub fn angles(&self, row: usize) -> Option<[f64; 3]> {
-        self.decompositions[row]
-            .as_ref()
-            .map(|d| self.convention.report(&d.angles, self.degrees))
+        let (d, t) = (self.decompositions[row].as_ref()?, self.rotations[row]?);
+        let a = self
+            .convention
+            .report(&d.angles, &t, self.degrees, !self.continuous);
+        Some([0, 1, 2].map(|k| a[k] + self.shift[k]))
+    }
+
+    /// The shift of a continuous series: its first present row wrapped.
+    fn continuous_shift(&self) -> [f64; 3] {
+        let first = self
+            .decompositions
+            .iter()
+            .zip(&self.rotations)
+            .find_map(|(d, t)| Some((d.as_ref()?, (*t)?)));
+        match first {
+            Some((d, t)) => {
+                let c = &self.convention;
+                let wrapped = c.report(&d.angles, &t, self.degrees, true);
+                let raw = c.report(&d.angles, &t, self.degrees, false);
+                [0, 1, 2].map(|k| wrapped[k] - raw[k])
+            }
+            None => [0.0; 3],
+        }
     }
 
     /// Row `row`'s lock column: `none`, the lock case, or `missing`.
@@ -476,7 +508,7 @@ impl JointResult {
     /// [`JointError::OpenSimTimes`] when a row has no time.
     #[allow(clippy::type_complexity)]
     pub fn opensim_table(&self) -> Result<(Vec<String>, Vec<Vec<f64>>), JointError> {
-        let mut columns: Vec<String> = self.convention.names.to_vec();
+        let mut columns: Vec<String> = self.convention.reported_names().to_vec();
         if self.velocity.is_some() {
             columns.extend(VELOCITY_COLUMNS.map(String::from));
         }
@@ -512,7 +544,9 @@ impl JointResult {
     }
 
     /// Writes the JSON document: one object with `sequence`, `form`
-    /// (`frame-intrinsic`), `preset` (or null), `names`, `signs`, `unit`,
+    /// (`frame-intrinsic`), `preset` (or null), `names`, `signs` (with
+    /// `order`, `offsets` in degrees and `measure` when the convention is
+    /// more than signs), `unit`,
     /// `continuous`, `columns` (the CSV's) and `rows`, one object a line:
     /// `frame`, `time`, `angles` (as reported), `raw` (a1, a2, a3 before
     /// the signs, radians), `lock`, `T_c` (row-major, 9 numbers) and with
@@ -535,7 +569,20 @@ impl JointResult {
             out,
             ",\"names\":[{}],\"signs\":{},\"unit\":\"{}\",\"continuous\":{},\"columns\":[{}],\"rows\":[",
             names.join(","),
-            json_numbers(&c.signs),
+            if c.is_plain() {
+                json_numbers(&c.signs)
+            } else {
+                format!(
+                    "{},\"order\":{},\"offsets\":{},\"measure\":\"{}\"",
+                    json_numbers(&c.signs),
+                    json_numbers(&c.order.map(|k| k as f64)),
+                    json_numbers(&c.offsets),
+                    match c.measure {
+                        crate::presets::Measure::Decomposition => "decomposition",
+                        crate::presets::Measure::ZAxes => "z-axes",
+                    }
+                )
+            },
             self.unit(),
             self.continuous,
             self.columns()
@@ -579,7 +626,7 @@ impl JointResult {
 
 /// A JSON number: shortest round-trip digits, -0 as 0; null if not finite
 /// (JSON has no NaN).
-fn json_number(x: f64) -> String {
+pub(crate) fn json_number(x: f64) -> String {
     if x.is_finite() {
         format!("{}", x + 0.0)
     } else {
@@ -588,13 +635,13 @@ fn json_number(x: f64) -> String {
 }
 
 /// A JSON array of numbers.
-fn json_numbers(xs: &[f64]) -> String {
+pub(crate) fn json_numbers(xs: &[f64]) -> String {
     let cells: Vec<String> = xs.iter().map(|&x| json_number(x)).collect();
     format!("[{}]", cells.join(","))
 }
 
 /// A JSON string, with quotes, backslashes and control characters escaped.
-fn json_string(s: &str) -> String {
+pub(crate) fn json_string(s: &str) -> String {
     let mut out = String::with_capacity(s.len() + 2);
     out.push('"');
     for ch in s.chars() {

@@ -147,8 +147,76 @@ rotseq::sequence! {
     pub struct PigPelvis = YXZ(tilt, obliquity, rotation);
 }
 
+rotseq::sequence! {
+    /// Plug-in Gait ankle angles: foot (RFO/LFO) relative to tibia
+    /// (RTI/LTI), Y-X-Z. Reported as x = -a1 - 90 (dorsiflexion), y = a3
+    /// (inversion), z = a2 (rotation) on the right side (left: y, z
+    /// negated). Gimbal lock at a2 = +-90 degrees, outside the range of
+    /// motion.
+    pub struct PigAnkle = YXZ(dorsiflexion, rotation, inversion);
+}
+
+rotseq::sequence! {
+    /// Plug-in Gait absolute ankle angle: not a decomposition
+    /// ([`Measure::ZAxes`]); x = the angle between the tibia's and the
+    /// foot's z axes minus 90 degrees, y = z = 0. The sequence only gives
+    /// the lock column.
+    pub struct PigAbsAnkle = YXZ(abs_ankle, unused_y, unused_z);
+}
+
+rotseq::sequence! {
+    /// Plug-in Gait foot progression angles: the foot relative to the
+    /// progression frame, Y-X-Z; reported x = a1, y = -a3, z = a2 (the
+    /// foot progression angle) on the right side.
+    pub struct PigFootProgress = YXZ(tilt, progression, obliquity);
+}
+
+rotseq::sequence! {
+    /// Plug-in Gait thorax, head (relative to the progression frame) and
+    /// the tilt, obliquity and rotation of a segment relative to the lab's
+    /// walking direction, Y-X-Z.
+    pub struct PigSegment = YXZ(tilt, obliquity, rotation);
+}
+
+rotseq::sequence! {
+    /// Plug-in Gait neck (thorax relative to head) and spine (pelvis
+    /// relative to thorax) angles, Y-X-Z: the head or the thorax is the
+    /// proximal frame, as Vicon computes them.
+    pub struct PigSpine = YXZ(flexion, lateral_flexion, rotation);
+}
+
+rotseq::sequence! {
+    /// Plug-in Gait shoulder angles: humerus (RHU/LHU) relative to thorax
+    /// (TRX), X-Y-Z. Reported x = -a2 (flexion), y = 180 - a1
+    /// (abduction), z = a3 + 180 (rotation) on the right side. Gimbal lock
+    /// at a2 = +-90 degrees (flexion), reachable by a raised arm.
+    pub struct PigShoulder = XYZ(abduction, flexion, internal_rotation);
+}
+
+rotseq::sequence! {
+    /// Plug-in Gait elbow (radius relative to humerus) and wrist (hand
+    /// relative to radius) angles, Y-X-Z, reported as the knee's.
+    pub struct PigElbow = YXZ(flexion, abduction, rotation);
+}
+
+/// What a preset reports before its mapping: the decomposition of T_c, or
+/// another function of the two frames.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Measure {
+    /// a1, a2, a3 of T_c's decomposition in the preset's sequence.
+    Decomposition,
+    /// `[acos(z_dist . z_prox), 0, 0]`: the angle between the two
+    /// segments' z axes (T_c's (3, 3) entry is their dot product). Plug-in
+    /// Gait's absolute ankle angle.
+    ZAxes,
+}
+
 /// A joint-angle convention chosen at run time: the sequence, the names of
-/// the angles and the sign each is reported with.
+/// the angles and how each reported component comes from a1, a2, a3.
+///
+/// The reported component k is `signs[k] * a[order[k]] + offsets[k]`
+/// (offsets in degrees, converted for radians), wrapped into (-180, 180]
+/// degrees ((-pi, pi] radians): see [`map_angles`].
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Preset {
     /// The name on the command line: `hip`, `thoracohumeral`,
@@ -158,13 +226,20 @@ pub struct Preset {
     /// the [`Sequence::KIND`] of the preset's type.
     pub kind: SequenceKind,
     /// The names of a1, a2, a3 in order of application: the
-    /// [`Sequence::ANGLE_NAMES`] of the preset's type.
+    /// [`Sequence::ANGLE_NAMES`] of the preset's type. Reported component k
+    /// is named `angle_names[order[k]]`.
     pub angle_names: [&'static str; 3],
-    /// Multiplies a1, a2, a3 before they are reported: +1 for the ISB
-    /// presets (the recommendation's right-side signs); the Plug-in Gait
-    /// presets carry its clinical signs. A lock state is about the raw
-    /// decomposition and is unaffected.
+    /// Multiplies the angle a reported component comes from: +1 for the
+    /// ISB presets (the recommendation's right-side signs); the Plug-in
+    /// Gait presets carry its clinical signs. A lock state is about the
+    /// raw decomposition and is unaffected.
     pub signs: [f64; 3],
+    /// Which of a1, a2, a3 (0, 1, 2) reported component k comes from.
+    pub order: [usize; 3],
+    /// Added to reported component k, in degrees.
+    pub offsets: [f64; 3],
+    /// What a1, a2, a3 are.
+    pub measure: Measure,
     /// What the angles describe: distal segment relative to proximal.
     pub joint: &'static str,
     /// The reference the convention comes from.
@@ -177,7 +252,7 @@ const CARDAN_LOCK: &str = "a2 = +-90 degrees, outside the range of motion";
 const WU_2002: &str = "Wu et al. 2002, J. Biomech. 35:543-548 (ISB, part I: ankle, hip, spine)";
 const WU_2005: &str =
     "Wu et al. 2005, J. Biomech. 38:981-992 (ISB, part II: shoulder, elbow, wrist, hand)";
-const PIG: &str = "Vicon Plug-in Gait: Y-X-Z of the bone markers' axes x = A-O, y = L-O, z = P-O; validated against the c3d.org sample gait-pig-nz.c3d";
+const PIG: &str = "Vicon Plug-in Gait: the bone markers' axes x = A-O, y = L-O, z = P-O; validated against Vicon's outputs in tests/data (gait-pig-nz.c3d, pycgm-full-body)";
 
 /// An ISB row: sequence and angle names from `S`, signs +1.
 const fn isb<S: Sequence>(
@@ -191,35 +266,162 @@ const fn isb<S: Sequence>(
         kind: S::KIND,
         angle_names: S::ANGLE_NAMES,
         signs: [1.0; 3],
+        order: [0, 1, 2],
+        offsets: [0.0; 3],
+        measure: Measure::Decomposition,
         joint,
         reference,
         gimbal_lock,
     }
 }
 
-/// A Plug-in Gait row: sequence and angle names from `S` ([`PigHip`] or
-/// [`PigKnee`]), with the clinical signs of one side.
+/// A Plug-in Gait row without reordering or offsets: sequence and angle
+/// names from `S`, with the clinical signs of one side.
 const fn pig<S: Sequence>(name: &'static str, joint: &'static str, signs: [f64; 3]) -> Preset {
+    pig_mapped::<S>(name, joint, [0, 1, 2], signs, [0.0; 3])
+}
+
+/// A Plug-in Gait row with its whole mapping.
+const fn pig_mapped<S: Sequence>(
+    name: &'static str,
+    joint: &'static str,
+    order: [usize; 3],
+    signs: [f64; 3],
+    offsets: [f64; 3],
+) -> Preset {
     Preset {
         name,
         kind: S::KIND,
         angle_names: S::ANGLE_NAMES,
         signs,
+        order,
+        offsets,
+        measure: Measure::Decomposition,
         joint,
         reference: PIG,
         gimbal_lock: CARDAN_LOCK,
     }
 }
 
-/// The one sign rule of the reported angles: `signs` times `[a1, a2, a3]`
-/// (for a preset's signs, and for the request's convention).
-pub(crate) fn apply_signs(signs: &[f64; 3], angles: [f64; 3]) -> [f64; 3] {
-    [0, 1, 2].map(|i| signs[i] * angles[i])
+/// The left side of a Plug-in Gait row: y and z negated, offsets too.
+const fn left(p: Preset, name: &'static str, joint: &'static str) -> Preset {
+    Preset {
+        name,
+        joint,
+        signs: [p.signs[0], -p.signs[1], -p.signs[2]],
+        offsets: [p.offsets[0], -p.offsets[1], -p.offsets[2]],
+        ..p
+    }
+}
+
+const RIGHT_ANKLE: Preset = pig_mapped::<PigAnkle>(
+    "pig-right-ankle",
+    "right foot relative to tibia",
+    [0, 2, 1],
+    [-1.0, 1.0, 1.0],
+    [-90.0, 0.0, 0.0],
+);
+const RIGHT_ABS_ANKLE: Preset = Preset {
+    measure: Measure::ZAxes,
+    gimbal_lock: "none: the angle between the tibia's and the foot's z axes",
+    ..pig_mapped::<PigAbsAnkle>(
+        "pig-right-abs-ankle",
+        "right foot relative to tibia: angle between their z axes - 90",
+        [0, 1, 2],
+        [1.0, 1.0, 1.0],
+        [-90.0, 0.0, 0.0],
+    )
+};
+const RIGHT_FOOT_PROGRESSION: Preset = pig_mapped::<PigFootProgress>(
+    "pig-right-foot-progression",
+    "right foot relative to the walking direction (--proximal progression)",
+    [0, 2, 1],
+    [1.0, -1.0, 1.0],
+    [0.0; 3],
+);
+const RIGHT_THORAX: Preset = pig_mapped::<PigSegment>(
+    "pig-right-thorax",
+    "thorax relative to the walking direction (--proximal progression), right side's signs",
+    [0, 1, 2],
+    [1.0, 1.0, -1.0],
+    [180.0, 0.0, 180.0],
+);
+const RIGHT_HEAD: Preset = pig::<PigSegment>(
+    "pig-right-head",
+    "head relative to the walking direction (--proximal progression), right side's signs",
+    [-1.0, -1.0, 1.0],
+);
+const RIGHT_NECK: Preset = pig_mapped::<PigSpine>(
+    "pig-right-neck",
+    "thorax relative to head (the head proximal), right side's signs",
+    [0, 1, 2],
+    [-1.0, 1.0, -1.0],
+    [180.0, 0.0, 180.0],
+);
+const RIGHT_SPINE: Preset = pig_mapped::<PigSpine>(
+    "pig-right-spine",
+    "pelvis relative to thorax (the thorax proximal), right side's signs",
+    [0, 1, 2],
+    [1.0, 1.0, 1.0],
+    [180.0, 0.0, 180.0],
+);
+const RIGHT_SHOULDER: Preset = Preset {
+    gimbal_lock: "a2 = +-90 degrees: shoulder flexion of 90 degrees",
+    ..pig_mapped::<PigShoulder>(
+        "pig-right-shoulder",
+        "right humerus relative to thorax",
+        [1, 0, 2],
+        [-1.0, -1.0, 1.0],
+        [0.0, 180.0, 180.0],
+    )
+};
+const RIGHT_ELBOW: Preset = pig::<PigElbow>(
+    "pig-right-elbow",
+    "right radius relative to humerus",
+    [1.0, 1.0, 1.0],
+);
+const RIGHT_WRIST: Preset = pig::<PigElbow>(
+    "pig-right-wrist",
+    "right hand relative to radius",
+    [1.0, 1.0, 1.0],
+);
+
+/// Wraps `v` into (-half, half].
+fn wrap(v: f64, half: f64) -> f64 {
+    if v > -half && v <= half {
+        v
+    } else {
+        v - 2.0 * half * ((v - half) / (2.0 * half)).ceil()
+    }
+}
+
+/// The one rule of the reported angles: component k =
+/// `signs[k] * angles[order[k]] + offsets[k]` (offsets in degrees, in
+/// radians when not `degrees`), wrapped into (-180, 180] degrees
+/// ((-pi, pi]) when `wrapped`. `angles` are in the unit `degrees` says.
+pub fn map_angles(
+    signs: &[f64; 3],
+    order: &[usize; 3],
+    offsets: &[f64; 3],
+    angles: [f64; 3],
+    degrees: bool,
+    wrapped: bool,
+) -> [f64; 3] {
+    let half = if degrees { 180.0 } else { std::f64::consts::PI };
+    [0, 1, 2].map(|k| {
+        let offset = if degrees {
+            offsets[k]
+        } else {
+            offsets[k].to_radians()
+        };
+        let v = signs[k] * angles[order[k]] + offset;
+        if wrapped { wrap(v, half) } else { v }
+    })
 }
 
 impl Preset {
-    /// Every preset, ISB first.
-    pub const ALL: [Preset; 16] = [
+    /// Every preset, ISB first, then Plug-in Gait's (right, then left).
+    pub const ALL: [Preset; 36] = [
         isb::<IsbHip>("hip", "thigh relative to pelvis", WU_2002, CARDAN_LOCK),
         isb::<IsbKnee>(
             "knee",
@@ -290,6 +492,62 @@ impl Preset {
             "pelvis relative to the walking direction (--proximal progression), left side's signs",
             [1.0, 1.0, -1.0],
         ),
+        RIGHT_ANKLE,
+        left(RIGHT_ANKLE, "pig-left-ankle", "left foot relative to tibia"),
+        RIGHT_ABS_ANKLE,
+        left(
+            RIGHT_ABS_ANKLE,
+            "pig-left-abs-ankle",
+            "left foot relative to tibia: angle between their z axes - 90",
+        ),
+        RIGHT_FOOT_PROGRESSION,
+        left(
+            RIGHT_FOOT_PROGRESSION,
+            "pig-left-foot-progression",
+            "left foot relative to the walking direction (--proximal progression)",
+        ),
+        RIGHT_THORAX,
+        left(
+            RIGHT_THORAX,
+            "pig-left-thorax",
+            "thorax relative to the walking direction (--proximal progression), left side's signs",
+        ),
+        RIGHT_HEAD,
+        left(
+            RIGHT_HEAD,
+            "pig-left-head",
+            "head relative to the walking direction (--proximal progression), left side's signs",
+        ),
+        RIGHT_NECK,
+        left(
+            RIGHT_NECK,
+            "pig-left-neck",
+            "thorax relative to head (the head proximal), left side's signs",
+        ),
+        RIGHT_SPINE,
+        left(
+            RIGHT_SPINE,
+            "pig-left-spine",
+            "pelvis relative to thorax (the thorax proximal), left side's signs",
+        ),
+        RIGHT_SHOULDER,
+        left(
+            RIGHT_SHOULDER,
+            "pig-left-shoulder",
+            "left humerus relative to thorax",
+        ),
+        RIGHT_ELBOW,
+        left(
+            RIGHT_ELBOW,
+            "pig-left-elbow",
+            "left radius relative to humerus",
+        ),
+        RIGHT_WRIST,
+        left(
+            RIGHT_WRIST,
+            "pig-left-wrist",
+            "left hand relative to radius",
+        ),
     ];
 
     /// The preset called `name` (any case).
@@ -309,9 +567,40 @@ impl Preset {
             .find(|p| p.name.eq_ignore_ascii_case(name))
     }
 
-    /// The reported angles: `signs` applied to `[a1, a2, a3]`.
+    /// The reported angles of `[a1, a2, a3]` in degrees ([`map_angles`],
+    /// wrapped), in degrees.
     pub fn apply_signs(&self, angles: [f64; 3]) -> [f64; 3] {
-        apply_signs(&self.signs, angles)
+        map_angles(&self.signs, &self.order, &self.offsets, angles, true, true)
+    }
+
+    /// The names of the reported components, in reported order.
+    pub fn reported_names(&self) -> [&'static str; 3] {
+        self.order.map(|k| self.angle_names[k])
+    }
+
+    /// How the reported components come from a1, a2, a3, as the help
+    /// prints it (`-a1 - 90, a3, a2`); `None` for a plain decomposition
+    /// with signs +1.
+    pub fn mapping_text(&self) -> Option<String> {
+        if self.signs == [1.0; 3]
+            && self.order == [0, 1, 2]
+            && self.offsets == [0.0; 3]
+            && self.measure == Measure::Decomposition
+        {
+            return None;
+        }
+        let parts = [0, 1, 2].map(|k| {
+            let sign = if self.signs[k] < 0.0 { "-" } else { "" };
+            let mut s = format!("{sign}a{}", self.order[k] + 1);
+            let o = self.offsets[k];
+            if o > 0.0 {
+                s.push_str(&format!(" + {o}"));
+            } else if o < 0.0 {
+                s.push_str(&format!(" - {}", -o));
+            }
+            s
+        });
+        Some(parts.join(", "))
     }
 }
 

@@ -8,7 +8,7 @@
 //! the caller's own spelling ([`ArgNames`]).
 
 use crate::frames::Reference;
-use crate::presets::Preset;
+use crate::presets::{Measure, Preset};
 use crate::segment::{Construction, DefinitionError, check_definition};
 use crate::trial::{Segment, Side};
 use rotseq::{Axis, ParseSequenceError, SequenceKind};
@@ -299,15 +299,23 @@ pub fn parse_segment(side: Side, markers: &str, axes: Option<&str>) -> Result<Se
 
 /// What the angles are called and how they are reported: the sequence
 /// T_c is decomposed in (frame/intrinsic), the names of a1, a2, a3 and
-/// the sign each is reported with.
+/// how each reported component comes from them
+/// ([`crate::presets::map_angles`]).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Convention {
     /// The sequence.
     pub kind: SequenceKind,
-    /// Names of a1, a2, a3 (the column names).
+    /// Names of a1, a2, a3 (the column names, in reported order by
+    /// [`Convention::order`]).
     pub names: [String; 3],
-    /// Multiplies a1, a2, a3 before they are reported.
+    /// Multiplies the angle a reported component comes from.
     pub signs: [f64; 3],
+    /// Which of a1, a2, a3 each reported component comes from.
+    pub order: [usize; 3],
+    /// Added to each reported component, degrees.
+    pub offsets: [f64; 3],
+    /// What a1, a2, a3 are.
+    pub measure: Measure,
     /// The preset the convention comes from, if any.
     pub preset: Option<Preset>,
 }
@@ -348,6 +356,9 @@ impl Convention {
             kind: p.kind,
             names: p.angle_names.map(str::to_string),
             signs: p.signs,
+            order: p.order,
+            offsets: p.offsets,
+            measure: p.measure,
             preset: Some(p),
         }
     }
@@ -358,6 +369,9 @@ impl Convention {
             kind,
             names: ["a1", "a2", "a3"].map(str::to_string),
             signs: [1.0; 3],
+            order: [0, 1, 2],
+            offsets: [0.0; 3],
+            measure: Measure::Decomposition,
             preset: None,
         }
     }
@@ -394,15 +408,46 @@ impl Convention {
         }
     }
 
-    /// The reported angles of raw `[a1, a2, a3]` (radians): in degrees
-    /// when `degrees`, then multiplied by the signs.
-    pub fn report(&self, angles: &rotseq::Angles<f64>, degrees: bool) -> [f64; 3] {
-        let raw = if degrees {
-            angles.to_degrees()
-        } else {
-            angles.to_array()
+    /// The names of the reported components, in reported order.
+    pub fn reported_names(&self) -> [String; 3] {
+        self.order.map(|k| self.names[k].clone())
+    }
+
+    /// Whether the reported components are a1, a2, a3 with signs alone.
+    pub fn is_plain(&self) -> bool {
+        self.order == [0, 1, 2]
+            && self.offsets == [0.0; 3]
+            && self.measure == Measure::Decomposition
+    }
+
+    /// The reported angles of raw `[a1, a2, a3]` (radians) and T_c
+    /// (row-major; [`Measure::ZAxes`] reads its (3, 3) entry): in degrees
+    /// when `degrees`, then mapped ([`crate::presets::map_angles`]),
+    /// wrapped into (-180, 180] when `wrapped`.
+    pub fn report(
+        &self,
+        angles: &rotseq::Angles<f64>,
+        t_c: &[[f64; 3]; 3],
+        degrees: bool,
+        wrapped: bool,
+    ) -> [f64; 3] {
+        let raw = match self.measure {
+            Measure::Decomposition => angles.to_array(),
+            Measure::ZAxes => [t_c[2][2].clamp(-1.0, 1.0).acos(), 0.0, 0.0],
         };
-        crate::presets::apply_signs(&self.signs, raw)
+        let raw = if degrees {
+            raw.map(f64::to_degrees)
+        } else {
+            raw
+        };
+        crate::presets::map_angles(
+            &self.signs,
+            &self.order,
+            &self.offsets,
+            raw,
+            degrees,
+            wrapped,
+        )
     }
 }
 
@@ -504,7 +549,19 @@ mod tests {
         let c = Convention::parse(Some("PIG-right-hip"), Some("XYZ")).unwrap();
         assert_eq!(c.preset.unwrap().name, "pig-right-hip");
         let a = rotseq::Angles::new(0.5, -0.25, 1.0);
-        assert_eq!(c.report(&a, false), [-0.5, -0.25, 1.0]);
+        let i = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
+        assert_eq!(c.report(&a, &i, false, true), [-0.5, -0.25, 1.0]);
+        // The ankle: x = -a1 - 90, y = a3, z = a2, wrapped into (-180, 180].
+        let c = Convention::parse(Some("pig-right-ankle"), None).unwrap();
+        let a = rotseq::Angles::new(100f64.to_radians(), 0.25, -0.5);
+        let r = c.report(&a, &i, true, true);
+        assert!((r[0] - 170.0).abs() < 1e-12, "{r:?}");
+        assert_eq!([r[1], r[2]], [-0.5f64.to_degrees(), 0.25f64.to_degrees()]);
+        assert!((c.report(&a, &i, true, false)[0] + 190.0).abs() < 1e-12);
+        assert_eq!(
+            c.reported_names(),
+            ["dorsiflexion", "inversion", "rotation"]
+        );
         assert!(
             Convention::parse(Some("nosuch"), None)
                 .unwrap_err()
