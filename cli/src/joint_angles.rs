@@ -11,8 +11,10 @@ use crate::output::Outputs;
 use crate::plot;
 use clap::{Args, ValueEnum};
 use rotseq_mocap::markers::{self, MarkerError, Trial};
+use rotseq_mocap::model::{self, ModelResult};
 use rotseq_mocap::opensim::OpenSimKind;
 use rotseq_mocap::pipeline::{self, JointError, JointResult};
+use rotseq_mocap::presets::Measure;
 use rotseq_mocap::request::{ArgNames, Convention, JointRequest, Proximal, parse_segment};
 use rotseq_mocap::trial::{Segment, Side};
 use rotseq_mocap::{Preset, frames::Reference};
@@ -71,7 +73,16 @@ differences of R_prox^T R_dist) in distal and proximal coordinates;
 --proximal lab or progression measures the distal segment against the lab
 axes or the walking direction (Plug-in Gait's pelvis angles);
 --compare-sequences prints, instead of the CSV, the 12 sequences ranked by
-their closest approach to gimbal lock over the trial (a Markdown table).";
+their closest approach to gimbal lock over the trial (a Markdown table).
+
+Model: --model plug-in-gait (no --proximal/--distal) writes every Vicon
+Plug-in Gait angle output whose segments' bone markers (<SEG>O, <SEG>A,
+<SEG>L, <SEG>P) are in FILE, as columns `frame,time,<NAME>_x,<NAME>_y,
+<NAME>_z,...` with Vicon's names in Vicon's order (LHipAngles, RHipAngles,
+..., RHeadAngles), each computed with its pig-* preset; an output whose
+segments are absent is left out and named on stderr, a frame missing a
+marker leaves that output's cells empty. --plot draws the report page: a
+panel per joint and plane, left and right overlaid (docs/JOINT_ANGLES.md).";
 
 /// The marker lists, after the options (the presets follow: [`after_help`]).
 const SEGMENTS_HELP: &str = "\
@@ -96,7 +107,10 @@ Example (the right hip of the c3d.org Plug-in Gait sample, equal to Vicon's
 RHipAngles):
   rotseq joint-angles tests/data/c3d-org-sample03/gait-pig-nz.c3d \\
     --preset pig-right-hip --proximal PELO,PELA,PELL,PELP \\
-    --distal RFEO,RFEA,RFEL,RFEP --degrees --plot right-hip.svg";
+    --distal RFEO,RFEA,RFEL,RFEP --degrees --plot right-hip.svg
+Every Plug-in Gait output of a full-body trial, with its report page:
+  rotseq joint-angles tests/data/pycgm-full-body/static-trial.c3d \\
+    --model plug-in-gait --degrees --output angles.csv --plot report.svg";
 
 /// What `joint-angles --help` shows after the options: the segments, every
 /// preset of [`Preset::ALL`] (generated, so the list cannot fall behind the
@@ -114,12 +128,12 @@ pub fn after_help() -> String {
             // Euler sequences lock where sin a2 = 0.
             let _ = write!(help, "; locks at {} = 0 or 180", p.angle_names[1]);
         }
-        if p.signs != [1.0; 3] {
-            let signed = [0, 1, 2].map(|i| {
-                let sign = if p.signs[i] < 0.0 { "-" } else { "" };
-                format!("{sign}a{}", i + 1)
-            });
-            let _ = write!(help, "; reports {}", signed.join(", "));
+        if let Some(mapping) = p.mapping_text() {
+            let what = match p.measure {
+                Measure::Decomposition => "",
+                Measure::ZAxes => " with a1 the angle between the z axes",
+            };
+            let _ = write!(help, "; reports {mapping}{what}");
         }
         help.push('\n');
     }
@@ -138,7 +152,7 @@ pub struct JointAnglesArgs {
     #[arg(
         long,
         value_name = "SEQ",
-        required_unless_present_any = ["preset", "compare_sequences"],
+        required_unless_present_any = ["preset", "compare_sequences", "model"],
         conflicts_with = "preset"
     )]
     sequence: Option<String>,
@@ -146,11 +160,19 @@ pub struct JointAnglesArgs {
     #[arg(long, value_name = "NAME")]
     preset: Option<String>,
     /// Proximal segment markers: O,X,Y,Z (four) or O,A,P (three, with --proximal-axes); or `lab`, or `progression` (the walking direction)
-    #[arg(long, value_name = "MARKERS")]
-    proximal: String,
+    #[arg(long, value_name = "MARKERS", required_unless_present = "model")]
+    proximal: Option<String>,
     /// Distal segment markers: O,X,Y,Z (four) or O,A,P (three, with --distal-axes)
-    #[arg(long, value_name = "MARKERS")]
-    distal: String,
+    #[arg(long, value_name = "MARKERS", required_unless_present = "model")]
+    distal: Option<String>,
+    /// Every output of a model instead of one joint: plug-in-gait (Vicon's 26 angle outputs, from the bone markers)
+    #[arg(
+        long,
+        value_enum,
+        value_name = "MODEL",
+        conflicts_with_all = ["preset", "sequence", "proximal", "distal", "proximal_axes", "distal_axes", "compare_sequences", "velocity", "plot_velocity", "strict"]
+    )]
+    model: Option<Model>,
     /// Three-marker proximal segment: the axis through A and the second axis of P's plane
     #[arg(long, value_name = "AXIS,PLANE")]
     proximal_axes: Option<String>,
@@ -193,6 +215,13 @@ pub struct JointAnglesArgs {
     /// A frame whose markers fix no segment frame is an error (exit 1), not a `missing` row
     #[arg(long)]
     strict: bool,
+}
+
+/// A model of `--model`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum Model {
+    /// Vicon's Plug-in Gait: its 26 angle outputs
+    PlugInGait,
 }
 
 /// What the angles are written as.
@@ -277,6 +306,8 @@ fn joint_failure(e: JointError) -> Failure {
 pub(crate) enum Job {
     /// The joint angles of the request.
     Angles(Box<JointRequest>),
+    /// `--model plug-in-gait`.
+    Model,
     /// `--compare-sequences`.
     Compare {
         /// The proximal side.
@@ -291,6 +322,7 @@ impl Job {
     fn markers(&self) -> Vec<String> {
         match self {
             Job::Angles(r) => r.markers(),
+            Job::Model => model::labels(),
             Job::Compare { proximal, distal } => proximal
                 .markers()
                 .iter()
@@ -304,6 +336,9 @@ impl Job {
 /// The arguments as a [`Job`]: the convention (unknown presets and bad
 /// sequences first), then the proximal side, then the distal segment.
 pub(crate) fn job(args: &JointAnglesArgs) -> Result<Job, Failure> {
+    if args.model.is_some() {
+        return Ok(Job::Model);
+    }
     let convention = match (args.compare_sequences, &args.preset, &args.sequence) {
         // The comparison needs no sequence; one given is checked all the same.
         (true, None, None) => None,
@@ -313,9 +348,15 @@ pub(crate) fn job(args: &JointAnglesArgs) -> Result<Job, Failure> {
         ),
     };
     let spec = |e: rotseq_mocap::request::SpecError| usage(e.message(&CLI_NAMES));
-    let proximal = Proximal::parse(&args.proximal, args.proximal_axes.as_deref()).map_err(spec)?;
-    let distal =
-        parse_segment(Side::Distal, &args.distal, args.distal_axes.as_deref()).map_err(spec)?;
+    // clap requires both without --model.
+    let required = |flag: &str| usage(format!("{flag} is required (or --model)"));
+    let proximal = args
+        .proximal
+        .as_deref()
+        .ok_or_else(|| required("--proximal"))?;
+    let distal = args.distal.as_deref().ok_or_else(|| required("--distal"))?;
+    let proximal = Proximal::parse(proximal, args.proximal_axes.as_deref()).map_err(spec)?;
+    let distal = parse_segment(Side::Distal, distal, args.distal_axes.as_deref()).map_err(spec)?;
     Ok(match convention {
         Some(convention) if !args.compare_sequences => Job::Angles(Box::new(JointRequest {
             degrees: args.degrees,
@@ -384,7 +425,17 @@ fn load_trial(
     wanted: &[String],
     log: &mut dyn FnMut(String),
 ) -> Result<Trial, Failure> {
-    let e = match markers::load(file, wanted, args.rate) {
+    partial_or_fail(args, markers::load(file, wanted, args.rate), log)
+}
+
+/// A read trial, or with --allow-partial the frames of a truncated one
+/// (with a warning pushed to `log`), or the failure.
+fn partial_or_fail(
+    args: &JointAnglesArgs,
+    read: Result<Trial, MarkerError>,
+    log: &mut dyn FnMut(String),
+) -> Result<Trial, Failure> {
+    let e = match read {
         Ok(t) => return Ok(t),
         Err(e) => e,
     };
@@ -403,6 +454,176 @@ fn load_trial(
         ))),
         _ => Err(failed(msg)),
     }
+}
+
+/// Reads the trial for the model: a C3D file whole; a CSV or TRC with
+/// those of the model's labels it has (a label it lacks is dropped and the
+/// file read again: the outputs that need it are left out later).
+fn load_model_trial(
+    args: &JointAnglesArgs,
+    file: &Path,
+    log: &mut dyn FnMut(String),
+) -> Result<Trial, Failure> {
+    match markers::read_all(file) {
+        Err(MarkerError::NotC3d { .. }) => {}
+        read => return partial_or_fail(args, read.map(|all| all.trial), log),
+    }
+    let mut wanted = model::labels();
+    loop {
+        match markers::load(file, &wanted, args.rate) {
+            Err(MarkerError::UnknownLabel { label, .. }) if wanted.contains(&label) => {
+                wanted.retain(|l| *l != label);
+            }
+            read => return partial_or_fail(args, read, log),
+        }
+    }
+}
+
+/// `--model plug-in-gait`: every output the trial has, in the format,
+/// and with --plot the report page.
+fn write_model(
+    args: &JointAnglesArgs,
+    file: &Path,
+    to: &Destinations<'_>,
+    outputs: Outputs,
+    log: &mut dyn FnMut(String),
+) -> Result<(), Failure> {
+    let trial = load_model_trial(args, file, log)?;
+    if trial.frames.is_empty() {
+        return Err(failed("the trial has no frames; nothing written".into()));
+    }
+    let result = model::run(&trial, args.degrees, args.continuous);
+    for line in result.summary() {
+        log(line);
+    }
+    if result.outputs.is_empty() {
+        return Err(failed(
+            "no Plug-in Gait output: the trial has the bone markers of none of its segments; nothing written".into(),
+        ));
+    }
+    let any = result
+        .outputs
+        .iter()
+        .any(|c| (0..c.result.len()).any(|r| c.result.angles(r).is_some()));
+    if !any {
+        return Err(failed(format!(
+            "no frame yields an angle: all {} frame(s) are missing a marker of every output; nothing written",
+            result.len()
+        )));
+    }
+    let mut bytes = Vec::new();
+    let table = match to.format {
+        Format::Csv => None,
+        Format::Json => {
+            result
+                .write_json(&mut bytes)
+                .map_err(|e| failed(e.to_string()))?;
+            Some(bytes)
+        }
+        Format::Mot | Format::Sto => {
+            let kind = if to.format == Format::Mot {
+                OpenSimKind::Mot
+            } else {
+                OpenSimKind::Sto
+            };
+            result
+                .write_opensim(&mut bytes, kind, &table_name(file))
+                .map_err(|e| failed(e.to_string()))?;
+            Some(bytes)
+        }
+    };
+    let mut plot_svg = None;
+    if let Some(path) = to.plot {
+        let svg = report_plot(file, &result)
+            .map_err(|e| failed(format!("drawing {}: {e}", path.display())))?;
+        plot_svg = Some(svg);
+    }
+    outputs
+        .commit(|_, flag, w| match flag {
+            "--output" => match &table {
+                Some(bytes) => w.write_all(bytes),
+                None => result.write_csv(w),
+            },
+            "--plot" => svg_bytes(w, &plot_svg),
+            other => Err(io::Error::other(format!("no content for {other}"))),
+        })
+        .map_err(failed)
+}
+
+/// The joints of the report page, top to bottom (the order of clinical
+/// gait reports), by Vicon's names without the side and the suffix.
+const REPORT_JOINTS: [&str; 13] = [
+    "Pelvis",
+    "Hip",
+    "Knee",
+    "Ankle",
+    "FootProgress",
+    "AbsAnkle",
+    "Thorax",
+    "Spine",
+    "Neck",
+    "Head",
+    "Shoulder",
+    "Elbow",
+    "Wrist",
+];
+
+/// `--model --plot`: the report page of the outputs computed.
+fn report_plot(file: &Path, result: &ModelResult) -> Result<String, String> {
+    let n = result.len();
+    let x_is_time = result.times.iter().all(Option::is_some);
+    let x: Vec<f64> = (0..n)
+        .map(|i| match result.times[i] {
+            Some(t) if x_is_time => t,
+            _ if n > 1 => 100.0 * i as f64 / (n - 1) as f64,
+            _ => 0.0,
+        })
+        .collect();
+    let side = |prefix: &str, joint: &str| {
+        result.outputs.iter().find(|c| {
+            let name = c.output.name;
+            name.strip_prefix(prefix)
+                .and_then(|rest| rest.strip_prefix(joint))
+                .is_some_and(|rest| rest == "Angles" || rest == "Angle")
+        })
+    };
+    let joints = REPORT_JOINTS
+        .iter()
+        .filter_map(|joint| {
+            let (l, r) = (side("L", joint), side("R", joint));
+            let any = l.or(r)?;
+            let rows = |c: Option<&model::Computed>| {
+                c.map(|c| (0..n).map(|i| c.result.angles(i)).collect())
+            };
+            let name = match *joint {
+                "FootProgress" => "Foot progression",
+                "AbsAnkle" => "Absolute ankle",
+                other => other,
+            };
+            Some(plot::ReportJoint {
+                name: name.to_string(),
+                x_only: any.output.preset().measure == Measure::ZAxes,
+                left: rows(l),
+                right: rows(r),
+            })
+        })
+        .collect();
+    let continuous = if result.continuous {
+        " (continuous)"
+    } else {
+        ""
+    };
+    plot::report_svg(&plot::Report {
+        title: format!(
+            "Plug-in Gait angles, {}{continuous}: {} output(s)",
+            file_label(file),
+            result.outputs.len()
+        ),
+        unit: if result.degrees { "degrees" } else { "radians" },
+        x,
+        x_is_time,
+        joints,
+    })
 }
 
 /// The OpenSim table's name (its first line): the input's stem where the
@@ -464,13 +685,15 @@ pub(crate) fn run_file(
         }
     }
     let outputs = Outputs::prepare(Some(file), &requests).map_err(failed)?;
-    let trial = load_trial(args, file, &job.markers(), log)?;
     let request = match job {
         Job::Angles(r) => r,
+        Job::Model => return write_model(args, file, to, outputs, log),
         Job::Compare { proximal, distal } => {
+            let trial = load_trial(args, file, &job.markers(), log)?;
             return write_comparison(file, to, outputs, &trial, proximal, distal);
         }
     };
+    let trial = load_trial(args, file, &job.markers(), log)?;
     let progress = Progress::new(trial.frames.len(), to.progress);
     let result = pipeline::run_with_progress(&trial, request, |row| progress.tick(row));
     progress.finish();
@@ -756,13 +979,18 @@ mod tests {
     #[test]
     fn help_lists_every_preset() {
         let help = after_help();
+        let width = Preset::ALL.iter().map(|p| p.name.len()).max().unwrap();
         for p in Preset::ALL {
-            let row = format!("  {:16}  {}  {}", p.name, p.kind, p.joint);
+            let row = format!("  {:width$}  {}  {}", p.name, p.kind, p.joint);
             assert!(help.contains(&row), "{row}");
         }
         assert!(help.contains(
-            "pig-left-hip      YXZ  left thigh relative to pelvis; reports -a1, -a2, -a3"
+            "pig-left-hip                YXZ  left thigh relative to pelvis; reports -a1, -a2, -a3\n"
         ));
+        assert!(help.contains(
+            "pig-right-ankle             YXZ  right foot relative to tibia; reports -a1 - 90, a3, a2\n"
+        ));
+        assert!(help.contains("pig-left-shoulder           XYZ  left humerus relative to thorax; reports -a2, a1 - 180, -a3 - 180\n"));
     }
 
     #[test]

@@ -404,3 +404,137 @@ mod tests {
         assert!(self::svg(&empty).is_ok());
     }
 }
+
+/// `--model plug-in-gait --plot`: the whole trial on one page.
+pub struct Report {
+    /// The caption.
+    pub title: String,
+    /// `degrees` or `radians`.
+    pub unit: &'static str,
+    /// The x value of each row: time in seconds, or percent of the trial.
+    pub x: Vec<f64>,
+    /// Whether `x` is time (else percent of the trial).
+    pub x_is_time: bool,
+    /// One row of panels per joint, top to bottom.
+    pub joints: Vec<ReportJoint>,
+}
+
+/// A joint's row of the report: its left and right outputs (x, y, z per
+/// row of the trial, `None` where missing), either absent from the trial.
+pub struct ReportJoint {
+    /// `Hip`, `Knee`, ...
+    pub name: String,
+    /// Only the sagittal panel (an output with x only).
+    pub x_only: bool,
+    /// The left output.
+    pub left: Option<Vec<Option<[f64; 3]>>>,
+    /// The right output.
+    pub right: Option<Vec<Option<[f64; 3]>>>,
+}
+
+/// The clinical colours of gait reports: left red, right green.
+const LEFT: RGBColor = RGBColor(0xd6, 0x27, 0x28);
+const RIGHT: RGBColor = RGBColor(0x2c, 0xa0, 0x2c);
+/// The columns of the report: Vicon's x, y, z.
+const PLANES: [&str; 3] = ["sagittal (x)", "frontal (y)", "transverse (z)"];
+
+/// The report page as SVG text: a panel per joint and plane, left and
+/// right overlaid.
+pub fn report_svg(r: &Report) -> Result<String, String> {
+    let mut out = String::new();
+    draw_report(r, &mut out).map_err(|e| e.to_string())?;
+    Ok(out)
+}
+
+fn draw_report(r: &Report, out: &mut String) -> Result<(), Box<dyn std::error::Error>> {
+    const PANEL_W: u32 = 400;
+    const PANEL_H: u32 = 190;
+    const HEAD: u32 = 70;
+    let rows = r.joints.len().max(1);
+    let size = (3 * PANEL_W, HEAD + rows as u32 * PANEL_H);
+    let root = SVGBackend::with_string(out, size).into_drawing_area();
+    root.fill(&WHITE)?;
+    let (head, body) = root.split_vertically(HEAD);
+    head.draw(&Text::new(
+        r.title.clone(),
+        (16, 12),
+        ("sans-serif", 20).into_font(),
+    ))?;
+    for (i, (label, colour)) in [("left", LEFT), ("right", RIGHT)].iter().enumerate() {
+        let x = 16 + 110 * i as i32;
+        head.draw(&PathElement::new(
+            [(x, 50), (x + 28, 50)],
+            colour.stroke_width(3),
+        ))?;
+        head.draw(&Text::new(
+            label.to_string(),
+            (x + 34, 43),
+            ("sans-serif", 15).into_font(),
+        ))?;
+    }
+    let n = r.x.len();
+    let (x0, x1) = extent(r.x.iter().copied()).unwrap_or((0.0, 0.0));
+    let (xlo, xhi) = axis_range(x0, x1, 0.0, 0.0, 0.5);
+    let panels = body.split_evenly((rows, 3));
+    for (j, joint) in r.joints.iter().enumerate() {
+        for k in 0..3 {
+            let area = &panels[j * 3 + k];
+            if joint.x_only && k > 0 {
+                continue;
+            }
+            let series: Vec<(&Vec<Option<[f64; 3]>>, RGBColor)> =
+                [(&joint.left, LEFT), (&joint.right, RIGHT)]
+                    .into_iter()
+                    .filter_map(|(s, c)| s.as_ref().map(|s| (s, c)))
+                    .collect();
+            let values = series
+                .iter()
+                .flat_map(|(s, _)| s.iter().flatten().map(move |v| v[k]));
+            let (y0, y1) = extent(values).unwrap_or((-1.0, 1.0));
+            // At least 2 degrees tall: a joint held still (a hinge's other
+            // two angles) is a flat line, not its noise blown up.
+            let least = if r.unit == "degrees" {
+                2.0
+            } else {
+                2f64.to_radians()
+            };
+            let (y0, y1) = if y1 - y0 < least {
+                let mid = y0 / 2.0 + y1 / 2.0;
+                (mid - least / 2.0, mid + least / 2.0)
+            } else {
+                (y0, y1)
+            };
+            let (y0, y1) = axis_range(y0, y1, 0.08, 0.08, 1.0);
+            let cx = |x: f64| x.clamp(xlo, xhi);
+            let cy = |y: f64| y.clamp(y0, y1);
+            let mut chart = ChartBuilder::on(area)
+                .caption(format!("{} {}", joint.name, PLANES[k]), ("sans-serif", 15))
+                .margin(6)
+                .x_label_area_size(30)
+                .y_label_area_size(46)
+                .build_cartesian_2d(xlo..xhi, y0..y1)?;
+            chart
+                .configure_mesh()
+                .x_desc(if r.x_is_time {
+                    "time (s)"
+                } else {
+                    "% of trial"
+                })
+                .y_desc(if r.unit == "degrees" { "deg" } else { "rad" })
+                .x_labels(6)
+                .y_labels(5)
+                .max_light_lines(0)
+                .label_style(("sans-serif", 11))
+                .axis_desc_style(("sans-serif", 11))
+                .draw()?;
+            for (s, colour) in &series {
+                for (a, b) in runs(n.min(s.len()), |i| s[i].is_some()) {
+                    let points = (a..=b).filter_map(|i| s[i].map(|v| (cx(r.x[i]), cy(v[k]))));
+                    chart.draw_series(LineSeries::new(points, colour.stroke_width(2)))?;
+                }
+            }
+        }
+    }
+    root.present()?;
+    Ok(())
+}
