@@ -449,4 +449,36 @@ mod tests {
         let e = progression_frame(&[p(0.0, 0.0), p(f64::NAN, 0.0)], Up::default()).unwrap_err();
         assert!(matches!(e, ProgressionError::NoProgression { .. }));
     }
+
+    #[test]
+    fn vicon_rule_walk_or_facing() {
+        let p = |x: f64, y: f64| Some(Vector3::new(x, y, 900.0));
+        let up = Up::default();
+        // Walking 900 mm along -Y: the displacement, whatever the facing.
+        let walk = [p(0.0, 0.0), p(10.0, -900.0)];
+        let facing = [Some(Vector3::x()); 2];
+        let r = progression_rule(&walk, Some(&facing), up).unwrap();
+        assert_eq!(r.matrix().column(0), -Vector3::y());
+        // 799 mm is a static trial: the facing direction, snapped.
+        let still = [p(0.0, 0.0), p(0.0, -799.0)];
+        let r = progression_rule(&still, Some(&facing), up).unwrap();
+        assert_eq!(r.matrix().column(0), Vector3::x());
+        // Only the middle 10 % of the rows count: rows 45..55 of 100.
+        let mut facing = vec![Some(Vector3::new(-1.0, 0.2, 0.3)); 100];
+        facing[..45].fill(Some(Vector3::y()));
+        facing[55..].fill(Some(Vector3::y()));
+        let still = vec![p(0.0, 0.0); 100];
+        let r = progression_rule(&still, Some(&facing), up).unwrap();
+        assert_eq!(r.matrix().column(0), -Vector3::x());
+        assert!((r.matrix().determinant() - 1.0).abs() < 1e-15);
+        // No facing row there: an error, not a guess.
+        facing[40..60].fill(None);
+        assert_eq!(
+            progression_rule(&still, Some(&facing), up),
+            Err(ProgressionError::NoFacing { rows: 0 })
+        );
+        // Without facing, a walker under 800 mm still gives its axis.
+        let r = progression_rule(&[p(0.0, 0.0), p(0.0, 300.0)], None, up).unwrap();
+        assert_eq!(r.matrix().column(0), Vector3::y());
+    }
 }

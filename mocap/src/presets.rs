@@ -641,4 +641,65 @@ mod tests {
             assert!(p.signs.iter().all(|s| s.abs() == 1.0), "{}", p.name);
         }
     }
+
+    #[test]
+    fn mappings_left_sides_and_the_help_text() {
+        let names = |p: &str| Preset::find(p).unwrap().reported_names();
+        assert_eq!(
+            names("pig-right-ankle"),
+            ["dorsiflexion", "inversion", "rotation"]
+        );
+        assert_eq!(
+            names("pig-left-shoulder"),
+            ["flexion", "abduction", "internal_rotation"]
+        );
+        let text = |p: &str| Preset::find(p).unwrap().mapping_text();
+        assert_eq!(text("hip"), None);
+        assert_eq!(text("pig-right-knee"), None);
+        assert_eq!(text("pig-left-knee").unwrap(), "a1, -a2, -a3");
+        assert_eq!(text("pig-right-ankle").unwrap(), "-a1 - 90, a3, a2");
+        assert_eq!(text("pig-right-thorax").unwrap(), "a1 + 180, a2, -a3 + 180");
+        assert_eq!(text("pig-left-thorax").unwrap(), "a1 + 180, -a2, a3 - 180");
+        assert_eq!(
+            text("pig-right-shoulder").unwrap(),
+            "-a2, -a1 + 180, a3 + 180"
+        );
+        // Every Plug-in Gait output has both sides; the left is the right
+        // with y and z negated.
+        for r in Preset::ALL
+            .iter()
+            .filter(|p| p.name.starts_with("pig-right-"))
+        {
+            let l = Preset::find(&r.name.replace("right", "left")).unwrap();
+            assert_eq!((l.kind, l.order, l.measure), (r.kind, r.order, r.measure));
+            assert_eq!(l.signs[0], r.signs[0]);
+            assert_eq!(l.offsets[0], r.offsets[0]);
+            for k in 1..3 {
+                assert_eq!(l.signs[k], -r.signs[k], "{}", r.name);
+                assert_eq!(l.offsets[k], -r.offsets[k], "{}", r.name);
+            }
+        }
+        assert_eq!(
+            Preset::ALL
+                .iter()
+                .filter(|p| p.name.starts_with("pig-"))
+                .count(),
+            26
+        );
+        // The one rule: permutation, sign, offset, wrap.
+        let ankle = Preset::find("pig-right-ankle").unwrap();
+        assert_eq!(ankle.apply_signs([100.0, 2.0, 3.0]), [170.0, 3.0, 2.0]);
+        let r = map_angles(
+            &[1.0; 3],
+            &[0, 1, 2],
+            &[180.0, 0.0, 0.0],
+            [0.5, 0.0, 0.0],
+            false,
+            true,
+        );
+        assert!((r[0] - (0.5 - std::f64::consts::PI)).abs() < 1e-15);
+        assert_eq!(wrap(-180.0, 180.0), 180.0);
+        assert_eq!(wrap(540.0, 180.0), 180.0);
+        assert_eq!(wrap(-190.0, 180.0), 170.0);
+    }
 }
