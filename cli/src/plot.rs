@@ -308,103 +308,6 @@ fn draw_compare(
     Ok(())
 }
 
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn runs_of_rows() {
-        assert_eq!(runs(5, |i| i != 2), [(0, 1), (3, 4)]);
-        assert_eq!(runs(3, |_| false), []);
-        assert_eq!(runs(0, |_| true), []);
-    }
-
-    #[test]
-    fn axis_ranges_are_finite_for_any_finite_values() {
-        for (lo, hi) in [
-            (0.0, 1.0),
-            (5.0, 5.0),
-            (-f64::MAX, f64::MAX),
-            (f64::MAX, f64::MAX),
-            (-f64::MAX, -f64::MAX),
-            (0.0, f64::MAX),
-            (1e-300, 2e-300),
-        ] {
-            let (a, b) = axis_range(lo, hi, 0.08, 0.28, 1.0);
-            assert!(
-                a.is_finite() && b.is_finite() && a < b,
-                "{lo} {hi}: {a} {b}"
-            );
-            assert!((b - a).is_finite());
-        }
-    }
-
-    #[test]
-    fn huge_ranges_draw_a_bounded_mesh() {
-        // x and y spanning +-f64::MAX: the mesh's key points are what a
-        // huge range could multiply, so count what they draw.
-        let svg = svg(&Series {
-            title: "t".into(),
-            names: ["p".into(), "q".into(), "r".into()],
-            unit: "degrees",
-            x: vec![0.0, 1.0, f64::MAX, -f64::MAX],
-            x_is_time: true,
-            angles: vec![Some([f64::MAX, -f64::MAX, 0.0]), None, Some([1.0; 3]), None],
-            locked: vec![true, false, false, false],
-            continuous: false,
-            velocity: false,
-        })
-        .unwrap();
-        assert!(svg.starts_with("<svg"));
-        // Light grid lines (the light line colour in `draw`): at most
-        // LIGHT_LINES_PER_LABEL per label on each of the two axes.
-        let light = svg.matches(r##"stroke="#EEEEEE""##).count();
-        assert!(
-            light <= 2 * LABELS * LIGHT_LINES_PER_LABEL,
-            "{light} light grid lines"
-        );
-        // Text: the caption, two axis descriptions, five legend entries
-        // (missing, a1..a3, lock) and at most LABELS tick labels an axis.
-        let text = svg.matches("<text").count();
-        assert!(text <= 3 + 5 + 2 * LABELS, "{text} text elements");
-        // Both axes do get ticks: the range is drawn, not dropped.
-        assert!(text > 3 + 5 + 2, "{text} text elements");
-    }
-
-    #[test]
-    fn draws_missing_and_locked() {
-        let svg = svg(&Series {
-            title: "t".into(),
-            names: ["p".into(), "q".into(), "r".into()],
-            unit: "degrees",
-            x: vec![0.0, 0.1, 0.2, 0.3],
-            x_is_time: true,
-            angles: vec![Some([1.0, 2.0, 3.0]), None, Some([0.0, 0.0, 0.0]), None],
-            locked: vec![false, false, true, false],
-            continuous: false,
-            velocity: false,
-        })
-        .unwrap();
-        assert!(svg.starts_with("<svg"));
-        assert!(svg.contains("marker missing (2 frames)"));
-        assert!(svg.contains("gimbal lock, a3 = 0 (1 frames)"));
-        assert!(svg.contains("a2: q"));
-        // Nothing to draw is not an error either.
-        let empty = Series {
-            title: "t".into(),
-            names: ["p".into(), "q".into(), "r".into()],
-            unit: "radians",
-            x: vec![],
-            x_is_time: false,
-            angles: vec![],
-            locked: vec![],
-            continuous: true,
-            velocity: true,
-        };
-        assert!(self::svg(&empty).is_ok());
-    }
-}
-
 /// `--model plug-in-gait --plot`: the whole trial on one page.
 pub struct Report {
     /// The caption.
@@ -537,4 +440,101 @@ fn draw_report(r: &Report, out: &mut String) -> Result<(), Box<dyn std::error::E
     }
     root.present()?;
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn runs_of_rows() {
+        assert_eq!(runs(5, |i| i != 2), [(0, 1), (3, 4)]);
+        assert_eq!(runs(3, |_| false), []);
+        assert_eq!(runs(0, |_| true), []);
+    }
+
+    #[test]
+    fn axis_ranges_are_finite_for_any_finite_values() {
+        for (lo, hi) in [
+            (0.0, 1.0),
+            (5.0, 5.0),
+            (-f64::MAX, f64::MAX),
+            (f64::MAX, f64::MAX),
+            (-f64::MAX, -f64::MAX),
+            (0.0, f64::MAX),
+            (1e-300, 2e-300),
+        ] {
+            let (a, b) = axis_range(lo, hi, 0.08, 0.28, 1.0);
+            assert!(
+                a.is_finite() && b.is_finite() && a < b,
+                "{lo} {hi}: {a} {b}"
+            );
+            assert!((b - a).is_finite());
+        }
+    }
+
+    #[test]
+    fn huge_ranges_draw_a_bounded_mesh() {
+        // x and y spanning +-f64::MAX: the mesh's key points are what a
+        // huge range could multiply, so count what they draw.
+        let svg = svg(&Series {
+            title: "t".into(),
+            names: ["p".into(), "q".into(), "r".into()],
+            unit: "degrees",
+            x: vec![0.0, 1.0, f64::MAX, -f64::MAX],
+            x_is_time: true,
+            angles: vec![Some([f64::MAX, -f64::MAX, 0.0]), None, Some([1.0; 3]), None],
+            locked: vec![true, false, false, false],
+            continuous: false,
+            velocity: false,
+        })
+        .unwrap();
+        assert!(svg.starts_with("<svg"));
+        // Light grid lines (the light line colour in `draw`): at most
+        // LIGHT_LINES_PER_LABEL per label on each of the two axes.
+        let light = svg.matches(r##"stroke="#EEEEEE""##).count();
+        assert!(
+            light <= 2 * LABELS * LIGHT_LINES_PER_LABEL,
+            "{light} light grid lines"
+        );
+        // Text: the caption, two axis descriptions, five legend entries
+        // (missing, a1..a3, lock) and at most LABELS tick labels an axis.
+        let text = svg.matches("<text").count();
+        assert!(text <= 3 + 5 + 2 * LABELS, "{text} text elements");
+        // Both axes do get ticks: the range is drawn, not dropped.
+        assert!(text > 3 + 5 + 2, "{text} text elements");
+    }
+
+    #[test]
+    fn draws_missing_and_locked() {
+        let svg = svg(&Series {
+            title: "t".into(),
+            names: ["p".into(), "q".into(), "r".into()],
+            unit: "degrees",
+            x: vec![0.0, 0.1, 0.2, 0.3],
+            x_is_time: true,
+            angles: vec![Some([1.0, 2.0, 3.0]), None, Some([0.0, 0.0, 0.0]), None],
+            locked: vec![false, false, true, false],
+            continuous: false,
+            velocity: false,
+        })
+        .unwrap();
+        assert!(svg.starts_with("<svg"));
+        assert!(svg.contains("marker missing (2 frames)"));
+        assert!(svg.contains("gimbal lock, a3 = 0 (1 frames)"));
+        assert!(svg.contains("a2: q"));
+        // Nothing to draw is not an error either.
+        let empty = Series {
+            title: "t".into(),
+            names: ["p".into(), "q".into(), "r".into()],
+            unit: "radians",
+            x: vec![],
+            x_is_time: false,
+            angles: vec![],
+            locked: vec![],
+            continuous: true,
+            velocity: true,
+        };
+        assert!(self::svg(&empty).is_ok());
+    }
 }
