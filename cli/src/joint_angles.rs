@@ -428,6 +428,34 @@ fn load_trial(
     partial_or_fail(args, markers::load(file, wanted, args.rate), log)
 }
 
+/// Reads the trial of a job against the walking direction: its markers
+/// and those of [`model::PROGRESSION_MARKERS`], `PELO` and `PELA` the file
+/// has (the walker and the pelvis facing direction of Vicon's rule, so a
+/// single output is the model's); one of those it lacks is dropped and
+/// the file read again.
+fn load_progression_trial(
+    args: &JointAnglesArgs,
+    file: &Path,
+    wanted: &[String],
+    log: &mut dyn FnMut(String),
+) -> Result<Trial, Failure> {
+    let mut extra: Vec<String> = model::PROGRESSION_MARKERS
+        .iter()
+        .chain(&["PELO", "PELA"])
+        .map(|s| s.to_string())
+        .filter(|m| !wanted.contains(m))
+        .collect();
+    loop {
+        let all: Vec<String> = wanted.iter().chain(&extra).cloned().collect();
+        match markers::load(file, &all, args.rate) {
+            Err(MarkerError::UnknownLabel { label, .. }) if extra.contains(&label) => {
+                extra.retain(|l| *l != label);
+            }
+            read => return partial_or_fail(args, read, log),
+        }
+    }
+}
+
 /// A read trial, or with --allow-partial the frames of a truncated one
 /// (with a warning pushed to `log`), or the failure.
 fn partial_or_fail(
@@ -693,7 +721,12 @@ pub(crate) fn run_file(
             return write_comparison(file, to, outputs, &trial, proximal, distal);
         }
     };
-    let trial = load_trial(args, file, &job.markers(), log)?;
+    let trial = match request.proximal {
+        Proximal::Reference(Reference::Progression) => {
+            load_progression_trial(args, file, &job.markers(), log)?
+        }
+        _ => load_trial(args, file, &job.markers(), log)?,
+    };
     let progress = Progress::new(trial.frames.len(), to.progress);
     let result = pipeline::run_with_progress(&trial, request, |row| progress.tick(row));
     progress.finish();

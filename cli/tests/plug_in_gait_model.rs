@@ -160,6 +160,26 @@ fn an_output_is_its_preset() {
             "LFOO,LFOA,LFOL,LFOP",
             "LAbsAnkleAngle",
         ),
+        // Against the walking direction: the same rule from the same
+        // markers (the static branch, the pelvis facing direction).
+        (
+            "pig-right-foot-progression",
+            "progression",
+            "RFOO,RFOA,RFOL,RFOP",
+            "RFootProgressAngles",
+        ),
+        (
+            "pig-left-thorax",
+            "progression",
+            "TRXO,TRXA,TRXL,TRXP",
+            "LThoraxAngles",
+        ),
+        (
+            "pig-right-head",
+            "progression",
+            "HEDO,HEDA,HEDL,HEDP",
+            "RHeadAngles",
+        ),
     ] {
         let o = run(
             &[
@@ -322,6 +342,31 @@ fn formats_report_page_and_usage() {
     }
     assert!(!svg.contains("Absolute ankle frontal"));
     assert_eq!(svg.matches("sagittal (x)").count(), 13);
+    // A file without any segment's bone markers: exit 1, nothing written.
+    let arm = data("arm-at-rest.csv");
+    let none = tmp("none.csv");
+    let o = run(
+        &[
+            "joint-angles",
+            arm.to_str().unwrap(),
+            "--model",
+            "plug-in-gait",
+            "--output",
+            none.to_str().unwrap(),
+        ],
+        b"",
+    );
+    assert_eq!(o.status.code(), Some(1));
+    let stderr = String::from_utf8(o.stderr).unwrap();
+    assert!(
+        stderr.contains("LHipAngles left out: the trial has no PELO"),
+        "{stderr}"
+    );
+    assert!(
+        stderr.ends_with("error: no Plug-in Gait output: the trial has the bone markers of none of its segments; nothing written\n"),
+        "{stderr}"
+    );
+    assert!(!none.exists());
     // --model takes no segments.
     let o = run(
         &[

@@ -17,6 +17,8 @@
 //! 5. [`trial`]: steps 2 and 3 for every row of a trial read in step 1.
 //! 6. [`opensim`]: the angles out as OpenSim motion (`.mot`) and storage
 //!    (`.sto`) files.
+//! 7. [`model`]: Vicon's Plug-in Gait, its 26 angle outputs at once, each
+//!    one preset of step 4 run through the pipeline below.
 //!
 //! The front ends call one pipeline over those steps: a
 //! [`request::JointRequest`] (parsed from the strings a user types: preset

@@ -201,8 +201,10 @@ pub struct ModelResult {
 /// let wanted: Vec<String> = ["PEL", "RFE", "LFE"].iter().flat_map(|s| model::bone_markers(s)).collect();
 /// let trial = load(&file, &wanted, None)?;
 /// let r = model::run(&trial, true, false);
-/// assert_eq!(r.names(), ["LHipAngles", "RHipAngles"]);
-/// assert_eq!(r.left_out.len(), 24);
+/// // The hips, and the pelvis against the progression frame.
+/// assert_eq!(r.names(), ["LHipAngles", "RHipAngles", "LPelvisAngles", "RPelvisAngles"]);
+/// assert_eq!(r.left_out.len(), 22);
+/// assert_eq!(r.left_out[0].why, "the trial has no LTIO, LTIA, LTIL, LTIP");
 /// # Ok::<(), Box<dyn std::error::Error>>(())
 /// ```
 pub fn run(trial: &Trial, degrees: bool, continuous: bool) -> ModelResult {
