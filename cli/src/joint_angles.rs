@@ -131,7 +131,7 @@ pub fn after_help() -> String {
         if let Some(mapping) = p.mapping_text() {
             let what = match p.measure {
                 Measure::Decomposition => "",
-                Measure::ZAxes => " with a1 the angle between the z axes",
+                Measure::ZAxes => " (a1 the angle between the z axes, a2 = a3 = 0)",
             };
             let _ = write!(help, "; reports {mapping}{what}");
         }
@@ -484,27 +484,13 @@ fn partial_or_fail(
     }
 }
 
-/// Reads the trial for the model: a C3D file whole; a CSV or TRC with
-/// those of the model's labels it has (a label it lacks is dropped and the
-/// file read again: the outputs that need it are left out later).
+/// Reads the trial for the model ([`model::read_trial`]).
 fn load_model_trial(
     args: &JointAnglesArgs,
     file: &Path,
     log: &mut dyn FnMut(String),
 ) -> Result<Trial, Failure> {
-    match markers::read_all(file) {
-        Err(MarkerError::NotC3d { .. }) => {}
-        read => return partial_or_fail(args, read.map(|all| all.trial), log),
-    }
-    let mut wanted = model::labels();
-    loop {
-        match markers::load(file, &wanted, args.rate) {
-            Err(MarkerError::UnknownLabel { label, .. }) if wanted.contains(&label) => {
-                wanted.retain(|l| *l != label);
-            }
-            read => return partial_or_fail(args, read, log),
-        }
-    }
+    partial_or_fail(args, model::read_trial(file, args.rate), log)
 }
 
 /// `--model plug-in-gait`: every output the trial has, in the format,

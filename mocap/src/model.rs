@@ -11,7 +11,7 @@
 //! the trial lacks (or whose progression frame cannot be built) is left
 //! out and named in [`ModelResult::left_out`].
 
-use crate::markers::Trial;
+use crate::markers::{MarkerError, Trial};
 use crate::opensim::{OpenSimError, OpenSimKind, write_table};
 use crate::pipeline::{self, JointResult, json_number, json_string};
 use crate::presets::Preset;
@@ -19,6 +19,7 @@ use crate::request::{Convention, JointRequest, Proximal};
 use crate::segment::Construction;
 use crate::trial::Segment;
 use std::io::{self, Write};
+use std::path::Path;
 
 /// One output of the model.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -119,6 +120,32 @@ pub fn labels() -> Vec<String> {
     }
     labels.extend(PROGRESSION_MARKERS.map(String::from));
     labels
+}
+
+/// Reads `path` for the model: a C3D file whole ([`crate::markers::read_all`]);
+/// a CSV or TRC file ([`crate::markers::load`], `rate` for a CSV without
+/// times) with those of [`labels`] it has: a label it lacks is dropped and
+/// the file read again, and the outputs that need it are left out by
+/// [`run`].
+///
+/// # Errors
+/// The readers' errors (a truncated file is
+/// [`MarkerError::Truncated`] or [`MarkerError::CsvCut`], with the frames
+/// present).
+pub fn read_trial(path: &Path, rate: Option<f64>) -> Result<Trial, MarkerError> {
+    match crate::markers::read_all(path) {
+        Err(MarkerError::NotC3d { .. }) => {}
+        read => return read.map(|all| all.trial),
+    }
+    let mut wanted = labels();
+    loop {
+        match crate::markers::load(path, &wanted, rate) {
+            Err(MarkerError::UnknownLabel { label, .. }) if wanted.contains(&label) => {
+                wanted.retain(|l| *l != label);
+            }
+            read => return read,
+        }
+    }
 }
 
 impl Output {
