@@ -8,7 +8,7 @@
 //! first refused one an error), continuity, and the joint angular
 //! velocity. The [`JointResult`] holds the raw decompositions with their
 //! T_c and answers everything a writer asks: the column names, each row's
-//! reported angles (the convention's signs applied, in the request's
+//! reported angles (the convention's mapping applied, in the request's
 //! unit), its lock column, the velocity, and the summary lines a front
 //! end prints. The command line and the Python package write the same
 //! bytes because both call these writers.
