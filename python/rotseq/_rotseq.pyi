@@ -1,12 +1,14 @@
 """Type stubs of the native module rotseq._rotseq (Rust, PyO3). The public,
-documented API is in rotseq/__init__.py; these are its building blocks."""
+documented API is in rotseq/__init__.py; these are its building blocks,
+which take NumPy arrays the Python layer has already converted."""
 
-from typing import List, Tuple
+from typing import Any, List, Literal, Tuple
 
 import numpy as np
 from numpy.typing import NDArray
 
-_Floats = NDArray[np.float64] | NDArray[np.float32]
+_Floats = NDArray[Any]
+_Pair = Tuple[NDArray[Any], NDArray[Any]]
 
 SEQUENCES: List[str]
 FORMS: List[str]
@@ -38,12 +40,27 @@ def joint_angles(
     continuous: bool = False,
 ) -> Tuple[_Floats, NDArray[np.bool_], _Floats]: ...
 def nearest_rotation(m: _Floats) -> _Floats: ...
+def angular_velocity(
+    angles: _Floats, rates: _Floats, seq: str, form: str, degrees: bool
+) -> _Pair: ...
+def angular_acceleration(
+    angles: _Floats,
+    rates: _Floats,
+    accelerations: _Floats,
+    seq: str,
+    form: str,
+    degrees: bool,
+) -> _Pair: ...
+def angle_rates(
+    angles: _Floats, omega: _Floats, seq: str, form: str, degrees: bool, fixed: bool = False
+) -> Tuple[NDArray[Any], NDArray[np.bool_]]: ...
+def sequence_case(seq: str) -> Tuple[str, Literal["upper", "lower", "mixed"]]: ...
 def formula(seq: str, form: str, format: str) -> str: ...
-def simd_level() -> str: ...
+def simd_level() -> Literal["avx512", "avx2-fma", "scalar"]: ...
 def segment_frames(
     origin: NDArray[np.float64],
     x: NDArray[np.float64],
     y: NDArray[np.float64],
     z: NDArray[np.float64],
 ) -> NDArray[np.float64]: ...
-def read_c3d(path: str) -> Tuple[List[str], NDArray[np.float64], float]: ...
+def read_c3d(path: str) -> Tuple[List[str], NDArray[np.float64], float, int]: ...

@@ -8,11 +8,12 @@
 //! (bindings of the mocap crate: `segment_frames`, `read_c3d`).
 
 mod arrays;
+mod continuous;
 mod mocap;
 mod pipeline;
 
 use arrays::{Dtype, Flat, batch_shape, dtype, fresh_slice, position, readonly, zeros};
-use numpy::PyUntypedArrayMethods;
+use numpy::{PyReadonlyArrayDyn, PyUntypedArrayMethods};
 use pipeline::{Float, Matrix, Outputs, Refused, Segment, Strategy, TrialOptions};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
@@ -97,6 +98,12 @@ fn decompose_typed<'py, T: Float>(
     let array = readonly::<T>(m)?;
     let batch = batch_shape(array.shape(), &[3, 3], "m")?;
     let input = Flat::of(&array);
+    // With `continuous`, a strategy other than auto runs the general trial
+    // path (`make_continuous_frames`), which the fast one must equal: the
+    // benchmark and the tests compare the two.
+    if continuous && strategy == Strategy::Auto {
+        return decompose_continuous(py, input, &batch, kind, form, degrees);
+    }
     let trial = continuous.then(|| TrialOptions {
         missing: None,
         continuous: Some(stream_count(&batch)),
@@ -114,6 +121,39 @@ fn decompose_typed<'py, T: Float>(
     )
 }
 
+/// The checked decomposition of `input` made continuous along the first
+/// axis of `batch` (see the `continuous` module).
+fn decompose_continuous<'py, T: Float>(
+    py: Python<'py>,
+    input: Flat<'_, T>,
+    batch: &[usize],
+    kind: SequenceKind,
+    form: Form,
+    degrees: bool,
+) -> PyResult<Decomposed<'py>> {
+    let mut angle_shape = batch.to_vec();
+    angle_shape.push(3);
+    let angles = zeros::<T>(py, &angle_shape);
+    let locked = zeros::<bool>(py, batch);
+    let distance = zeros::<T>(py, batch);
+    // SAFETY: the three arrays were just made; nothing else refers to them.
+    let out = unsafe {
+        Outputs {
+            angles: fresh_slice(&angles)?,
+            locked: fresh_slice(&locked)?,
+            distance: fresh_slice(&distance)?,
+        }
+    };
+    let inner = stream_count(batch);
+    py.detach(move || {
+        input.with_items(|ms: &[Matrix<T>]| {
+            continuous::decompose(ms, kind, form, T::DEFAULT_TOLERANCE, degrees, inner, out)
+        })
+    })
+    .map_err(|r| refused("matrix", r, batch))?;
+    Ok((angles.into_any(), locked.into_any(), distance.into_any()))
+}
+
 /// The number of streams of a batch made continuous along its first axis:
 /// the product of the trailing batch dimensions (1 for shapes () and (N,)).
 fn stream_count(batch: &[usize]) -> usize {
@@ -126,7 +166,8 @@ fn stream_count(batch: &[usize]) -> usize {
 /// Checked decomposition of float64 or float32 matrices of shape
 /// (..., 3, 3): returns (angles (..., 3), locked (...), singularity
 /// distance (...)). `strategy` is for the benchmark only: "auto",
-/// "serial", "per-element" or "unchecked" (ignored when `continuous`).
+/// "serial", "per-element" or "unchecked"; with `continuous`, any of the
+/// last three runs the general trial path instead of the fast one.
 /// `continuous`: continuity along the first axis, for each trailing index.
 #[pyfunction]
 #[pyo3(signature = (m, seq, form, degrees, strategy = "auto", continuous = false))]
@@ -332,6 +373,270 @@ fn formula(seq: &str, form: &str, format: &str) -> PyResult<&'static str> {
     Ok(kind.formulas().get(form, format))
 }
 
+type Pair<'py> = (Bound<'py, PyAny>, Bound<'py, PyAny>);
+
+/// The rate functions' inputs: float arrays of one dtype and one shape
+/// (..., 3) (the Python layer broadcasts them), read as triples.
+fn triples<'py, T: Float>(
+    arrays: &[(&Bound<'py, PyAny>, &str)],
+) -> PyResult<(Vec<PyReadonlyArrayDyn<'py, T>>, Vec<usize>)> {
+    let read = arrays
+        .iter()
+        .map(|(a, _)| readonly::<T>(a))
+        .collect::<PyResult<Vec<_>>>()?;
+    let batch = batch_shape(read[0].shape(), &[3], arrays[0].1)?;
+    for (a, (_, name)) in read.iter().zip(arrays).skip(1) {
+        if a.shape() != read[0].shape() {
+            return Err(PyValueError::new_err(format!(
+                "{} and {name} differ in shape: {} and {}",
+                arrays[0].1,
+                arrays::py_tuple(read[0].shape()),
+                arrays::py_tuple(a.shape())
+            )));
+        }
+    }
+    Ok((read, batch))
+}
+
+/// The same dtype for every array, or the error naming them.
+fn common_dtype(arrays: &[(&Bound<'_, PyAny>, &str)]) -> PyResult<Dtype> {
+    let first = dtype(arrays[0].0, arrays[0].1)?;
+    for (a, name) in &arrays[1..] {
+        if dtype(a, name)? != first {
+            return Err(PyValueError::new_err(format!(
+                "{} and {name} differ in dtype; give all as float64 or all as float32",
+                arrays[0].1
+            )));
+        }
+    }
+    Ok(first)
+}
+
+/// The triples of every input flattened (C order, copied when strided).
+fn owned<T: Float>(arrays: &[PyReadonlyArrayDyn<'_, T>]) -> Vec<Vec<T>> {
+    arrays
+        .iter()
+        .map(|a| match Flat::of(a) {
+            Flat::Contiguous(s) => s.to_vec(),
+            Flat::Strided(v) => v.iter().copied().collect(),
+        })
+        .collect()
+}
+
+fn angles_of<T: Float>(x: &[T; 3], scale: T) -> rotseq::Angles<T> {
+    rotseq::Angles::new(x[0] * scale, x[1] * scale, x[2] * scale)
+}
+
+/// Two (..., 3) outputs of one per-item function of `inputs` triples.
+fn map_pair<'py, T: Float>(
+    py: Python<'py>,
+    inputs: &[(&Bound<'py, PyAny>, &str)],
+    f: impl Fn(&[[T; 3]]) -> ([T; 3], [T; 3]) + Send + Sync,
+) -> PyResult<Pair<'py>> {
+    let (read, batch) = triples::<T>(inputs)?;
+    let mut shape = batch.clone();
+    shape.push(3);
+    let (o1, o2) = (zeros::<T>(py, &shape), zeros::<T>(py, &shape));
+    // SAFETY: both arrays were just made; nothing else refers to them.
+    let (s1, s2) = unsafe { (fresh_slice(&o1)?, fresh_slice(&o2)?) };
+    let data = owned(&read);
+    py.detach(|| {
+        let items: Vec<&[[T; 3]]> = data.iter().map(|d| arrays::Item::cast(d)).collect();
+        let (s1, s2): (&mut [[T; 3]], &mut [[T; 3]]) =
+            (arrays::Item::cast_mut(s1), arrays::Item::cast_mut(s2));
+        let mut row = Vec::with_capacity(items.len());
+        for (k, (a, b)) in s1.iter_mut().zip(s2.iter_mut()).enumerate() {
+            row.clear();
+            row.extend(items.iter().map(|it| it[k]));
+            (*a, *b) = f(&row);
+        }
+    });
+    Ok((o1.into_any(), o2.into_any()))
+}
+
+fn velocity_typed<'py, T: Float>(
+    py: Python<'py>,
+    inputs: &[(&Bound<'py, PyAny>, &str)],
+    kind: SequenceKind,
+    form: Form,
+    degrees: bool,
+) -> PyResult<Pair<'py>> {
+    let (to_rad, back) = unit_scales::<T>(degrees);
+    map_pair::<T>(py, inputs, |x| {
+        let w = kind.angular_velocity(form, angles_of(&x[0], to_rad), angles_of(&x[1], to_rad));
+        (w.moving.map(|v| v * back), w.fixed.map(|v| v * back))
+    })
+}
+
+/// (to radians, back to the caller's unit): (1, 1) or (pi/180, 180/pi).
+fn unit_scales<T: Float>(degrees: bool) -> (T, T) {
+    if degrees {
+        (T::RAD_PER_DEG, T::DEG_PER_RAD)
+    } else {
+        (T::ONE, T::ONE)
+    }
+}
+
+/// angular_velocity(angles, rates, seq, form, degrees)
+/// --
+///
+/// (omega_moving, omega_fixed), each (..., 3), of angles and angle rates
+/// of one shape (..., 3) and dtype (float64 or float32).
+#[pyfunction]
+fn angular_velocity<'py>(
+    py: Python<'py>,
+    angles: &Bound<'py, PyAny>,
+    rates: &Bound<'py, PyAny>,
+    seq: &str,
+    form: &str,
+    degrees: bool,
+) -> PyResult<Pair<'py>> {
+    let kind = parse_sequence(seq)?;
+    let form = parse_form(form)?;
+    let inputs = [(angles, "angles"), (rates, "rates")];
+    match common_dtype(&inputs)? {
+        Dtype::F64 => velocity_typed::<f64>(py, &inputs, kind, form, degrees),
+        Dtype::F32 => velocity_typed::<f32>(py, &inputs, kind, form, degrees),
+    }
+}
+
+fn acceleration_typed<'py, T: Float>(
+    py: Python<'py>,
+    inputs: &[(&Bound<'py, PyAny>, &str)],
+    kind: SequenceKind,
+    form: Form,
+    degrees: bool,
+) -> PyResult<Pair<'py>> {
+    let (to_rad, back) = unit_scales::<T>(degrees);
+    map_pair::<T>(py, inputs, |x| {
+        let [a, r, dd] = [0, 1, 2].map(|i| angles_of(&x[i], to_rad));
+        let w = kind.angular_acceleration(form, a, r, dd);
+        (w.moving.map(|v| v * back), w.fixed.map(|v| v * back))
+    })
+}
+
+/// angular_acceleration(angles, rates, accelerations, seq, form, degrees)
+/// --
+///
+/// (alpha_moving, alpha_fixed), each (..., 3), of angles, their first and
+/// second time derivatives, of one shape (..., 3) and dtype.
+#[pyfunction]
+fn angular_acceleration<'py>(
+    py: Python<'py>,
+    angles: &Bound<'py, PyAny>,
+    rates: &Bound<'py, PyAny>,
+    accelerations: &Bound<'py, PyAny>,
+    seq: &str,
+    form: &str,
+    degrees: bool,
+) -> PyResult<Pair<'py>> {
+    let kind = parse_sequence(seq)?;
+    let form = parse_form(form)?;
+    let inputs = [
+        (angles, "angles"),
+        (rates, "rates"),
+        (accelerations, "accelerations"),
+    ];
+    match common_dtype(&inputs)? {
+        Dtype::F64 => acceleration_typed::<f64>(py, &inputs, kind, form, degrees),
+        Dtype::F32 => acceleration_typed::<f32>(py, &inputs, kind, form, degrees),
+    }
+}
+
+fn angle_rates_typed<'py, T: Float>(
+    py: Python<'py>,
+    inputs: &[(&Bound<'py, PyAny>, &str)],
+    kind: SequenceKind,
+    form: Form,
+    degrees: bool,
+    fixed: bool,
+) -> PyResult<Pair<'py>> {
+    let (read, batch) = triples::<T>(inputs)?;
+    let mut shape = batch.clone();
+    shape.push(3);
+    let rates = zeros::<T>(py, &shape);
+    let singular = zeros::<bool>(py, &batch);
+    // SAFETY: both arrays were just made; nothing else refers to them.
+    let (r, s) = unsafe { (fresh_slice(&rates)?, fresh_slice(&singular)?) };
+    let data = owned(&read);
+    let (to_rad, back) = unit_scales::<T>(degrees);
+    py.detach(|| {
+        let a: &[[T; 3]] = arrays::Item::cast(&data[0]);
+        let w: &[[T; 3]] = arrays::Item::cast(&data[1]);
+        let r: &mut [[T; 3]] = arrays::Item::cast_mut(r);
+        for (((a, w), r), s) in a.iter().zip(w).zip(r.iter_mut()).zip(s.iter_mut()) {
+            let angles = angles_of(a, to_rad);
+            let omega = w.map(|v| v * to_rad);
+            let result = if fixed {
+                kind.angle_rates_from_fixed(form, angles, omega)
+            } else {
+                kind.angle_rates_from_moving(form, angles, omega)
+            };
+            match result {
+                Ok(ok) => {
+                    *r = ok.rates.to_array().map(|v| v * back);
+                    *s = false;
+                }
+                Err(e) => {
+                    *r = [T::from_f64(f64::NAN); 3];
+                    *s = matches!(e, rotseq::rates::RatesError::Singular { .. });
+                }
+            }
+        }
+    });
+    Ok((rates.into_any(), singular.into_any()))
+}
+
+/// angle_rates(angles, omega, seq, form, degrees, fixed=False)
+/// --
+///
+/// (rates (..., 3), singular (...)) from angles and the angular velocity
+/// in moving (or, with `fixed`, fixed) coordinates: rates NaN where
+/// singular (gimbal lock) or where an input is NaN or infinite.
+#[pyfunction]
+#[pyo3(signature = (angles, omega, seq, form, degrees, fixed = false))]
+fn angle_rates<'py>(
+    py: Python<'py>,
+    angles: &Bound<'py, PyAny>,
+    omega: &Bound<'py, PyAny>,
+    seq: &str,
+    form: &str,
+    degrees: bool,
+    fixed: bool,
+) -> PyResult<Pair<'py>> {
+    let kind = parse_sequence(seq)?;
+    let form = parse_form(form)?;
+    let inputs = [(angles, "angles"), (omega, "omega")];
+    match common_dtype(&inputs)? {
+        Dtype::F64 => angle_rates_typed::<f64>(py, &inputs, kind, form, degrees, fixed),
+        Dtype::F32 => angle_rates_typed::<f32>(py, &inputs, kind, form, degrees, fixed),
+    }
+}
+
+/// sequence_case(seq)
+/// --
+///
+/// (the sequence's name in upper case, "upper", "lower" or "mixed"): the
+/// parse every function uses, with rotseq's message for a bad string.
+#[pyfunction]
+fn sequence_case(seq: &str) -> PyResult<(&'static str, &'static str)> {
+    let kind = parse_sequence(seq)?;
+    let letters = seq.chars().filter(char::is_ascii_alphabetic);
+    let (upper, lower) = letters.fold((0, 0), |(u, l), c| {
+        if c.is_ascii_uppercase() {
+            (u + 1, l)
+        } else {
+            (u, l + 1)
+        }
+    });
+    let case = match (upper, lower) {
+        (_, 0) => "upper",
+        (0, _) => "lower",
+        _ => "mixed",
+    };
+    Ok((kind.name(), case))
+}
+
 /// simd_level()
 /// --
 ///
@@ -351,7 +656,10 @@ mod _rotseq {
     use super::*;
 
     #[pymodule_export]
-    use super::{compose, decompose, formula, joint_angles, nearest_rotation, simd_level};
+    use super::{
+        angle_rates, angular_acceleration, angular_velocity, compose, decompose, formula,
+        joint_angles, nearest_rotation, sequence_case, simd_level,
+    };
     #[pymodule_export]
     use crate::mocap::{read_c3d, segment_frames};
 

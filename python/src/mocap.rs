@@ -96,14 +96,15 @@ pub fn segment_frames<'py>(
     Ok(out.into_any())
 }
 
-type C3dContents<'py> = (Vec<String>, Bound<'py, PyAny>, f64);
+type C3dContents<'py> = (Vec<String>, Bound<'py, PyAny>, f64, i64);
 
 /// read_c3d(path)
 /// --
 ///
 /// Every point of a C3D file through rotseq-mocap's bounded reader (the
 /// one the CLI uses): (labels, points (frames, markers, 3) float64 with
-/// NaN where a point is missing, frame rate in Hz).
+/// NaN where a point is missing, frame rate in Hz, first frame number;
+/// 1 for a file of no frames, the C3D default).
 #[pyfunction]
 pub fn read_c3d<'py>(py: Python<'py>, path: PathBuf) -> PyResult<C3dContents<'py>> {
     let all = py
@@ -127,5 +128,6 @@ pub fn read_c3d<'py>(py: Python<'py>, path: PathBuf) -> PyResult<C3dContents<'py
             slice[at..at + 3].copy_from_slice(&xyz);
         }
     }
-    Ok((t.labels, out.into_any(), all.rate))
+    let first_frame = t.frames.first().copied().unwrap_or(1);
+    Ok((t.labels, out.into_any(), all.rate, first_frame))
 }

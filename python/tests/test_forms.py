@@ -240,7 +240,8 @@ def test_nearest_rotation(rng):
 # subclass RotationError) with the library's message, never a crash.
 
 
-@pytest.mark.parametrize("shape", [(3,), (3, 4), (4, 3), (2, 3, 3, 2), (9,), ()])
+# (..., 4) is a batch of quaternions (test_inputs.py), so not here.
+@pytest.mark.parametrize("shape", [(3,), (3, 5), (4, 3), (2, 3, 3, 2), (9,), ()])
 def test_wrong_matrix_shapes(shape):
     with pytest.raises(ValueError, match=r"expected shape \(\.\.\., 3, 3\)"):
         rotseq.decompose(np.zeros(shape), "XYZ")

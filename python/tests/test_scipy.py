@@ -74,7 +74,8 @@ def test_exact_lock_third_angle_zero_as_scipy(seq):
     for at in lock_values(seq):
         for a1, a3 in [(0.3, 0.5), (-2.0, 1.0), (3.0, -3.0)]:
             m = Rotation.from_euler(seq, [a1, at, a3]).as_matrix()
-            ours = rotseq.as_euler(m, seq)
+            with pytest.warns(UserWarning, match="^Gimbal lock detected"):
+                ours = rotseq.as_euler(m, seq)
             theirs = scipy_as_euler(m, seq)
             assert ours[2] == 0.0 and theirs[2] == 0.0
             assert bool(rotseq.decompose(m, seq, rotseq_form(seq)).locked)
@@ -88,7 +89,7 @@ def test_exact_lock_third_angle_zero_as_scipy(seq):
 @pytest.mark.parametrize("seq", SCIPY_SEQUENCES)
 def test_near_lock_rebuilds_within_guarantee(seq, rng):
     m = near_lock_matrices(seq, rng)
-    ours = rotseq.as_euler(m, seq)
+    ours = rotseq.as_euler(m, seq, suppress_warnings=True)
     err = rebuild_error(m, rotseq.from_euler(seq, ours))
     assert np.all(err <= 4 * EPS + orthonormality_deviation(m))
     # SciPy on the same inputs is not asserted on. Measured (SciPy 1.17.1,
