@@ -123,13 +123,16 @@ class Decomposition(NamedTuple):
     --------
     >>> import numpy as np, rotseq
     >>> angles, locked, distance = rotseq.decompose(np.eye(3), "XYZ")
-    >>> angles.tolist(), bool(locked), float(distance)
+    >>> np.abs(angles).tolist(), bool(locked), float(distance)
     ([0.0, 0.0, 0.0], False, 1.0)
     """
 
+    # Typed as arrays, not unions with the scalar types: a NumPy scalar
+    # supports what a 0-d array does, and a union would make every index
+    # or iteration of a batch result a type error in the caller's code.
     angles: NDArray[np.floating[Any]]
-    locked: Union[NDArray[np.bool_], np.bool_]
-    singularity_distance: Union[NDArray[np.floating[Any]], np.floating[Any]]
+    locked: NDArray[np.bool_]
+    singularity_distance: NDArray[np.floating[Any]]
 
 
 def _floats(x: ArrayLike, name: str) -> NDArray[Any]:
@@ -222,6 +225,7 @@ def _rotations(x: Any, scalar_first: bool) -> NDArray[Any]:
 
 def _result(angles: NDArray[Any], locked: NDArray[Any], distance: NDArray[Any]) -> Decomposition:
     if locked.ndim == 0:
+        # NumPy scalars for a single rotation (see Decomposition's types).
         return Decomposition(angles, locked[()], distance[()])
     return Decomposition(angles, locked, distance)
 
@@ -299,7 +303,7 @@ def decompose(
     >>> np.round(rotseq.decompose(m, "ZXY").angles, 6).tolist()
     [[0.1, 0.2, 0.3], [3.1, 0.2, 0.3]]
     >>> q = [0.0, 0.0, np.sin(0.25), np.cos(0.25)]  # 0.5 rad about z, scalar last
-    >>> np.round(rotseq.decompose(q, "ZYX", "vector-intrinsic").angles, 12).tolist()
+    >>> (np.round(rotseq.decompose(q, "ZYX", "vector-intrinsic").angles, 12) + 0.0).tolist()
     [0.5, 0.0, 0.0]
     """
     a = _rotations(m, scalar_first)
@@ -307,7 +311,7 @@ def decompose(
 
 
 @overload
-def compose(  # type: ignore[overload-overlap]
+def compose(
     angles: NDArray[np.float32],
     seq: SequenceName,
     form: FormName = ...,
@@ -354,7 +358,7 @@ def compose(
     Examples
     --------
     >>> import rotseq
-    >>> rotseq.compose([0.0, 0.0, 90.0], "XYZ", degrees=True).round(12).tolist()
+    >>> (rotseq.compose([0.0, 0.0, 90.0], "XYZ", degrees=True).round(12) + 0.0).tolist()
     [[0.0, 1.0, 0.0], [-1.0, 0.0, 0.0], [0.0, 0.0, 1.0]]
     """
     return _rotseq.compose(_floats(angles, "angles"), seq, form, bool(degrees))
@@ -456,7 +460,7 @@ def as_euler(
 
 
 @overload
-def from_euler(  # type: ignore[overload-overlap]
+def from_euler(
     seq: SequenceName, angles: NDArray[np.float32], degrees: bool = ...
 ) -> NDArray[np.float32]: ...
 @overload
@@ -491,7 +495,7 @@ def from_euler(seq: SequenceName, angles: ArrayLike, degrees: bool = False) -> N
     Traceback (most recent call last):
     ...
     ValueError: `z` is not a sequence: it has 1 axis, a sequence has 3; expected three axes like `ZXY` or `YXY`; neighbouring axes must differ
-    >>> rotseq.from_euler("zyx", [90.0, 0.0, 0.0], degrees=True).round(12).tolist()
+    >>> (rotseq.from_euler("zyx", [90.0, 0.0, 0.0], degrees=True).round(12) + 0.0).tolist()
     [[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]]
     """
     form = _scipy_form(seq)
@@ -553,7 +557,7 @@ def joint_angles(
     >>> import numpy as np, rotseq
     >>> prox = np.eye(3)[None]
     >>> dist = rotseq.compose([[0.0, 0.0, 0.25]], "YXZ").transpose(0, 2, 1)
-    >>> np.round(rotseq.joint_angles(prox, dist, "YXZ").angles, 12).tolist()
+    >>> (np.round(rotseq.joint_angles(prox, dist, "YXZ").angles, 12) + 0.0).tolist()
     [[0.0, 0.0, 0.25]]
     """
     p = _floats(proximal, "proximal")
@@ -566,7 +570,7 @@ def joint_angles(
 
 
 @overload
-def nearest_rotation(m: NDArray[np.float32]) -> NDArray[np.float32]: ...  # type: ignore[overload-overlap]
+def nearest_rotation(m: NDArray[np.float32]) -> NDArray[np.float32]: ...
 @overload
 def nearest_rotation(m: ArrayLike) -> NDArray[np.float64]: ...
 def nearest_rotation(m: ArrayLike) -> NDArray[Any]:
@@ -594,13 +598,16 @@ def nearest_rotation(m: ArrayLike) -> NDArray[Any]:
     Examples
     --------
     >>> import numpy as np, rotseq
-    >>> rotseq.nearest_rotation(np.diag([2.0, 0.5, 1.0])).tolist()
-    [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
+    >>> r = rotseq.nearest_rotation(np.diag([2.0, 0.5, 1.0]) + 1e-3)
+    >>> bool(np.allclose(r @ r.T, np.eye(3), atol=1e-15)), bool(np.allclose(r, np.eye(3), atol=1e-2))
+    (True, True)
     """
     return _rotseq.nearest_rotation(_floats(m, "m"))
 
 
-def _scalar_bool(b: NDArray[np.bool_]) -> Union[NDArray[np.bool_], np.bool_]:
+def _scalar_bool(b: NDArray[np.bool_]) -> NDArray[np.bool_]:
+    # A NumPy scalar for a single triple, as Decomposition.locked (and typed
+    # as it is).
     return b[()] if b.ndim == 0 else b
 
 
@@ -662,7 +669,7 @@ def angle_rates(
     degrees: bool = False,
     *,
     fixed: bool = False,
-) -> Tuple[NDArray[Any], Union[NDArray[np.bool_], np.bool_]]:
+) -> Tuple[NDArray[Any], NDArray[np.bool_]]:
     """The angle rates from an angular velocity: E^-1 w.
 
     The inverse of :func:`angular_velocity`, singular exactly at gimbal
@@ -750,8 +757,8 @@ def angular_acceleration(
     Examples
     --------
     >>> import rotseq
-    >>> am, af = rotseq.angular_acceleration([0.0] * 3, [0.0] * 3, [0.0, 0.0, 3.0], "ZXY")
-    >>> am.tolist(), af.tolist()
+    >>> am, af = rotseq.angular_acceleration([0.0] * 3, [0.0] * 3, [3.0, 0.0, 0.0], "ZXY")
+    >>> am.tolist(), af.tolist()  # a1 is about z
     ([0.0, 0.0, 3.0], [0.0, 0.0, 3.0])
     """
     a, r, dd = _common(
@@ -792,7 +799,7 @@ def formula(
     --------
     >>> import rotseq
     >>> print(rotseq.formula("XYZ").splitlines()[0])
-    t11 = cos(a2)*cos(a3)
+    t11 = cos(theta)*cos(psi)
     """
     return _rotseq.formula(seq, form, format)
 

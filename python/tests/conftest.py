@@ -11,7 +11,7 @@ from typing import List, Tuple
 import numpy as np
 import pytest
 from numpy.typing import ArrayLike, NDArray
-from scipy.spatial.transform import Rotation
+from scipy.spatial.transform import Rotation  # type: ignore[import-untyped]
 
 from rotseq import FormName, SequenceName
 
@@ -59,20 +59,23 @@ def lock_values(seq: str) -> List[float]:
 
 def wrapped(d: ArrayLike) -> NDArray[np.float64]:
     """Differences of angles modulo 2 pi, in [-pi, pi)."""
-    return (np.asarray(d, dtype=np.float64) + np.pi) % (2 * np.pi) - np.pi
+    out: NDArray[np.float64] = (np.asarray(d, dtype=np.float64) + np.pi) % (2 * np.pi) - np.pi
+    return out
 
 
 def orthonormality_deviation(m: ArrayLike) -> NDArray[np.float64]:
     """max |M M^T - I| per matrix, computed in float64."""
     a = np.asarray(m, dtype=np.float64)
     g = a @ np.swapaxes(a, -1, -2)
-    return np.abs(g - np.eye(3)).max(axis=(-1, -2))
+    out: NDArray[np.float64] = np.abs(g - np.eye(3)).max(axis=(-1, -2))
+    return out
 
 
 def rebuild_error(m: ArrayLike, rebuilt: ArrayLike) -> NDArray[np.float64]:
     """max |rebuilt - m| per matrix, in float64."""
     d = np.asarray(rebuilt, dtype=np.float64) - np.asarray(m, dtype=np.float64)
-    return np.abs(d).max(axis=(-1, -2))
+    out: NDArray[np.float64] = np.abs(d).max(axis=(-1, -2))
+    return out
 
 
 def cli() -> str:

@@ -2,26 +2,30 @@
 "Continuity over a trial"), against the input angles of smooth paths and
 against the Rust stream of the CLI (`rotseq decompose --continuous`)."""
 
-import os
+from __future__ import annotations
+
+from typing import Any, List, Tuple
+
+from numpy.typing import ArrayLike, NDArray
+
+from rotseq import FormName, SequenceName
+
+
 import subprocess
-from pathlib import Path
 
 import numpy as np
 import pytest
 
 import rotseq
-from conftest import scipy_compose
+from conftest import cli, scipy_compose
 
-ROOT = Path(__file__).resolve().parents[2]
-
-
-def path_through_pi(n=60):
+def path_through_pi(n: int = 60) -> NDArray[np.float64]:
     """a1 from 2.9 to 3.49 (past +pi), a2 and a3 moving a little."""
     t = np.linspace(0.0, 1.0, n)
     return np.stack([2.9 + 0.59 * t, 0.2 + 0.1 * t, -0.3 + 0.2 * t], axis=-1)
 
 
-def test_through_pi_follows_the_path_canonical_wraps():
+def test_through_pi_follows_the_path_canonical_wraps() -> None:
     a = path_through_pi()
     m = scipy_compose("ZXY", "frame-intrinsic", a)
     canonical = rotseq.decompose(m, "ZXY").angles
@@ -35,7 +39,7 @@ def test_through_pi_follows_the_path_canonical_wraps():
     assert np.array_equal(c.singularity_distance, d.singularity_distance)
 
 
-def test_cardan_middle_angle_past_its_limit():
+def test_cardan_middle_angle_past_its_limit() -> None:
     # a2 from 1.3 to 1.85 rad: past pi/2; canonically a2 folds back and
     # a1, a3 jump by pi.
     n = 56
@@ -48,7 +52,7 @@ def test_cardan_middle_angle_past_its_limit():
     assert c.angles[:, 1].max() > 1.84
 
 
-def test_degrees_and_float32():
+def test_degrees_and_float32() -> None:
     a = path_through_pi()
     m = scipy_compose("ZXY", "frame-intrinsic", a)
     cd = rotseq.decompose(m, "ZXY", degrees=True, continuous=True)
@@ -58,7 +62,7 @@ def test_degrees_and_float32():
     assert np.abs(c32.angles - a).max() < 1e-5
 
 
-def test_each_trailing_index_is_its_own_stream():
+def test_each_trailing_index_is_its_own_stream() -> None:
     # (N, 2) matrices: stream 0 passes +pi in a1, stream 1 passes -pi in
     # a3; each must equal its own continuous decomposition and its path.
     n = 40
@@ -78,7 +82,7 @@ def test_each_trailing_index_is_its_own_stream():
     assert np.array_equal(rotseq.decompose(mt, "YXZ", continuous=True).angles, c.angles)
 
 
-def test_lock_keeps_the_previous_a3():
+def test_lock_keeps_the_previous_a3() -> None:
     # YXY (Euler): elevation 0 (lock) in the middle frame, a3 = 0.3 in the
     # others; at lock a3 keeps 0.3 and a1 + a3 is what the matrix fixes.
     a = np.array([[0.5, 0.2, 0.3], [0.5, 0.0, 0.3], [0.5, 0.2, 0.3]])
@@ -91,7 +95,7 @@ def test_lock_keeps_the_previous_a3():
     assert np.abs(rotseq.compose(c.angles, "YXY") - m).max() < 1e-15
 
 
-def test_single_matrix_and_empty():
+def test_single_matrix_and_empty() -> None:
     m = scipy_compose("ZXY", "frame-intrinsic", np.array([3.0, 0.1, 0.2]))
     s = rotseq.decompose(m, "ZXY", continuous=True)
     assert np.array_equal(s.angles, rotseq.decompose(m, "ZXY").angles)
@@ -99,24 +103,15 @@ def test_single_matrix_and_empty():
     assert e.angles.shape == (0, 3)
 
 
-def test_errors_still_name_the_matrix():
+def test_errors_still_name_the_matrix() -> None:
     m = scipy_compose("ZXY", "frame-intrinsic", path_through_pi(5))
     m[3, 1, 1] = np.nan
     with pytest.raises(rotseq.RotationError, match=r"^matrix \(3,\): not a rotation"):
         rotseq.decompose(m, "ZXY", continuous=True)
 
 
-def cli():
-    exe = os.environ.get("ROTSEQ_CLI", str(ROOT / "target" / "debug" / "rotseq"))
-    if not Path(exe).is_file():
-        if "ROTSEQ_CLI" in os.environ:
-            pytest.fail(f"ROTSEQ_CLI={exe} does not exist")
-        pytest.skip(f"no CLI binary at {exe}: build it with `cargo build -p rotseq-cli`")
-    return exe
-
-
 @pytest.mark.parametrize("seq", ["ZXY", "YXY"])
-def test_matches_the_rust_stream_of_the_cli(seq):
+def test_matches_the_rust_stream_of_the_cli(seq: SequenceName) -> None:
     # A random walk that crosses +-pi several times (and, for YXY, comes
     # near 0 and pi in a2): the package's batch-then-continuity pass and
     # the CLI's per-line Continuous stream give the same angles.

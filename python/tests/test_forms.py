@@ -1,6 +1,15 @@
 """decompose / compose on all 48 rotseq forms against SciPy, shapes,
 dtypes, strides, joint angles, formulas and the error catalogue."""
 
+from __future__ import annotations
+
+from typing import Any, List, Tuple
+
+from numpy.typing import ArrayLike, NDArray
+
+from rotseq import FormName, SequenceName
+
+
 import numpy as np
 import pytest
 from conftest import (
@@ -14,7 +23,7 @@ from conftest import (
     scipy_compose,
     wrapped,
 )
-from scipy.spatial.transform import Rotation
+from scipy.spatial.transform import Rotation  # type: ignore[import-untyped]
 
 import rotseq
 
@@ -23,13 +32,13 @@ EPS32 = np.finfo(np.float32).eps
 
 
 @pytest.mark.parametrize("seq,form", ALL_FORMS)
-def test_compose_equals_scipy(seq, form, rng):
+def test_compose_equals_scipy(seq: SequenceName, form: FormName, rng: np.random.Generator) -> None:
     a = rng.uniform(-4, 4, size=(500, 3))
     assert np.abs(rotseq.compose(a, seq, form) - scipy_compose(seq, form, a)).max() < 4 * EPS64
 
 
 @pytest.mark.parametrize("seq,form", ALL_FORMS)
-def test_decompose_recovers_angles(seq, form, rng):
+def test_decompose_recovers_angles(seq: SequenceName, form: FormName, rng: np.random.Generator) -> None:
     a = canonical_angles(seq, 1000, rng)
     d = rotseq.decompose(scipy_compose(seq, form, a), seq, form)
     assert np.abs(d.angles - a).max() < 1e-12
@@ -39,7 +48,7 @@ def test_decompose_recovers_angles(seq, form, rng):
 
 
 @pytest.mark.parametrize("seq,form", ALL_FORMS)
-def test_round_trip_random_rotations(seq, form, rng):
+def test_round_trip_random_rotations(seq: SequenceName, form: FormName, rng: np.random.Generator) -> None:
     m = Rotation.random(1000, random_state=rng.integers(1 << 31)).as_matrix()
     d = rotseq.decompose(m, seq, form)
     err = rebuild_error(m, rotseq.compose(d.angles, seq, form))
@@ -54,7 +63,7 @@ def test_round_trip_random_rotations(seq, form, rng):
 
 @pytest.mark.parametrize("seq,form", ALL_FORMS)
 @pytest.mark.parametrize("dtype", [np.float64, np.float32])
-def test_near_and_at_lock(seq, form, dtype, rng):
+def test_near_and_at_lock(seq: SequenceName, form: FormName, dtype: Any, rng: np.random.Generator) -> None:
     n = 300
     a = rng.uniform(-np.pi, np.pi, size=(n, 3))
     delta = 10.0 ** rng.uniform(-17, -3, size=n) * rng.choice([-1.0, 1.0], size=n)
@@ -71,7 +80,7 @@ def test_near_and_at_lock(seq, form, dtype, rng):
     assert d.locked.any()
 
 
-def test_exact_lock_reports_lock():
+def test_exact_lock_reports_lock() -> None:
     for seq in SEQUENCES:
         for form in FORMS:
             for at in lock_values(seq):
@@ -82,7 +91,7 @@ def test_exact_lock_reports_lock():
 
 @pytest.mark.parametrize("dtype", [np.float64, np.float32])
 @pytest.mark.parametrize("batch", [(), (7,), (4, 5), (0,), (3, 0), (2, 3, 2)])
-def test_shapes_and_dtypes(batch, dtype, rng):
+def test_shapes_and_dtypes(batch: Tuple[int, ...], dtype: Any, rng: np.random.Generator) -> None:
     n = int(np.prod(batch))
     a = canonical_angles("ZXY", n, rng).reshape(batch + (3,))
     m = rotseq.compose(a.astype(dtype), "ZXY")
@@ -97,20 +106,20 @@ def test_shapes_and_dtypes(batch, dtype, rng):
     assert rotseq.from_euler("zxy", a.astype(dtype)).shape == batch + (3, 3)
 
 
-def test_single_matrix_gives_scalars():
+def test_single_matrix_gives_scalars() -> None:
     d = rotseq.decompose(np.eye(3), "XYZ")
     assert isinstance(d.locked, np.bool_) and isinstance(d.singularity_distance, np.float64)
     angles, locked, distance = d  # unpacks as a tuple
     assert angles.shape == (3,)
 
 
-def test_lists_and_integers_become_float64():
+def test_lists_and_integers_become_float64() -> None:
     d = rotseq.decompose([[1, 0, 0], [0, 1, 0], [0, 0, 1]], "ZYZ")
     assert d.angles.dtype == np.float64 and bool(d.locked)
     assert rotseq.compose([0, 0, 0], "XYZ").dtype == np.float64
 
 
-def test_non_contiguous_input(rng):
+def test_non_contiguous_input(rng: np.random.Generator) -> None:
     a = canonical_angles("YXZ", 60, rng)
     m = scipy_compose("YXZ", "frame-intrinsic", a)
     want = rotseq.decompose(m, "YXZ").angles
@@ -133,7 +142,7 @@ def test_non_contiguous_input(rng):
     assert np.array_equal(rotseq.compose(av[:, ::2], "YXZ"), rotseq.compose(a, "YXZ"))
 
 
-def test_float32_agrees_with_float64(rng):
+def test_float32_agrees_with_float64(rng: np.random.Generator) -> None:
     m = Rotation.random(2000, random_state=rng.integers(1 << 31)).as_matrix()
     d64 = rotseq.decompose(m, "XZX", "vector-extrinsic")
     d32 = rotseq.decompose(m.astype(np.float32), "XZX", "vector-extrinsic")
@@ -141,7 +150,7 @@ def test_float32_agrees_with_float64(rng):
     assert np.abs(wrapped(d32.angles - d64.angles))[far].max() < 1e-4
 
 
-def test_large_batch_uses_threads_and_agrees(rng):
+def test_large_batch_uses_threads_and_agrees(rng: np.random.Generator) -> None:
     n = 3 * rotseq._rotseq.PARALLEL_MIN + 17
     m = Rotation.random(n, random_state=rng.integers(1 << 31)).as_matrix()
     auto = rotseq._rotseq.decompose(m, "ZYX", "frame-intrinsic", False)
@@ -152,7 +161,7 @@ def test_large_batch_uses_threads_and_agrees(rng):
     assert np.array_equal(rotseq.compose(a, "ZYX")[-5:], rotseq.compose(a[-5:], "ZYX"))
 
 
-def test_degrees(rng):
+def test_degrees(rng: np.random.Generator) -> None:
     a = canonical_angles("ZXZ", 100, rng)
     m = rotseq.compose(np.rad2deg(a), "ZXZ", "frame-extrinsic", degrees=True)
     assert np.abs(m - rotseq.compose(a, "ZXZ", "frame-extrinsic")).max() < 1e-15
@@ -160,7 +169,7 @@ def test_degrees(rng):
     assert np.abs(d.angles - np.rad2deg(a)).max() < 1e-10
 
 
-def test_compose_batch_paths(rng):
+def test_compose_batch_paths(rng: np.random.Generator) -> None:
     """compose runs rotseq's SIMD batch compose block by block (in parallel
     from 65,536 triples); every block, the degrees buffer, the blocks that
     hold a huge or non-finite angle (the scalar compose) and float32 agree
@@ -180,7 +189,7 @@ def test_compose_batch_paths(rng):
     assert np.abs(m32 - want32).max() < 4 * EPS32
 
 
-def test_joint_angles(rng):
+def test_joint_angles(rng: np.random.Generator) -> None:
     n = 50
     prox = Rotation.random(n, random_state=1).as_matrix()
     dist = Rotation.random(n, random_state=2).as_matrix()
@@ -200,7 +209,7 @@ def test_joint_angles(rng):
     assert j32.angles.dtype == np.float32
 
 
-def test_joint_angles_errors():
+def test_joint_angles_errors() -> None:
     good = np.repeat(np.eye(3)[None], 4, axis=0)
     bad = good.copy()
     bad[2, 0, 0] = np.nan
@@ -212,7 +221,7 @@ def test_joint_angles_errors():
         rotseq.joint_angles(good, good[:3], "XYZ")
 
 
-def test_formula():
+def test_formula() -> None:
     text = rotseq.formula("XYZ")
     lines = text.strip().splitlines()
     assert len(lines) == 14 and lines[0].startswith("t11 = ")
@@ -222,10 +231,10 @@ def test_formula():
     assert "\\cos" in rotseq.formula("YXY", format="latex-trig")
     assert rotseq.formula("ZXZ", "vector-extrinsic", "markdown")
     with pytest.raises(ValueError, match="unknown format"):
-        rotseq.formula("XYZ", format="pdf")
+        rotseq.formula("XYZ", format="pdf")  # type: ignore[arg-type]
 
 
-def test_nearest_rotation(rng):
+def test_nearest_rotation(rng: np.random.Generator) -> None:
     m = Rotation.random(10, random_state=3).as_matrix()
     measured = m + rng.normal(scale=1e-3, size=m.shape)
     with pytest.raises(rotseq.RotationError, match="rotseq.nearest_rotation"):
@@ -242,7 +251,7 @@ def test_nearest_rotation(rng):
 
 # (..., 4) is a batch of quaternions (test_inputs.py), so not here.
 @pytest.mark.parametrize("shape", [(3,), (3, 5), (4, 3), (2, 3, 3, 2), (9,), ()])
-def test_wrong_matrix_shapes(shape):
+def test_wrong_matrix_shapes(shape: Tuple[int, ...]) -> None:
     with pytest.raises(ValueError, match=r"expected shape \(\.\.\., 3, 3\)"):
         rotseq.decompose(np.zeros(shape), "XYZ")
     with pytest.raises(ValueError, match=r"expected shape"):
@@ -250,7 +259,7 @@ def test_wrong_matrix_shapes(shape):
 
 
 @pytest.mark.parametrize("shape", [(2,), (4,), (3, 2), ()])
-def test_wrong_angle_shapes(shape):
+def test_wrong_angle_shapes(shape: Tuple[int, ...]) -> None:
     with pytest.raises(ValueError, match=r"expected shape \(\.\.\., 3\)"):
         rotseq.compose(np.zeros(shape), "XYZ")
     with pytest.raises(ValueError, match=r"expected shape \(\.\.\., 3\)"):
@@ -265,7 +274,7 @@ def test_wrong_angle_shapes(shape):
         (-np.inf, "entry t23 is NaN or infinite"),
     ],
 )
-def test_non_finite(entry, pattern):
+def test_non_finite(entry: float, pattern: str) -> None:
     m = np.repeat(np.eye(3)[None], 12, axis=0).reshape(3, 4, 3, 3)
     m[2, 1, 1, 2] = entry
     with pytest.raises(rotseq.RotationError, match=r"^matrix \(2, 1\): not a rotation: " + pattern):
@@ -274,7 +283,7 @@ def test_non_finite(entry, pattern):
         rotseq.decompose(m.astype(np.float32), "XYZ")
 
 
-def test_reflection_and_deformed():
+def test_reflection_and_deformed() -> None:
     m = np.repeat(np.eye(3)[None], 5, axis=0)
     m[3] = np.diag([1.0, 1.0, -1.0])
     with pytest.raises(rotseq.RotationError, match=r"^matrix \(3,\): not a rotation: the determinant is -1"):
@@ -286,7 +295,7 @@ def test_reflection_and_deformed():
         rotseq.decompose(-np.eye(3), "ZXY")
 
 
-def test_first_refused_matrix_is_reported_in_large_batches(rng):
+def test_first_refused_matrix_is_reported_in_large_batches(rng: np.random.Generator) -> None:
     n = 4 * rotseq._rotseq.PARALLEL_MIN
     m = np.repeat(np.eye(3)[None], n, axis=0)
     m[n - 10, 0, 0] = np.nan
@@ -296,7 +305,7 @@ def test_first_refused_matrix_is_reported_in_large_batches(rng):
         rotseq.decompose(m, "YZY")
 
 
-def test_tolerance_edges():
+def test_tolerance_edges() -> None:
     # 1e-6 per entry of |M M^T - I| in float64, 1e-4 in float32.
     ok = np.diag([1 + 4e-7, 1.0, 1.0])
     rotseq.decompose(ok, "XYZ")
@@ -305,20 +314,20 @@ def test_tolerance_edges():
     rotseq.decompose(np.diag([1 + 1e-6, 1.0, 1.0]).astype(np.float32), "XYZ")
 
 
-def test_bad_sequence_form_and_dtype():
+def test_bad_sequence_form_and_dtype() -> None:
     with pytest.raises(ValueError, match="is not a sequence"):
-        rotseq.decompose(np.eye(3), "XXY")
+        rotseq.decompose(np.eye(3), "XXY")  # type: ignore[arg-type]
     with pytest.raises(ValueError, match="is not a sequence"):
-        rotseq.compose([0.0, 0.0, 0.0], "XYZW")
+        rotseq.compose([0.0, 0.0, 0.0], "XYZW")  # type: ignore[call-overload]
     with pytest.raises(ValueError, match="unknown form"):
-        rotseq.decompose(np.eye(3), "XYZ", "frame")
+        rotseq.decompose(np.eye(3), "XYZ", "frame")  # type: ignore[arg-type]
     with pytest.raises(TypeError, match="dtype"):
         rotseq.decompose(np.eye(3, dtype=complex), "XYZ")
     with pytest.raises(TypeError, match="dtype"):
         rotseq.decompose(np.array([["a"] * 3] * 3), "XYZ")
 
 
-def test_constants():
+def test_constants() -> None:
     assert rotseq.SEQUENCES == SEQUENCES
     assert rotseq.FORMS == FORMS
     assert rotseq.simd_level() in ("avx512", "avx2-fma", "scalar")

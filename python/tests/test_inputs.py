@@ -9,13 +9,13 @@ import pickle
 import subprocess
 import sys
 import warnings
-from typing import List
+from typing import Any, Callable, List
 
 import numpy as np
 import pytest
 from conftest import ALL_FORMS, ROOT, SCIPY_SEQUENCES, scipy_compose, wrapped
 from numpy.typing import NDArray
-from scipy.spatial.transform import Rotation
+from scipy.spatial.transform import Rotation  # type: ignore[import-untyped]
 
 import rotseq
 from rotseq import FormName, SequenceName
@@ -114,8 +114,13 @@ def test_sequence_case_rule() -> None:
     with pytest.raises(ValueError, match="mixes upper case"):
         rotseq.as_euler(m, "Zxy")  # type: ignore[arg-type]
     # A string that is no sequence says what is wrong with it, in both.
-    for f in [lambda: rotseq.as_euler(m, "XYZx"), lambda: rotseq.decompose(m, "XYZx"),  # type: ignore[arg-type]
-              lambda: rotseq.from_euler("XYZx", [0, 0, 0])]:  # type: ignore[arg-type]
+    bad: Any = "XYZx"  # not a SequenceName: what a type checker would refuse
+    calls: List[Callable[[], object]] = [
+        lambda: rotseq.as_euler(m, bad),
+        lambda: rotseq.decompose(m, bad),
+        lambda: rotseq.from_euler(bad, [0, 0, 0]),
+    ]
+    for f in calls:
         with pytest.raises(ValueError, match=r"^`XYZx` is not a sequence: it has 4 axes, a sequence has 3"):
             f()
     with pytest.raises(ValueError, match=r"`XYW`.*`W` \(character 3\) is not an axis"):

@@ -4,6 +4,15 @@
 (300-600) at 120 Hz, Plug-in Gait's bone markers, and Vicon's own joint
 angles stored as points, reproduced to 1e-3 degrees."""
 
+from __future__ import annotations
+
+from typing import Any, List, Tuple
+
+from numpy.typing import ArrayLike, NDArray
+
+from rotseq import FormName, SequenceName
+
+
 import struct
 from pathlib import Path
 
@@ -28,11 +37,11 @@ JOINTS = [
 
 
 @pytest.fixture(scope="module")
-def sample():
+def sample() -> rotseq.C3d:
     return rotseq.read_c3d(SAMPLE)
 
 
-def raw_points(path):
+def raw_points(path: Path) -> Tuple[int, float, NDArray[np.float64]]:
     """The points of a float, Intel C3D read straight from the header and
     the data section with `struct` (the C3D layout, independent of rotseq):
     (first frame, rate, points (frames, points, 3) with NaN where the
@@ -57,7 +66,7 @@ def raw_points(path):
     return first, rate, out
 
 
-def test_read_c3d_the_sample(sample):
+def test_read_c3d_the_sample(sample: rotseq.C3d) -> None:
     labels, points, rate = sample
     assert isinstance(sample, rotseq.C3d)
     assert points.shape == (301, 85, 3) and points.dtype == np.float64
@@ -69,7 +78,7 @@ def test_read_c3d_the_sample(sample):
     assert {"RHipAngles", "LHipAngles", "RKneeAngles", "LKneeAngles"} <= set(labels)
 
 
-def test_read_c3d_equals_the_raw_data_section(sample):
+def test_read_c3d_equals_the_raw_data_section(sample: rotseq.C3d) -> None:
     labels, points, rate = sample
     first, raw_rate, raw = raw_points(SAMPLE)
     assert (first, raw_rate) == (300, 120.0)
@@ -83,7 +92,7 @@ def test_read_c3d_equals_the_raw_data_section(sample):
     assert np.array_equal(nan.any(axis=2), nan.all(axis=2))
 
 
-def test_read_c3d_errors(tmp_path):
+def test_read_c3d_errors(tmp_path: Path) -> None:
     with pytest.raises(FileNotFoundError, match="nonexistent"):
         rotseq.read_c3d(tmp_path / "nonexistent.c3d")
     csv = ROOT / "tests" / "data" / "arm-at-rest.csv"
@@ -102,13 +111,13 @@ def test_read_c3d_errors(tmp_path):
         rotseq.read_c3d(bad)
 
 
-def bone(sample, prefix):
+def bone(sample: rotseq.C3d, prefix: str) -> List[NDArray[np.float64]]:
     labels, points, _ = sample
     return [points[:, labels.index(prefix + s)] for s in "OALP"]
 
 
 @pytest.mark.parametrize("proximal,distal,vicon,signs", JOINTS)
-def test_joint_angles_reproduce_vicon(sample, proximal, distal, vicon, signs):
+def test_joint_angles_reproduce_vicon(sample: rotseq.C3d, proximal: str, distal: str, vicon: str, signs: List[float]) -> None:
     labels, points, _ = sample
     rp = rotseq.segment_frames(*bone(sample, proximal))
     rd = rotseq.segment_frames(*bone(sample, distal))
@@ -125,7 +134,7 @@ def test_joint_angles_reproduce_vicon(sample, proximal, distal, vicon, signs):
     assert np.array_equal(c.angles, j.angles)
 
 
-def test_only_frame_intrinsic_reproduces_vicon(sample):
+def test_only_frame_intrinsic_reproduces_vicon(sample: rotseq.C3d) -> None:
     # The other forms of Y-X-Z miss by degrees: the match is not a
     # coincidence of small angles.
     labels, points, _ = sample
@@ -133,15 +142,16 @@ def test_only_frame_intrinsic_reproduces_vicon(sample):
     rp = rotseq.segment_frames(*bone(sample, proximal))
     rd = rotseq.segment_frames(*bone(sample, distal))
     theirs = points[:, labels.index(vicon)]
-    for form in ["frame-extrinsic", "vector-intrinsic", "vector-extrinsic"]:
+    others: List[FormName] = ["frame-extrinsic", "vector-intrinsic", "vector-extrinsic"]
+    for form in others:
         ours = rotseq.joint_angles(rp, rd, "YXZ", form, degrees=True).angles * np.array(signs)
         assert np.abs(ours - theirs).max() > 1.0, form
 
 
-def test_segment_frames_geometry():
+def test_segment_frames_geometry() -> None:
     rng = np.random.default_rng(3)
     n = 20
-    from scipy.spatial.transform import Rotation
+    from scipy.spatial.transform import Rotation  # type: ignore[import-untyped]
 
     r = Rotation.random(n, random_state=4).as_matrix()
     o = rng.normal(scale=100.0, size=(n, 3))
@@ -159,7 +169,7 @@ def test_segment_frames_geometry():
     assert np.array_equal(rotseq.segment_frames(o.tolist(), x, y[:, :], np.asfortranarray(z)), f)
 
 
-def test_segment_frames_missing_markers_and_joint_angles():
+def test_segment_frames_missing_markers_and_joint_angles() -> None:
     n = 6
     o = np.zeros((n, 3))
     x, y, z = np.eye(3)[0] + o, np.eye(3)[1] + o, np.eye(3)[2] + o
@@ -184,7 +194,7 @@ def test_segment_frames_missing_markers_and_joint_angles():
         rotseq.joint_angles(partial, distal, "YXZ")
 
 
-def test_continuity_skips_missing_frames():
+def test_continuity_skips_missing_frames() -> None:
     # a1 past +pi with a missing frame in the middle: the frame after the
     # gap is nearest the last present one.
     n = 30
@@ -209,7 +219,7 @@ def test_continuity_skips_missing_frames():
         ("z", np.array([0.0, np.inf, 0.0]), r"frame 3: "),
     ],
 )
-def test_segment_frames_errors_name_the_frame(which, point, pattern):
+def test_segment_frames_errors_name_the_frame(which: str, point: Any, pattern: str) -> None:
     n = 5
     m = {"o": np.zeros((n, 3)), "x": np.tile([1.0, 0, 0], (n, 1)), "y": np.tile([0, 1.0, 0], (n, 1)), "z": np.tile([0, 0, 1.0], (n, 1))}
     m[which][3] = point
@@ -217,7 +227,7 @@ def test_segment_frames_errors_name_the_frame(which, point, pattern):
         rotseq.segment_frames(m["o"], m["x"], m["y"], m["z"])
 
 
-def test_segment_frames_shapes():
+def test_segment_frames_shapes() -> None:
     a = np.zeros((4, 3))
     with pytest.raises(ValueError, match=r"x: .*\(4, 2\)"):
         rotseq.segment_frames(a, np.zeros((4, 2)), a, a)

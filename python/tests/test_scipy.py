@@ -1,5 +1,14 @@
 """as_euler / from_euler against SciPy's Rotation, all 24 conventions."""
 
+from __future__ import annotations
+
+from typing import Any, List, Tuple
+
+from numpy.typing import ArrayLike, NDArray
+
+from rotseq import FormName, SequenceName
+
+
 import warnings
 
 import numpy as np
@@ -11,35 +20,36 @@ from conftest import (
     rebuild_error,
     wrapped,
 )
-from scipy.spatial.transform import Rotation
+from scipy.spatial.transform import Rotation  # type: ignore[import-untyped]
 
 import rotseq
 
 EPS = np.finfo(np.float64).eps
 
 
-def scipy_as_euler(m, seq):
+def scipy_as_euler(m: ArrayLike, seq: SequenceName) -> NDArray[np.float64]:
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", UserWarning)  # SciPy's gimbal-lock warning
-        return Rotation.from_matrix(m).as_euler(seq)
+        out: NDArray[np.float64] = Rotation.from_matrix(m).as_euler(seq)
+        return out
 
 
-def rotseq_form(seq):
+def rotseq_form(seq: SequenceName) -> FormName:
     return "vector-intrinsic" if seq.isupper() else "vector-extrinsic"
 
 
-def near_lock_matrices(seq, rng, n=400, noise=2 * EPS):
+def near_lock_matrices(seq: SequenceName, rng: np.random.Generator, n: int = 400, noise: float = 2 * EPS) -> NDArray[np.float64]:
     """Rotations within 1e-16..1e-4 of lock (both signs, both lock
     values), plus rounding-sized noise: measured input."""
     a = rng.uniform(-np.pi, np.pi, size=(n, 3))
     delta = 10.0 ** rng.uniform(-16, -4, size=n) * rng.choice([-1.0, 1.0], size=n)
     a[:, 1] = rng.choice(lock_values(seq), size=n) + delta
-    m = Rotation.from_euler(seq, a).as_matrix()
+    m: NDArray[np.float64] = Rotation.from_euler(seq, a).as_matrix()
     return m + rng.normal(scale=noise, size=m.shape)
 
 
 @pytest.mark.parametrize("seq", SCIPY_SEQUENCES)
-def test_as_euler_equals_scipy_away_from_lock(seq, rng):
+def test_as_euler_equals_scipy_away_from_lock(seq: SequenceName, rng: np.random.Generator) -> None:
     m = Rotation.random(5000, random_state=rng.integers(1 << 31)).as_matrix()
     ours = rotseq.as_euler(m, seq)
     theirs = scipy_as_euler(m, seq)
@@ -52,7 +62,7 @@ def test_as_euler_equals_scipy_away_from_lock(seq, rng):
 
 
 @pytest.mark.parametrize("seq", SCIPY_SEQUENCES)
-def test_from_euler_equals_scipy(seq, rng):
+def test_from_euler_equals_scipy(seq: SequenceName, rng: np.random.Generator) -> None:
     a = rng.uniform(-4, 4, size=(2000, 3))
     assert np.abs(rotseq.from_euler(seq, a) - Rotation.from_euler(seq, a).as_matrix()).max() < 4 * EPS
     deg = np.rad2deg(a)
@@ -61,7 +71,7 @@ def test_from_euler_equals_scipy(seq, rng):
 
 
 @pytest.mark.parametrize("seq", SCIPY_SEQUENCES)
-def test_degrees_as_scipy(seq, rng):
+def test_degrees_as_scipy(seq: SequenceName, rng: np.random.Generator) -> None:
     m = Rotation.random(500, random_state=rng.integers(1 << 31)).as_matrix()
     ours = rotseq.as_euler(m, seq, degrees=True)
     far = rotseq.decompose(m, seq, rotseq_form(seq)).singularity_distance > 1e-2
@@ -70,7 +80,7 @@ def test_degrees_as_scipy(seq, rng):
 
 
 @pytest.mark.parametrize("seq", SCIPY_SEQUENCES)
-def test_exact_lock_third_angle_zero_as_scipy(seq):
+def test_exact_lock_third_angle_zero_as_scipy(seq: SequenceName) -> None:
     for at in lock_values(seq):
         for a1, a3 in [(0.3, 0.5), (-2.0, 1.0), (3.0, -3.0)]:
             m = Rotation.from_euler(seq, [a1, at, a3]).as_matrix()
@@ -87,7 +97,7 @@ def test_exact_lock_third_angle_zero_as_scipy(seq):
 
 
 @pytest.mark.parametrize("seq", SCIPY_SEQUENCES)
-def test_near_lock_rebuilds_within_guarantee(seq, rng):
+def test_near_lock_rebuilds_within_guarantee(seq: SequenceName, rng: np.random.Generator) -> None:
     m = near_lock_matrices(seq, rng)
     ours = rotseq.as_euler(m, seq, suppress_warnings=True)
     err = rebuild_error(m, rotseq.from_euler(seq, ours))
@@ -101,22 +111,22 @@ def test_near_lock_rebuilds_within_guarantee(seq, rng):
     # benches/python_vs_scipy.py prints the same measurement.
 
 
-def test_mixed_case_is_refused():
+def test_mixed_case_is_refused() -> None:
     m = np.eye(3)
     for seq in ["XyZ", "xYZ", "Zxz"]:
         with pytest.raises(ValueError, match="mixes upper case"):
-            rotseq.as_euler(m, seq)
+            rotseq.as_euler(m, seq)  # type: ignore[arg-type]
         with pytest.raises(ValueError, match="mixes upper case"):
-            rotseq.from_euler(seq, [0.0, 0.0, 0.0])
+            rotseq.from_euler(seq, [0.0, 0.0, 0.0])  # type: ignore[call-overload]
 
 
-def test_bad_scipy_sequences():
+def test_bad_scipy_sequences() -> None:
     for seq in ["XXY", "xyy", "XY", "abc", "XYZX"]:
         with pytest.raises(ValueError):
-            rotseq.as_euler(np.eye(3), seq)
+            rotseq.as_euler(np.eye(3), seq)  # type: ignore[arg-type]
 
 
-def test_non_orthonormal_is_refused_not_orthonormalised():
+def test_non_orthonormal_is_refused_not_orthonormalised() -> None:
     # SciPy's from_matrix orthonormalises this silently; rotseq refuses it.
     m = 1.01 * np.eye(3)
     scipy_as_euler(m, "xyz")
