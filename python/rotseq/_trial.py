@@ -70,6 +70,19 @@ def presets() -> List[Preset]:
     """Every preset ``joint_angles(preset=...)`` and ``rotseq joint-angles
     --preset`` take, in the CLI's order.
 
+    Returns
+    -------
+    list of Preset
+        Each with its name, sequence, angle names, clinical signs,
+        description, reference and where it locks.
+
+    Raises
+    ------
+    None
+        It cannot fail.
+
+    Examples
+    --------
     >>> import rotseq
     >>> [p.name for p in rotseq.presets()][:2]
     ['hip', 'knee']
@@ -493,6 +506,17 @@ def read_trial(path: PathLike, rate: Optional[float] = None) -> Trial:
     ValueError
         Not a readable trajectory file (the reader's one-line message), or
         a rate that is not finite and positive.
+
+    Examples
+    --------
+    >>> import os, tempfile, rotseq
+    >>> d = tempfile.mkdtemp()
+    >>> path = os.path.join(d, "t.csv")
+    >>> with open(path, "w") as f:
+    ...     _ = f.write("frame,time,A_x,A_y,A_z\\n1,0,1,2,3\\n2,0.01,1,2,4\\n")
+    >>> t = rotseq.read_trial(path)
+    >>> t.labels, t["A"].tolist(), t.first_frame
+    (['A'], [[1.0, 2.0, 3.0], [1.0, 2.0, 4.0]], 1)
     """
     p = os.fspath(path)
     labels, points, frame, time, r = _rotseq.read_trial(p, None if rate is None else float(rate))
@@ -588,6 +612,8 @@ def segment_frames(
         directions far from perpendicular, a left-handed triple, an
         infinite coordinate).
 
+    Examples
+    --------
     >>> import numpy as np, rotseq
     >>> o, a, p = np.zeros((2, 3)), np.array([[0, 0, 1.0]] * 2), np.array([[1.0, 0, 0], [0, 0, 0]])
     >>> frames, refused = rotseq.segment_frames(o, a, p, axes="z,x", strict=False)
