@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Peak memory (maximum resident set) and wall time of the release
-# `rotseq joint-angles` on the hostile files of issue 16, as the markdown
+# `rotseq joint-angles` on the hostile files of cli/tests/hostile.rs, as the markdown
 # table of docs/BAD_INPUT.md ("Measured").
 #
 #   scripts/measure_hostile.sh [DIR]

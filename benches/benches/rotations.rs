@@ -183,7 +183,7 @@ fn atan2_floor(ms: &[M3]) -> f64 {
 
 /// The memory floor: read the 72 bytes of every matrix, into nine
 /// independent accumulators (one would measure the latency of a chain of
-/// dependent additions, 1.69 ns a matrix here, not the loads: issue 15).
+/// dependent additions, 1.69 ns a matrix here, not the loads).
 fn read_floor(ms: &[M3]) -> f64 {
     let mut acc = [0.0; 9];
     for m in ms {

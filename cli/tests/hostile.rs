@@ -1,5 +1,4 @@
-//! Hostile inputs and output safety for `rotseq joint-angles` (issue 16;
-//! the "Hostile trajectory files" and "Output files" rows of
+//! Hostile inputs and output safety for `rotseq joint-angles` (the "Hostile trajectory files" and "Output files" rows of
 //! docs/BAD_INPUT.md): memory bombs from lying C3D headers, truncation,
 //! header/parameter mismatches, duplicate and NUL-padded labels, file-type
 //! detection, huge CSV headers, lines and cells, control characters in
@@ -121,7 +120,7 @@ fn param(b: &[u8], group: &str, name: &str) -> usize {
         .2
 }
 
-/// The bomb files of issue 16, each an edit of the sample.
+/// The bomb files, each an edit of the sample.
 fn bombs() -> Vec<(&'static str, Vec<u8>)> {
     let s = sample();
     let edit = |f: &dyn Fn(&mut Vec<u8>)| {

@@ -6,7 +6,7 @@
 //!
 //! Why not libm: glibc's `atan2` costs about 17 ns a call and `atan2f` 23
 //! ns, and a decomposition makes three calls, so libm set the scalar path's
-//! pace (issue 15).
+//! pace (docs/design/scalar-atan2.md).
 //!
 //! Reduction (tighter than the batch kernel's [0, 1], chosen before the one
 //! division so that it costs no second one): with num = min(|x|, |y|),

@@ -17,7 +17,7 @@ use crate::{Angles, Combination, Decomposition, Lock, LockAt, Real};
 /// x < 0 (or a y too small to move -pi), which that range excludes.
 ///
 /// The polynomial kernel, not libm's `atan2`, is the scalar path's atan2
-/// (issue 15: libm cost most of a decomposition); its bound is in
+/// (libm cost most of a decomposition: docs/design/scalar-atan2.md); its bound is in
 /// `core/src/atan.rs`, and the recomposition guarantee is measured with it
 /// in ACCURACY.md.
 #[inline(always)]

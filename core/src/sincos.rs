@@ -2,8 +2,8 @@
 //! multiples of pi/2 and two short polynomials, without libm.
 //!
 //! Why not libm: compose makes three `sin_cos` calls and glibc's `sincos`
-//! set its pace (issue 15; it tied nalgebra and glam, which make the same
-//! calls). This kernel has no data-dependent branch within its range but
+//! set its pace (it tied nalgebra and glam, which make the same calls;
+//! docs/design/sincos.md). This kernel has no data-dependent branch within its range but
 //! the range test itself (taken the same way by every angle a rotation
 //! has).
 //!

@@ -5,7 +5,7 @@
 //! a clear one-line error, under a memory limit measured by a counting
 //! allocator: the peak allocated while reading one mutant stays below
 //! 2 MiB (the sample is 753 KB; what it needs of it here is well under
-//! that). The bombs of issue 16 asked for gigabytes.
+//! that). The memory bombs of cli/tests/hostile.rs asked for gigabytes.
 
 use rotseq_mocap::markers::{MarkerError, load_bytes};
 use std::alloc::{GlobalAlloc, Layout, System};
