@@ -1,5 +1,5 @@
-//! Hostile inputs and output safety for `rotseq joint-angles` (the "Hostile trajectory files" and "Output files" rows of
-//! docs/BAD_INPUT.md): memory bombs from lying C3D headers, truncation,
+//! Hostile inputs and output safety for `rotseq joint-angles` (the
+//! "Hostile trajectory files" and "Output files" rows of docs/BAD_INPUT.md): memory bombs from lying C3D headers, truncation,
 //! header/parameter mismatches, duplicate and NUL-padded labels, file-type
 //! detection, huge CSV headers, lines and cells, control characters in
 //! messages, refused geometry, and outputs that are the input or each
