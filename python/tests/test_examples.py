@@ -8,6 +8,8 @@ import shutil
 import subprocess
 import sys
 from pathlib import Path
+from types import ModuleType
+from typing import Any, Dict
 
 import pytest
 
@@ -17,15 +19,16 @@ GAIT = ROOT / "tests" / "data" / "c3d-org-sample03" / "gait-pig-nz.c3d"
 COPIES = 4
 
 
-def example(name):
+def example(name: str) -> ModuleType:
     spec = importlib.util.spec_from_file_location(name, EXAMPLES / f"{name}.py")
+    assert spec is not None and spec.loader is not None, name
     module = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(module)
     return module
 
 
 @pytest.fixture
-def folder(tmp_path):
+def folder(tmp_path: Path) -> Path:
     trials = tmp_path / "trials"
     trials.mkdir()
     for k in range(COPIES):
@@ -35,7 +38,7 @@ def folder(tmp_path):
     return trials
 
 
-def run_example(script, folder, tmp_path, workers):
+def run_example(script: str, folder: Path, tmp_path: Path, workers: int) -> Dict[str, Dict[str, Any]]:
     saved = tmp_path / f"{script}.pkl"
     out = subprocess.run(
         [sys.executable, str(EXAMPLES / f"{script}.py"), str(folder), "--workers", str(workers), "--save", str(saved)],
@@ -46,10 +49,11 @@ def run_example(script, folder, tmp_path, workers):
     assert out.returncode == 0, out.stderr
     assert f"{COPIES} trials, 6 joints each, {workers} worker(s):" in out.stdout, out.stdout
     with open(saved, "rb") as f:
-        return pickle.load(f)
+        results: Dict[str, Dict[str, Any]] = pickle.load(f)
+    return results
 
 
-def check(results, module, folder):
+def check(results: Dict[str, Dict[str, Any]], module: ModuleType, folder: Path) -> None:
     assert sorted(results) == [f"walk{k:02}.c3d" for k in range(COPIES)]
     presets = [j[0] for j in module.JOINTS]
     for name, joints in results.items():
@@ -61,12 +65,12 @@ def check(results, module, folder):
             assert joints[preset].missing.sum() < len(joints[preset])
 
 
-def test_process_pool_example(folder, tmp_path):
+def test_process_pool_example(folder: Path, tmp_path: Path) -> None:
     results = run_example("trials_process_pool", folder, tmp_path, 2)
     check(results, example("trials_process_pool"), folder)
 
 
-def test_dask_example(folder, tmp_path):
+def test_dask_example(folder: Path, tmp_path: Path) -> None:
     try:
         import dask.distributed  # noqa: F401
     except ImportError:

@@ -333,7 +333,7 @@ def test_constants() -> None:
     assert rotseq.simd_level() in ("avx512", "avx2-fma", "scalar")
 
 
-def test_simd_level_is_capped_by_rotseq_simd():
+def test_simd_level_is_capped_by_rotseq_simd() -> None:
     # scripts/ci/simd_levels.sh reruns these tests under each ROTSEQ_SIMD
     # below the machine's level: the package must run that level (the CPU
     # may have less, never more).

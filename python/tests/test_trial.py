@@ -6,9 +6,11 @@ import os
 import pickle
 import subprocess
 from pathlib import Path
+from typing import Any, Callable, Dict, List, Optional, Sequence, Tuple
 
 import numpy as np
 import pytest
+from numpy.typing import NDArray
 
 import rotseq
 
@@ -20,7 +22,7 @@ TRC_MM = DATA / "opensim" / "walk-mm.trc"
 TRC_M = DATA / "opensim" / "walk-m.trc"
 
 
-def cli():
+def cli() -> str:
     """The CLI binary: $ROTSEQ_CLI, else the debug build. Missing is a
     failure: this file's point is the comparison with it."""
     exe = os.environ.get("ROTSEQ_CLI", str(ROOT / "target" / "debug" / "rotseq"))
@@ -29,11 +31,11 @@ def cli():
     return exe
 
 
-def bone(p):
+def bone(p: str) -> str:
     return ",".join(p + s for s in "OALP")
 
 
-def cli_csv(args):
+def cli_csv(args: Sequence[str]) -> Tuple[List[str], List[List[str]], str]:
     """`rotseq joint-angles ARGS` parsed: (columns, rows of cells)."""
     out = subprocess.run([cli(), "joint-angles", *args], capture_output=True, text=True)
     assert out.returncode == 0, out.stderr
@@ -41,14 +43,14 @@ def cli_csv(args):
     return lines[0].split(","), [line.split(",") for line in lines[1:]], out.stderr
 
 
-def num(cell):
+def num(cell: str) -> float:
     return float(cell) if cell != "" else np.nan
 
 
 # (file, rate, keyword arguments): presets left and right, a reference
 # frame, a bare sequence, three-marker segments, a CSV with missing rows
 # and a TRC with a missing marker.
-CASES = [
+CASES: List[Tuple[Path, Optional[float], Dict[str, Any]]] = [
     (GAIT, None, dict(preset="pig-right-hip", proximal=bone("PEL"), distal=bone("RFE"))),
     (GAIT, None, dict(preset="pig-left-hip", proximal=bone("PEL"), distal=bone("LFE"))),
     (GAIT, None, dict(preset="pig-right-knee", proximal=bone("RFE"), distal=bone("RTI"))),
@@ -72,7 +74,9 @@ CASES = [
 ]
 
 
-def cli_args(path, rate, kw, degrees, continuous, velocity):
+def cli_args(
+    path: Path, rate: Optional[float], kw: Dict[str, Any], degrees: bool, continuous: bool, velocity: bool
+) -> List[str]:
     args = [str(path)]
     for k in ("preset", "sequence", "proximal", "distal", "proximal_axes", "distal_axes"):
         v = kw.get(k)
@@ -91,7 +95,7 @@ def cli_args(path, rate, kw, degrees, continuous, velocity):
 
 @pytest.mark.parametrize("case", range(len(CASES)))
 @pytest.mark.parametrize("degrees,continuous,velocity", [(True, False, False), (False, True, True), (True, True, True)])
-def test_joint_angles_equal_the_cli_to_the_last_bit(case, degrees, continuous, velocity):
+def test_joint_angles_equal_the_cli_to_the_last_bit(case: int, degrees: bool, continuous: bool, velocity: bool) -> None:
     path, rate, kw = CASES[case]
     columns, rows, stderr = cli_csv(cli_args(path, rate, kw, degrees, continuous, velocity))
     ja = rotseq.read_trial(path, rate=rate).joint_angles(
@@ -100,7 +104,9 @@ def test_joint_angles_equal_the_cli_to_the_last_bit(case, degrees, continuous, v
     assert list(ja.columns) == columns
     assert ja.names == tuple(columns[2:5])
     assert len(ja) == len(rows)
-    cell = lambda j: np.array([num(r[j]) for r in rows])  # noqa: E731
+    def cell(j: int) -> NDArray[np.float64]:
+        return np.array([num(r[j]) for r in rows])
+
     assert np.array_equal(ja.frame, np.array([int(r[0]) for r in rows]))
     assert np.array_equal(ja.time, cell(1), equal_nan=True)
     for k in range(3):
@@ -112,6 +118,7 @@ def test_joint_angles_equal_the_cli_to_the_last_bit(case, degrees, continuous, v
     assert np.array_equal(ja.locked, locked)
     if velocity:
         w = np.stack([cell(6 + k) for k in range(6)], axis=1)
+        assert ja.velocity_distal is not None and ja.velocity_proximal is not None
         assert np.array_equal(ja.velocity_distal, w[:, :3], equal_nan=True)
         assert np.array_equal(ja.velocity_proximal, w[:, 3:], equal_nan=True)
     else:
@@ -121,7 +128,7 @@ def test_joint_angles_equal_the_cli_to_the_last_bit(case, degrees, continuous, v
         assert line in stderr
 
 
-def test_the_comparison_sees_missing_rows_and_locks():
+def test_the_comparison_sees_missing_rows_and_locks() -> None:
     # The cases are not all trivially clean: the CSV trial has missing
     # rows and locked rows, the TRC one a missing marker.
     arm = rotseq.read_trial(ARM).joint_angles(**CASES[8][2])
@@ -130,7 +137,7 @@ def test_the_comparison_sees_missing_rows_and_locks():
     assert trc.missing.sum() >= 1 and not trc.missing.all()
 
 
-def test_read_trial_c3d():
+def test_read_trial_c3d() -> None:
     t = rotseq.read_trial(GAIT)
     labels, points, rate = rotseq.read_c3d(GAIT)
     assert t.labels == labels and t.rate == rate == 120.0
@@ -149,7 +156,7 @@ def test_read_trial_c3d():
     assert r.startswith("<Trial gait-pig-nz.c3d: 301 frames from frame 300 at 120 Hz, 85 markers (") and r.endswith(", ...)>")
 
 
-def test_read_trial_csv_and_trc(tmp_path):
+def test_read_trial_csv_and_trc(tmp_path: Path) -> None:
     t = rotseq.read_trial(ARM)
     assert t.labels[:2] == ["THXO", "THXX"] and t.points.shape[1] == len(t.labels) == 8
     assert t.first_frame == 1 and t.rate is None
@@ -172,7 +179,7 @@ def test_read_trial_csv_and_trc(tmp_path):
         rotseq.read_trial(bad)
 
 
-def test_csv_without_times_needs_a_rate_for_velocity(tmp_path):
+def test_csv_without_times_needs_a_rate_for_velocity(tmp_path: Path) -> None:
     f = tmp_path / "no-time.csv"
     lines = ARM.read_text().splitlines()
     rows = [line for line in lines if not line.startswith("#")]
@@ -183,11 +190,12 @@ def test_csv_without_times_needs_a_rate_for_velocity(tmp_path):
     with pytest.raises(ValueError, match=r"velocity=True needs the time of every frame: give read_trial\(..., rate=HZ\)"):
         rotseq.read_trial(f).joint_angles(**kw, velocity=True)
     with_rate = rotseq.read_trial(f, rate=50).joint_angles(**kw, velocity=True)
-    _, rows, _ = cli_csv([str(f), "--rate", "50", "--velocity"] + cli_args(ARM, None, kw, False, False, False)[1:])
-    assert np.array_equal(with_rate.velocity_distal[:, 0], np.array([num(r[6]) for r in rows]), equal_nan=True)
+    _, cli_rows, _ = cli_csv([str(f), "--rate", "50", "--velocity"] + cli_args(ARM, None, kw, False, False, False)[1:])
+    assert with_rate.velocity_distal is not None
+    assert np.array_equal(with_rate.velocity_distal[:, 0], np.array([num(r[6]) for r in cli_rows]), equal_nan=True)
 
 
-def test_errors_name_the_python_keywords():
+def test_errors_name_the_python_keywords() -> None:
     t = rotseq.read_trial(GAIT)
     with pytest.raises(ValueError, match="unknown preset `nosuch`; presets: hip, knee"):
         t.joint_angles("nosuch", proximal=bone("PEL"), distal=bone("RFE"))
@@ -205,7 +213,7 @@ def test_errors_name_the_python_keywords():
         )
 
 
-def test_presets_are_the_clis():
+def test_presets_are_the_clis() -> None:
     out = subprocess.run([cli(), "joint-angles", "--help"], capture_output=True, text=True, check=True).stdout
     section = out.split("Gait, with its clinical signs):\n")[1].split("\n\n")[0]
     listed = [line.split()[:2] for line in section.splitlines()]
@@ -218,7 +226,7 @@ def test_presets_are_the_clis():
     assert pl.names == tuple(columns[2:5]) and pl.signs == (1.0, -1.0, -1.0)
 
 
-def test_pickle_repr_and_pandas():
+def test_pickle_repr_and_pandas() -> None:
     t = rotseq.read_trial(GAIT)
     t2 = pickle.loads(pickle.dumps(t))
     assert t2.labels == t.labels and t2.rate == t.rate and t2.first_frame == t.first_frame
@@ -238,16 +246,17 @@ def test_pickle_repr_and_pandas():
     df = ja.to_pandas()
     assert df.index.name == "frame" and list(df.columns) == list(ja.columns[1:])
     assert np.array_equal(df["adduction"].to_numpy(), ja.angles[:, 1], equal_nan=True)
+    assert ja.velocity_proximal is not None
     assert np.array_equal(df["w_proximal_z"].to_numpy(), ja.velocity_proximal[:, 2], equal_nan=True)
     assert isinstance(df, pd.DataFrame)
 
 
-def test_to_pandas_without_pandas_says_what_to_install(monkeypatch):
+def test_to_pandas_without_pandas_says_what_to_install(monkeypatch: pytest.MonkeyPatch) -> None:
     import builtins
 
     real = builtins.__import__
 
-    def no_pandas(name, *a, **k):
+    def no_pandas(name: str, *a: Any, **k: Any) -> Any:
         if name == "pandas":
             raise ImportError("No module named 'pandas'")
         return real(name, *a, **k)
@@ -258,7 +267,7 @@ def test_to_pandas_without_pandas_says_what_to_install(monkeypatch):
         ja.to_pandas()
 
 
-def test_lenient_segment_frames_report_refused_frames():
+def test_lenient_segment_frames_report_refused_frames() -> None:
     n = 5
     o = np.zeros((n, 3))
     x = np.tile([1.0, 0, 0], (n, 1))
@@ -277,7 +286,7 @@ def test_lenient_segment_frames_report_refused_frames():
     assert np.isnan(d.angles[[1, 3]]).all() and np.array_equal(d.angles[[0, 2, 4]], np.zeros((3, 3)))
 
 
-def test_three_marker_segments_as_the_cli_builds_them():
+def test_three_marker_segments_as_the_cli_builds_them() -> None:
     rng = np.random.default_rng(3)
     t = rotseq.read_trial(GAIT)
     o, a, p = t["PELO"], t["PELA"], t["PELP"]
@@ -305,7 +314,7 @@ def test_three_marker_segments_as_the_cli_builds_them():
         rotseq.segment_frames(oo, ex, ey, axes="x,x")
 
 
-def test_a_single_proximal_broadcasts():
+def test_a_single_proximal_broadcasts() -> None:
     rng = np.random.default_rng(5)
     d = rotseq.compose(rng.uniform(-1, 1, (6, 3)), "ZXY")
     p = rotseq.compose([0.2, -0.1, 0.4], "ZXY")
