@@ -47,7 +47,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from . import _rotseq
 from ._rotseq import FORMS, SEQUENCES, RotationError
-from ._trial import JointAngles, Preset, SegmentFrames, Trial, presets, read_trial, segment_frames
+from ._trial import JointAngles, Preset, SegmentFrames, Trial, plug_in_gait, presets, read_trial, segment_frames
 
 __all__ = [
     "Decomposition",
@@ -73,6 +73,7 @@ __all__ = [
     "C3d",
     "read_trial",
     "Trial",
+    "plug_in_gait",
     "JointAngles",
     "presets",
     "Preset",

@@ -113,3 +113,14 @@ def presets() -> List[
     Tuple[str, str, List[str], List[float], str, str, str]
 ]: ...
 def closest_labels(label: str, labels: List[str]) -> List[str]: ...
+def plug_in_gait_file(
+    path: str, degrees: bool, continuous: bool
+) -> List[Tuple[str, NDArray[np.float64]]]: ...
+def plug_in_gait_arrays(
+    labels: List[str],
+    points: NDArray[np.float64],
+    frames: NDArray[np.int64],
+    times: NDArray[np.float64],
+    degrees: bool,
+    continuous: bool,
+) -> List[Tuple[str, NDArray[np.float64]]]: ...

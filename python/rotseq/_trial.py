@@ -523,6 +523,88 @@ def read_trial(path: PathLike, rate: Optional[float] = None) -> Trial:
     return Trial(labels, points, frame, time, r, p)
 
 
+def plug_in_gait(
+    path: Union[PathLike, Trial], degrees: bool = True, continuous: bool = False
+) -> Dict[str, NDArray[np.float64]]:
+    """Vicon's Plug-in Gait angle outputs, every one whose segments are in
+    the trial: the numbers of ``rotseq joint-angles FILE --model
+    plug-in-gait``.
+
+    Each output is a preset of :func:`presets` (``LHipAngles`` is
+    ``pig-left-hip``, ...) run on the model's bone markers (``PELO``,
+    ``PELA``, ``PELL``, ``PELP``, ``RFEO``, ...; the pelvis against the
+    progression frame), with Vicon's names, order of components (x
+    sagittal, y frontal, z transverse) and clinical signs.
+
+    Parameters
+    ----------
+    path : str, os.PathLike or Trial
+        A C3D, CSV or TRC file (read as the CLI reads it for the model), or
+        a trial already read with :func:`read_trial`.
+    degrees : bool, default True
+        Angles in degrees (the CLI's ``--degrees``), else radians.
+    continuous : bool, default False
+        Make each output's series continuous (the CLI's ``--continuous``).
+
+    Returns
+    -------
+    dict of str to ndarray (frames, 3) of float64
+        ``{name: angles}`` in Vicon's order (``LHipAngles``,
+        ``RHipAngles``, ``LKneeAngles``, ...), one row per frame of the
+        trial, columns x, y, z; NaN in a frame where a segment's markers
+        are missing or fix no frame (where the CLI leaves the cells
+        empty). An output whose markers the trial lacks is left out.
+
+    Raises
+    ------
+    FileNotFoundError
+        No such file.
+    OSError
+        Another read failure.
+    ValueError
+        Not a readable trajectory file (the reader's one-line message).
+
+    Examples
+    --------
+    A pelvis and a right femur on the lab axes, then the femur turned 30
+    degrees about the pelvis's lateral (y) axis, its knee end backwards:
+    30 degrees of hip extension, which Vicon's sign makes -30 flexion.
+
+    >>> import os, tempfile
+    >>> import numpy as np, rotseq
+    >>> def segment(r):  # origin, then a point on x, y and z
+    ...     return [0, 0, 0, *(100 * r[:, 0]), *(100 * r[:, 1]), *(100 * r[:, 2])]
+    >>> c, s = np.cos(np.radians(30)), np.sin(np.radians(30))
+    >>> turned = np.array([[c, 0, s], [0, 1, 0], [-s, 0, c]])
+    >>> columns = [f"{m}{k}_{a}" for m in ("PEL", "RFE") for k in "OALP" for a in "xyz"]
+    >>> path = os.path.join(tempfile.mkdtemp(), "hip.csv")
+    >>> with open(path, "w") as f:
+    ...     _ = f.write(",".join(["frame", "time", *columns]) + "\\n")
+    ...     for frame, femur in ((1, np.eye(3)), (2, turned)):
+    ...         row = [frame, (frame - 1) / 100, *segment(np.eye(3)), *segment(femur)]
+    ...         _ = f.write(",".join(map(str, row)) + "\\n")
+    >>> angles = rotseq.plug_in_gait(path)
+    >>> list(angles)
+    ['RHipAngles', 'LPelvisAngles', 'RPelvisAngles']
+    >>> angles["RHipAngles"].shape
+    (2, 3)
+    >>> float(angles["RHipAngles"][1, 0].round(9))
+    -30.0
+    >>> bool(np.allclose(angles["RHipAngles"], [[0, 0, 0], [-30, 0, 0]], rtol=0, atol=1e-9))
+    True
+    >>> trial = rotseq.read_trial(path)  # the same from a trial already read
+    >>> all(np.array_equal(a, angles[k]) for k, a in rotseq.plug_in_gait(trial).items())
+    True
+    """
+    if isinstance(path, Trial):
+        pairs = _rotseq.plug_in_gait_arrays(
+            path.labels, path.points, path.frame, path.time, bool(degrees), bool(continuous)
+        )
+    else:
+        pairs = _rotseq.plug_in_gait_file(os.fspath(path), bool(degrees), bool(continuous))
+    return dict(pairs)
+
+
 class SegmentFrames(NamedTuple):
     """What :func:`segment_frames` returns with ``strict=False``.
 

@@ -664,7 +664,10 @@ mod _rotseq {
     #[pymodule_export]
     use crate::mocap::{read_c3d, segment_frames};
     #[pymodule_export]
-    use crate::trial::{closest_labels, presets, read_trial, request_markers, run_joint};
+    use crate::trial::{
+        closest_labels, plug_in_gait_arrays, plug_in_gait_file, presets, read_trial,
+        request_markers, run_joint,
+    };
 
     #[pymodule_init]
     fn init(m: &Bound<'_, PyModule>) -> PyResult<()> {

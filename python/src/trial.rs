@@ -12,6 +12,7 @@ use numpy::{PyArray1, PyArrayMethods, PyReadonlyArray1, PyReadonlyArray3, PyUnty
 use pyo3::exceptions::{PyFileNotFoundError, PyOSError, PyValueError};
 use pyo3::prelude::*;
 use rotseq_mocap::markers::{self, FileKind, MarkerError, Trial};
+use rotseq_mocap::model;
 use rotseq_mocap::pipeline::{JointError, run};
 use rotseq_mocap::presets::Preset;
 use rotseq_mocap::request::{ArgNames, Convention, JointRequest, Proximal, parse_segment};
@@ -316,6 +317,49 @@ type JointArrays<'py> = (
     Vec<String>,
 );
 
+/// The rotseq-mocap trial the arrays of a Python `Trial` hold (`labels[m]`
+/// names `points[:, m]`; a point with a NaN coordinate is missing, a NaN
+/// time unknown), after checking their shapes agree.
+fn trial_from_arrays(
+    labels: Vec<String>,
+    points: &PyReadonlyArray3<'_, f64>,
+    frames: &PyReadonlyArray1<'_, i64>,
+    times: &PyReadonlyArray1<'_, f64>,
+) -> PyResult<Trial> {
+    let shape = points.shape();
+    let (n, k) = (shape[0], shape[1]);
+    if shape[2] != 3 || k != labels.len() || frames.len() != n || times.len() != n {
+        return Err(PyValueError::new_err(format!(
+            "a trial of {n} frames and {} labels needs points ({n}, {}, 3), {n} frames and {n} times; got points {:?}, {} frames, {} times",
+            labels.len(),
+            labels.len(),
+            shape,
+            frames.len(),
+            times.len()
+        )));
+    }
+    let p = points.as_array();
+    Ok(Trial {
+        labels,
+        frames: frames.as_array().to_vec(),
+        times: times
+            .as_array()
+            .iter()
+            .map(|t| (!t.is_nan()).then_some(*t))
+            .collect(),
+        points: (0..k)
+            .map(|m| {
+                (0..n)
+                    .map(|f| {
+                        let v = Vector3::new(p[[f, m, 0]], p[[f, m, 1]], p[[f, m, 2]]);
+                        (!v.iter().any(|x| x.is_nan())).then_some(v)
+                    })
+                    .collect()
+            })
+            .collect(),
+    })
+}
+
 /// run_joint(labels, points, frames, times, preset, sequence, proximal, proximal_axes, distal, distal_axes, degrees, continuous, velocity, strict)
 /// --
 ///
@@ -356,38 +400,7 @@ pub fn run_joint<'py>(
     req.continuous = continuous;
     req.velocity = velocity;
     req.strict = strict;
-    let shape = points.shape();
-    let (n, k) = (shape[0], shape[1]);
-    if shape[2] != 3 || k != labels.len() || frames.len() != n || times.len() != n {
-        return Err(PyValueError::new_err(format!(
-            "a trial of {n} frames and {} labels needs points ({n}, {}, 3), {n} frames and {n} times; got points {:?}, {} frames, {} times",
-            labels.len(),
-            labels.len(),
-            shape,
-            frames.len(),
-            times.len()
-        )));
-    }
-    let p = points.as_array();
-    let trial = Trial {
-        labels,
-        frames: frames.as_array().to_vec(),
-        times: times
-            .as_array()
-            .iter()
-            .map(|t| (!t.is_nan()).then_some(*t))
-            .collect(),
-        points: (0..k)
-            .map(|m| {
-                (0..n)
-                    .map(|f| {
-                        let v = Vector3::new(p[[f, m, 0]], p[[f, m, 1]], p[[f, m, 2]]);
-                        (!v.iter().any(|x| x.is_nan())).then_some(v)
-                    })
-                    .collect()
-            })
-            .collect(),
-    };
+    let trial = trial_from_arrays(labels, &points, &frames, &times)?;
     let result = py
         .detach(|| run(&trial, &req))
         .map_err(|e: JointError| PyValueError::new_err(e.message(&PY_NAMES)))?;
@@ -477,6 +490,62 @@ pub fn presets() -> Vec<PresetRow> {
 #[pyfunction]
 pub fn closest_labels(label: &str, labels: Vec<String>) -> Vec<String> {
     markers::closest_labels(label, labels.iter().map(String::as_str))
+}
+
+/// The outputs of [`model::run`] as (name, x/y/z per frame (frames, 3),
+/// NaN where the frame has none), in the model's order.
+type ModelArrays<'py> = Vec<(String, Bound<'py, PyAny>)>;
+
+fn model_arrays<'py>(py: Python<'py>, result: &model::ModelResult) -> PyResult<ModelArrays<'py>> {
+    let mut outputs = Vec::new();
+    for name in result.names() {
+        let table = result.table(name).unwrap_or_default();
+        let rows = table.len();
+        // + 0.0: no -0, as the CSV writes it.
+        let flat: Vec<f64> = table.iter().flat_map(|r| r.map(|x| x + 0.0)).collect();
+        let a = PyArray1::from_vec(py, flat).reshape([rows, 3])?;
+        outputs.push((name.to_string(), a.into_any()));
+    }
+    Ok(outputs)
+}
+
+/// plug_in_gait_file(path, degrees, continuous)
+/// --
+///
+/// Plug-in Gait's angle outputs over a file read as `rotseq joint-angles
+/// --model plug-in-gait` reads it (`rotseq_mocap::model::read_trial`):
+/// [(name, angles (frames, 3))] for the outputs whose markers it has.
+#[pyfunction]
+pub fn plug_in_gait_file<'py>(
+    py: Python<'py>,
+    path: PathBuf,
+    degrees: bool,
+    continuous: bool,
+) -> PyResult<ModelArrays<'py>> {
+    let result = py
+        .detach(|| model::read_trial(&path, None).map(|t| model::run(&t, degrees, continuous)))
+        .map_err(marker_error)?;
+    model_arrays(py, &result)
+}
+
+/// plug_in_gait_arrays(labels, points, frames, times, degrees, continuous)
+/// --
+///
+/// Plug-in Gait's angle outputs over a trial given as arrays (as
+/// `run_joint` takes them): as `plug_in_gait_file` returns them.
+#[pyfunction]
+pub fn plug_in_gait_arrays<'py>(
+    py: Python<'py>,
+    labels: Vec<String>,
+    points: PyReadonlyArray3<'py, f64>,
+    frames: PyReadonlyArray1<'py, i64>,
+    times: PyReadonlyArray1<'py, f64>,
+    degrees: bool,
+    continuous: bool,
+) -> PyResult<ModelArrays<'py>> {
+    let trial = trial_from_arrays(labels, &points, &frames, &times)?;
+    let result = py.detach(|| model::run(&trial, degrees, continuous));
+    model_arrays(py, &result)
 }
 
 #[cfg(test)]

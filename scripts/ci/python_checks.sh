@@ -8,7 +8,9 @@
 # - every docstring example of the installed package run by pytest's
 #   doctest (`--doctest-modules --pyargs rotseq`, from outside the
 #   checkout so the installed wheel is what runs);
-# - each example script run on the repository's sample trial.
+# - each example script run on the repository's sample trial: trials_*.py
+#   (the many-trials examples) on a folder of two copies of it, the
+#   others on the file.
 #
 # Usage (from the repository root): bash scripts/ci/python_checks.sh VENV_PYTHON
 # VENV_PYTHON: the python of the venv the package and requirements are in.
@@ -33,7 +35,14 @@ echo "== the example scripts"
 shopt -s nullglob
 examples=(python/examples/*.py)
 [ ${#examples[@]} -gt 0 ] || { echo "error: no example script in python/examples" >&2; exit 1; }
+sample=tests/data/c3d-org-sample03/gait-pig-nz.c3d
+mkdir "$work/trials"
+cp "$sample" "$work/trials/walk1.c3d"
+cp "$sample" "$work/trials/walk2.c3d"
 for example in "${examples[@]}"; do
   echo "-- $example"
-  "$py" "$example"
+  case "$(basename "$example")" in
+    trials_*.py) "$py" "$example" "$work/trials" ;;
+    *) "$py" "$example" "$sample" ;;
+  esac
 done
