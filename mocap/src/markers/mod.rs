@@ -661,7 +661,7 @@ mod tests {
             assert_eq!(detect(p("t.csv"), &csv[..512]).unwrap(), FileKind::Csv);
         }
         let e = detect(p("zero"), &[0; 512]).unwrap_err();
-        assert!(e.to_string().contains("not a C3D or CSV"), "{e}");
+        assert!(e.to_string().contains("not a C3D, CSV or TRC"), "{e}");
         assert!(detect(p("a.c3d"), b"frame,A_x\n").is_err());
         // Latin-1, and a UTF-8 character cut by the prefix: still text.
         assert!(is_text(b"Gen\xe8ve_x,Gen\xe8ve_y\r\n"));
