@@ -23,6 +23,10 @@ Run by scripts/ci/opensim.sh, which installs `opensim` into its own venv.
    the `inDegrees` the file was written with; `opensim.Storage` (the older
    reader of OpenSim's tools) reads the files without NaN with the same
    labels, row count and `isInDegrees`.
+3. The CLI's own files. `rotseq joint-angles ... --output x.mot` (and
+   `.sto`), degrees and radians, for the sample's right hip and for
+   tests/data/arm-at-rest.csv (frames 45-49 miss a marker: NaN rows), read
+   by OpenSim as in 2 against the CSV of the same run.
 
 Prints one line per check and exits non-zero on the first disagreement.
 """
@@ -197,7 +201,30 @@ def check_table(opensim_io, rotseq, work):
                 check_read(out, header, table_rows, degrees, nan_rows=name == "gaps")
 
 
-def check_read(out, header, rows, degrees, nan_rows):
+def check_cli_files(rotseq, work):
+    """The CLI's own `--output x.mot|.sto` (the pipeline's OpenSim writer),
+    read by OpenSim against the CSV of the same run: the walking sample's
+    hip, and the arm trial, whose frames 45-49 miss a marker (NaN rows)."""
+    runs = [
+        ("hip", SAMPLE, ["--preset", "pig-right-hip", "--proximal", "PELO,PELA,PELL,PELP",
+                         "--distal", "RFEO,RFEA,RFEL,RFEP"]),
+        ("arm", ROOT / "tests/data/arm-at-rest.csv", ["--preset", "thoracohumeral", "--proximal",
+                                                      "THXO,THXX,THXY,THXZ", "--distal", "HUMO,HUMX,HUMY,HUMZ"]),
+    ]
+    for name, trial, opts in runs:
+        for degrees in [True, False]:
+            unit = ["--degrees"] if degrees else []
+            header, rows = parse_csv(run([rotseq, "joint-angles", trial, *opts, *unit]))
+            missing = sum(1 for r in rows if r[2] == "")
+            if name == "arm" and missing == 0:
+                fail("the arm trial has no missing frame: the NaN rows are not checked")
+            for ext in ["mot", "sto"]:
+                out = work / f"cli-{name}-{'deg' if degrees else 'rad'}.{ext}"
+                run([rotseq, "joint-angles", trial, *opts, *unit, "--output", out])
+                check_read(out, header, rows, degrees, nan_rows=missing > 0, expect_nan=3 * missing)
+
+
+def check_read(out, header, rows, degrees, nan_rows, expect_nan=15):
     columns = header[2:5]
     t = osim.TimeSeriesTable(str(out))
     labels = list(t.getColumnLabels())
@@ -220,8 +247,8 @@ def check_read(out, header, rows, degrees, nan_rows):
                     fail(f"{out.name}: row {r + 1} {columns[c]} is {v}, not NaN")
             elif v != want:
                 fail(f"{out.name}: row {r + 1} {columns[c]} is {v!r}, not {want!r}")
-    if nan_rows and nans != 15:
-        fail(f"{out.name}: {nans} NaN values, not 15")
+    if nan_rows and nans != expect_nan:
+        fail(f"{out.name}: {nans} NaN values, not {expect_nan}")
     msg = (
         f"{out.name}: TimeSeriesTable reads {t.getNumRows()} rows, columns {labels}, "
         f"values exactly ({nans} NaN), inDegrees={meta}"
@@ -246,6 +273,7 @@ def main():
     start = time.monotonic()
     check_trc(opensim_io, rotseq, work)
     check_table(opensim_io, rotseq, work)
+    check_cli_files(rotseq, work)
     print(f"OpenSim checks passed in {time.monotonic() - start:.1f} s")
 
 
