@@ -1,6 +1,7 @@
 //! Hostile inputs and output safety for `rotseq joint-angles` (the
-//! "Hostile trajectory files" and "Output files" rows of docs/BAD_INPUT.md): memory bombs from lying C3D headers, truncation,
-//! header/parameter mismatches, duplicate and NUL-padded labels, file-type
+//! "Hostile trajectory files" and "Output files" rows of docs/BAD_INPUT.md):
+//! memory bombs from lying C3D headers, truncation, header/parameter
+//! mismatches, duplicate and NUL-padded labels, file-type
 //! detection, huge CSV headers, lines and cells, control characters in
 //! messages, refused geometry, and outputs that are the input or each
 //! other. The bomb cases run under `prlimit --as` (256 MiB of address

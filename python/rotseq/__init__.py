@@ -823,6 +823,11 @@ def formula(
 def simd_level() -> Literal["avx512", "avx2-fma", "scalar"]:
     """The code rotseq's batch path runs on this CPU.
 
+    Detected at run time; the environment variable ``ROTSEQ_SIMD``
+    (``avx512``, ``avx2`` or ``scalar``, read once at the first batch call)
+    caps it, as in the Rust crate. A cap above what the CPU has runs the
+    highest level it has.
+
     Returns
     -------
     str
