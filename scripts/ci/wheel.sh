@@ -34,16 +34,25 @@
 # --test-only: step 4's checks and pytest again on the existing
 # target/ci/venv-wheel, without building or installing; e.g. at a capped
 # SIMD level: ROTSEQ_SIMD=avx2 bash scripts/ci/wheel.sh --test-only.
+# --no-pytest: everything but pytest (.ci/run runs python/tests itself, in
+# target/ci/wheel-cwd with the PATH left in target/ci/wheel-norust-path).
 # Prints the build and test times in seconds.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 ROOT=$PWD
 
 test_only=false
-if [ "${1:-}" = --test-only ]; then
-  test_only=true
-  shift
-fi
+pytest=true
+while [ $# -gt 0 ]; do
+  case $1 in
+    --test-only) test_only=true; shift ;;
+    # .ci/run runs pytest itself (so that CI's own script shows it): the
+    # checks run, pytest not, and the no-Rust PATH is left in
+    # target/ci/wheel-norust-path for it.
+    --no-pytest) pytest=false; shift ;;
+    *) break ;;
+  esac
+done
 cli=${1:-${ROTSEQ_CLI:-$ROOT/target/debug/rotseq}}
 if [ ! -x "$cli" ]; then
   echo "error: the rotseq CLI $cli does not exist (build it with cargo build -p rotseq-cli)" >&2
@@ -226,6 +235,12 @@ if (asked is None or cap is not None) and level != expect:
 print(f"rotseq from {where}; simd_level {level}" + (f" (ROTSEQ_SIMD={asked})" if asked else ""))
 EOF
 )
+
+if ! $pytest; then
+  printf '%s\n' "$norust" > "$out/wheel-norust-path"
+  echo "wheel: built and installed (pytest left to the caller; python: $test_venv/bin/python, cwd: $cwd)"
+  exit 0
+fi
 
 echo "== wheel: python -m pytest -q python/tests against the installed wheel"
 t0=$SECONDS
