@@ -679,7 +679,7 @@ def angular_velocity(
 
 def angle_rates(
     angles: ArrayLike,
-    omega: ArrayLike,
+    omega_moving: ArrayLike,
     seq: SequenceName,
     form: FormName = "frame-intrinsic",
     degrees: bool = False,
@@ -693,17 +693,18 @@ def angle_rates(
 
     Parameters
     ----------
-    angles, omega : array_like, shape (..., 3)
-        The angles and the angular velocity, broadcast together; ``omega``
-        in moving coordinates (w_m), or fixed ones (w_f) with ``fixed``.
+    angles, omega_moving : array_like, shape (..., 3)
+        The angles and the angular velocity, broadcast together; the
+        angular velocity in moving coordinates (w_m), or, with ``fixed``,
+        in fixed ones (w_f).
     seq : str
         Three axes, neighbours different; the case is ignored.
     form : {"frame-intrinsic", "frame-extrinsic", "vector-intrinsic", "vector-extrinsic"}
         The matrix form; frame-intrinsic by default.
     degrees : bool
-        Angles in degrees, omega and the result in degrees per unit time.
+        Angles in degrees, the angular velocity and the result in degrees per unit time.
     fixed : bool, keyword only
-        ``omega`` is w_f, in fixed coordinates.
+        ``omega_moving`` holds w_f, in fixed coordinates, instead.
 
     Returns
     -------
@@ -730,7 +731,7 @@ def angle_rates(
     >>> rates.tolist(), bool(singular)
     ([nan, nan, nan], True)
     """
-    a, w = _common([_floats(angles, "angles"), _floats(omega, "omega")])
+    a, w = _common([_floats(angles, "angles"), _floats(omega_moving, "omega_moving")])
     rates, singular = _rotseq.angle_rates(a, w, seq, form, bool(degrees), fixed=bool(fixed))
     return rates, _scalar_bool(singular)
 
